@@ -1,0 +1,73 @@
+cmake_minimum_required(VERSION 3.16)
+project(flyaware CXX)
+
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+find_package(catkin REQUIRED COMPONENTS
+  roscpp std_msgs geometry_msgs sensor_msgs message_generation)
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(benchmark QUIET)
+
+add_message_files(DIRECTORY msg)
+add_service_files(DIRECTORY srv)
+generate_messages(DEPENDENCIES std_msgs geometry_msgs sensor_msgs)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES flyaware_core flyaware_config flyaware_ros
+  CATKIN_DEPENDS roscpp std_msgs geometry_msgs sensor_msgs message_runtime
+  DEPENDS EIGEN3)
+
+include_directories(include)
+include_directories(SYSTEM ${catkin_INCLUDE_DIRS})
+
+# --- Core: ROS-free, Eigen only -------------------------------------------------------------
+add_library(flyaware_core
+  src/core/delta_kinematics.cpp
+  src/core/inertia_model.cpp
+  src/core/platform_params.cpp)
+target_link_libraries(flyaware_core PUBLIC Eigen3::Eigen)
+
+# --- Config loaders: ROS-free, yaml-cpp kept out of public headers ---------------------------
+add_library(flyaware_config
+  src/config/yaml_fields.cpp
+  src/config/platform_yaml.cpp)
+target_compile_definitions(flyaware_config PRIVATE FLYAWARE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(flyaware_config PUBLIC flyaware_core PRIVATE yaml-cpp)
+
+# --- ROS glue shared by the nodes -------------------------------------------------------------
+add_library(flyaware_ros src/ros/params_ros.cpp)
+target_link_libraries(flyaware_ros PUBLIC flyaware_config ${catkin_LIBRARIES})
+add_dependencies(flyaware_ros ${PROJECT_NAME}_generate_messages_cpp)
+
+# --- The `flyaware` command-line tool (no ROS master) -------------------------------------------
+add_executable(flyaware_cli src/tools/flyaware_cli.cpp src/tools/cli_args.cpp)
+target_link_libraries(flyaware_cli flyaware_config nlohmann_json::nlohmann_json)
+
+# --- Benchmarks (make bench) --------------------------------------------------------------------
+if(benchmark_FOUND)
+  add_executable(flyaware_core_bench bench/core_bench.cpp)
+  target_link_libraries(flyaware_core_bench flyaware_core benchmark::benchmark)
+endif()
+
+# --- Tests ---------------------------------------------------------------------------------------
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+  foreach(name delta_kinematics inertia_model platform_params platform_yaml)
+    catkin_add_gtest(test_${name} test/core/test_${name}.cpp)
+    target_link_libraries(test_${name} flyaware_config gtest_main)
+    target_compile_definitions(test_${name} PRIVATE
+      FLYAWARE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  endforeach()
+  add_rostest_gtest(test_platform_ros test/ros/platform_ros.test test/ros/test_platform_ros.cpp)
+  target_link_libraries(test_platform_ros flyaware_ros)
+  catkin_add_nosetests(test/cli/test_cli.py DEPENDENCIES flyaware_cli)
+endif()

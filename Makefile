@@ -1,0 +1,37 @@
+# FlyAware: the two commands are `make demo` and `make test`. Every target installs what is
+# missing first (Debian packages only, see scripts/setup.sh).
+SHELL := /bin/bash
+.SHELLFLAGS := -eo pipefail -c
+# Debian's python3 for catkin (a pyenv python3 earlier on PATH breaks it).
+export PATH := /usr/sbin:/usr/bin:/sbin:/bin
+BUILD ?= build
+JOBS ?= $(shell nproc)
+CMAKE_ARGS ?= -DCMAKE_BUILD_TYPE=Release -DPYTHON_EXECUTABLE=/usr/bin/python3 -DCATKIN_ENABLE_TESTING=ON
+
+.PHONY: setup build test demo bench format clean
+
+setup:
+	bash scripts/setup.sh
+
+build: setup
+	mkdir -p $(BUILD)
+	cmake -S . -B $(BUILD) $(CMAKE_ARGS) > $(BUILD)/cmake.log 2>&1 || { cat $(BUILD)/cmake.log; exit 1; }
+	$(MAKE) -C $(BUILD) -j$(JOBS) --no-print-directory
+
+test: build
+	$(MAKE) -C $(BUILD) -j$(JOBS) --no-print-directory tests
+	rm -rf $(BUILD)/test_results
+	$(MAKE) -C $(BUILD) -j1 --no-print-directory run_tests
+	catkin_test_results --verbose $(BUILD)/test_results
+
+demo: build
+	bash scripts/demo_core.sh
+
+bench: build
+	bash scripts/bench.sh
+
+format:
+	clang-format -i $$(git ls-files '*.cpp' '*.h')
+
+clean:
+	rm -rf $(BUILD)

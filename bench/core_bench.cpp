@@ -1,0 +1,93 @@
+// Micro-benchmarks of the core (make bench): FK, IK, Jacobian and the full inertia + K_k update.
+// The baseline, measured in the same run, is FK by Newton iteration on the loop-closure
+// constraints (what a solver without Codourey's closed form would do).
+#include <benchmark/benchmark.h>
+
+#include <Eigen/Dense>
+
+#include "flyaware/core/delta_kinematics.h"
+#include "flyaware/core/inertia_model.h"
+
+namespace {
+
+using flyaware::DeltaGeometry;
+using flyaware::DeltaKinematics;
+
+const DeltaKinematics& kinematics() {
+  static const DeltaKinematics kin{DeltaGeometry{}};
+  return kin;
+}
+
+// Varying inputs so the compiler cannot hoist the computation.
+Eigen::Vector3d thetaAt(std::int64_t i) {
+  const double s = 0.01 * static_cast<double>(i % 64);
+  return Eigen::Vector3d(0.3 + s, 0.6 - 0.5 * s, 0.5 + 0.3 * s);
+}
+
+void BM_DeltaForward(benchmark::State& state) {
+  std::int64_t i = 0;
+  for (auto _ : state)
+    benchmark::DoNotOptimize(kinematics().forward(thetaAt(i++)));
+}
+BENCHMARK(BM_DeltaForward);
+
+void BM_DeltaInverse(benchmark::State& state) {
+  std::vector<Eigen::Vector3d> targets;
+  for (int k = 0; k < 64; ++k)
+    targets.push_back(*kinematics().forward(thetaAt(k)));
+  std::size_t i = 0;
+  for (auto _ : state)
+    benchmark::DoNotOptimize(kinematics().inverse(targets[i++ % 64]));
+}
+BENCHMARK(BM_DeltaInverse);
+
+void BM_DeltaJacobian(benchmark::State& state) {
+  std::int64_t i = 0;
+  for (auto _ : state)
+    benchmark::DoNotOptimize(kinematics().jacobian(thetaAt(i++)));
+}
+BENCHMARK(BM_DeltaJacobian);
+
+void BM_InertiaAndGainUpdate(benchmark::State& state) {
+  const flyaware::InertiaModel model{flyaware::PlatformParams{}};
+  flyaware::Payload can;
+  can.mass_kg = 0.219;
+  can.inertia_kg_m2 = Eigen::Vector3d(2.4e-4, 2.4e-4, 2.0e-4).asDiagonal();
+  can.p_eo_m = Eigen::Vector3d(0.0, 0.0, -0.07);
+  const std::optional<flyaware::Payload> payload = can;
+  std::int64_t i = 0;
+  for (auto _ : state)
+    benchmark::DoNotOptimize(model.update(thetaAt(i++), payload));
+}
+BENCHMARK(BM_InertiaAndGainUpdate);
+
+// Baseline: Newton's method on |p + r u_i - elbow_i|^2 = l^2 from the workspace centre.
+void BM_BaselineNewtonForward(benchmark::State& state) {
+  const DeltaKinematics& kin = kinematics();
+  const DeltaGeometry& g = kin.geometry();
+  std::int64_t i = 0;
+  for (auto _ : state) {
+    const Eigen::Vector3d th = thetaAt(i++);
+    Eigen::Vector3d p(0.0, 0.0, -0.17);
+    for (int it = 0; it < 20; ++it) {
+      Eigen::Vector3d f;
+      Eigen::Matrix3d Jf;
+      for (int k = 0; k < 3; ++k) {
+        const Eigen::Vector3d d =
+            p + g.platform_radius_m * kin.armDirection(k) - kin.elbow(k, th[k]);
+        f[k] = d.squaredNorm() - g.forearm_m * g.forearm_m;
+        Jf.row(k) = 2.0 * d.transpose();
+      }
+      const Eigen::Vector3d step = Jf.partialPivLu().solve(f);
+      p -= step;
+      if (step.norm() < 1e-13)
+        break;
+    }
+    benchmark::DoNotOptimize(p);
+  }
+}
+BENCHMARK(BM_BaselineNewtonForward);
+
+}  // namespace
+
+BENCHMARK_MAIN();

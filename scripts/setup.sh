@@ -1,0 +1,44 @@
+#!/usr/bin/env bash
+# Installs every Debian package FlyAware needs. Idempotent: it asks dpkg what is
+# missing, and runs `apt-get update` and `apt-get install` only when something is.
+set -eo pipefail
+
+PACKAGES=(
+  # toolchain and test/benchmark frameworks
+  build-essential cmake pkg-config libgtest-dev libgmock-dev libbenchmark-dev clang-format
+  # ROS 1 (Debian's packages; ROS lives in /usr)
+  catkin ros-core-dev ros-base-dev ros-message-generation ros-message-runtime
+  librostest-dev python3-rostest python3-roslaunch rosbash python3-nose
+  libtf2-ros-dev libtf2-eigen-dev libtf2-geometry-msgs-dev libsensor-msgs-dev
+  libgeometry-msgs-dev libvisualization-msgs-dev libstd-srvs-dev libnav-msgs-dev
+  libmessage-filters-dev libnodeletlib-dev libnodeletlib-tools liburdf-dev
+  ros-robot-state-publisher tf2-tools python3-geometry-msgs python3-sensor-msgs
+  python3-visualization-msgs python3-tf2-msgs python3-std-srvs python3-nav-msgs
+  rviz librosbag-dev python3-rosbag
+  # core libraries
+  libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libcurl4-openssl-dev
+  # perception
+  libpcl-dev libpcl-conversions-dev libopencv-dev libcv-bridge-dev libimage-transport-dev
+  # simulator and headless rendering
+  libmujoco-dev libegl-dev libegl-mesa0 libosmesa6-dev libgl1-mesa-dri
+  # evaluation, plots and screenshots
+  python3-numpy python3-matplotlib python3-yaml xvfb xauth imagemagick
+)
+
+missing=()
+for p in "${PACKAGES[@]}"; do
+  status=$(dpkg-query -W -f='${Status}' "$p" 2>/dev/null || true)
+  [[ "$status" == "install ok installed" ]] || missing+=("$p")
+done
+
+if [[ ${#missing[@]} -eq 0 ]]; then
+  echo "setup: all ${#PACKAGES[@]} packages present"
+  exit 0
+fi
+
+echo "setup: installing ${#missing[@]} missing packages: ${missing[*]}"
+SUDO=""
+[[ "$(id -u)" -eq 0 ]] || SUDO="sudo"
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"

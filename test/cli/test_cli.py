@@ -1,0 +1,125 @@
+"""Contract tests of `scripts/flyaware` (INTERFACES.md): JSON on stdout, SI units,
+one `error: ...` line on stderr and exit 2 for bad input."""
+import json
+import math
+import os
+import subprocess
+import tempfile
+import unittest
+
+ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
+CLI = os.path.join(ROOT, "scripts", "flyaware")
+
+
+def run(*args):
+    return subprocess.run([CLI, *args], capture_output=True, text=True, timeout=60)
+
+
+def ok(*args):
+    p = run(*args)
+    if p.returncode != 0:
+        raise AssertionError("flyaware %s failed (%d): %s" % (" ".join(args), p.returncode, p.stderr))
+    return json.loads(p.stdout)
+
+
+def write(text, suffix):
+    f = tempfile.NamedTemporaryFile("w", suffix=suffix, delete=False)
+    f.write(text)
+    f.close()
+    return f.name
+
+
+class CliContractTest(unittest.TestCase):
+    def assertBadInput(self, *args):
+        p = run(*args)
+        self.assertEqual(p.returncode, 2, "expected exit 2 for %s, got %d: %s" % (args, p.returncode, p.stderr))
+        lines = p.stderr.strip().splitlines()
+        self.assertEqual(len(lines), 1, p.stderr)
+        self.assertTrue(lines[0].startswith("error: "), p.stderr)
+        self.assertEqual(p.stdout, "")
+        return lines[0]
+
+    def test_fk_ik_round_trip(self):
+        theta = [0.3, 0.6, 0.9]
+        p_e = ok("delta-fk", "--theta", ",".join(map(str, theta)))["p_E"]
+        self.assertEqual(len(p_e), 3)
+        self.assertLess(p_e[2], 0.0)
+        back = ok("delta-ik", "--p", ",".join(repr(v) for v in p_e))["theta"]
+        for a, b in zip(theta, back):
+            self.assertAlmostEqual(a, b, places=9)
+
+    def test_jacobian_matches_finite_difference(self):
+        theta = [0.4, 0.5, 0.7]
+        J = ok("delta-jacobian", "--theta", ",".join(map(str, theta)))["J"]
+        self.assertEqual([len(r) for r in J], [3, 3, 3])
+        h = 1e-6
+        for j in range(3):
+            tp, tm = list(theta), list(theta)
+            tp[j] += h
+            tm[j] -= h
+            pp = ok("delta-fk", "--theta", ",".join(repr(v) for v in tp))["p_E"]
+            pm = ok("delta-fk", "--theta", ",".join(repr(v) for v in tm))["p_E"]
+            for i in range(3):
+                self.assertAlmostEqual(J[i][j], (pp[i] - pm[i]) / (2 * h), places=6)
+
+    def test_object_prior_cube(self):
+        out = ok("object-prior", "--size", "0.1,0.1,0.1", "--density", "1000", "--beta", "1", "--alpha", "1,1,1")
+        self.assertAlmostEqual(out["volume"], 1e-3, places=12)
+        self.assertAlmostEqual(out["mass"], 1.0, places=9)
+        self.assertAlmostEqual(out["inertia"][0][0], 0.01 / 6, places=12)
+        self.assertEqual(out["inertia"][0][1], 0.0)
+
+    def test_object_prior_analytic_cylinder(self):
+        out = ok("object-prior", "--size", "0.1,0.1,0.16", "--density", "500", "--shape", "cylinder")
+        r, h = 0.05, 0.16
+        m = 500 * math.pi * r * r * h
+        self.assertAlmostEqual(out["mass"], m, places=9)
+        self.assertAlmostEqual(out["inertia"][2][2], 0.5 * m * r * r, places=12)
+
+    def test_inertia_case(self):
+        case = {"object": {"mass": 0.219, "inertia": [[2e-4, 0, 0], [0, 2e-4, 0], [0, 0, 1.5e-4]],
+                           "p_EO": [0.0, 0.0, -0.06]}, "theta": [0.5, 0.5, 0.5]}
+        out = ok("inertia", "--case", write(json.dumps(case), ".json"))
+        self.assertAlmostEqual(out["mass"], 1.379 + 0.219, places=12)
+        for key in ("com", "inertia", "K_k", "K_k_diag", "clamped"):
+            self.assertIn(key, out)
+        self.assertGreater(out["K_k_diag"][0], 1.0)
+        self.assertFalse(out["clamped"])
+        J = out["inertia"]
+        for i in range(3):
+            for j in range(3):
+                self.assertAlmostEqual(J[i][j], J[j][i], places=15)
+        unloaded = ok("inertia", "--case", write(json.dumps({"theta": [0.5, 0.5, 0.5]}), ".json"))
+        self.assertEqual(unloaded["K_k_diag"], [1.0, 1.0, 1.0])
+
+    def test_platform_override(self):
+        path = write("mass_kg: 2.0\ninertia_kg_m2: [0.02, 0.02, 0.04]\np_MB_m: [0, 0, 0.05]\n", ".yaml")
+        out = ok("inertia", "--platform", path, "--case", write('{"theta": [0.5, 0.5, 0.5]}', ".json"))
+        self.assertEqual(out["mass"], 2.0)
+
+    def test_bad_input_exits_2_with_one_error_line(self):
+        self.assertBadInput("delta-fk", "--theta", "0.1,nan,0.2")
+        self.assertBadInput("delta-fk", "--theta", "0.1,0.2")
+        self.assertBadInput("delta-fk", "--theta", "0.1,2.0,0.2")
+        self.assertBadInput("delta-ik", "--p", "0,0,-1")
+        self.assertBadInput("delta-ik", "--p", "0,0,inf")
+        self.assertBadInput("object-prior", "--size", "0.1,0.1,0.1", "--density", "-5", "--beta", "1", "--alpha", "1,1,1")
+        self.assertBadInput("object-prior", "--size", "0.1,0.1,0.1", "--density", "abc", "--beta", "1", "--alpha", "1,1,1")
+        self.assertBadInput("inertia", "--case", "/nonexistent/case.json")
+        self.assertBadInput("inertia", "--case", write("{not json", ".json"))
+        neg = {"object": {"mass": -0.2, "inertia": [[1e-4, 0, 0], [0, 1e-4, 0], [0, 0, 1e-4]], "p_EO": [0, 0, 0]},
+               "theta": [0.5, 0.5, 0.5]}
+        self.assertBadInput("inertia", "--case", write(json.dumps(neg), ".json"))
+        notspd = {"object": {"mass": 0.2, "inertia": [[1e-4, 1e-3, 0], [0, 1e-4, 0], [0, 0, 1e-4]], "p_EO": [0, 0, 0]},
+                  "theta": [0.5, 0.5, 0.5]}
+        self.assertIn("symmetric positive definite",
+                      self.assertBadInput("inertia", "--case", write(json.dumps(notspd), ".json")))
+        self.assertBadInput("delta-fk", "--theta", "0,0,0", "--platform", "/nonexistent/platform.yaml")
+        line = self.assertBadInput("delta-fk", "--theta", "0,0,0", "--platform", write("mass_kg: [1\n", ".yaml"))
+        self.assertIn("malformed", line)
+        self.assertBadInput("no-such-command")
+        self.assertBadInput("delta-fk", "--bogus", "1")
+
+
+if __name__ == "__main__":
+    unittest.main()
