@@ -15,6 +15,8 @@ find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(benchmark QUIET)
+find_package(mujoco REQUIRED)
+find_package(OpenGL REQUIRED COMPONENTS EGL)
 
 add_message_files(DIRECTORY msg)
 add_service_files(DIRECTORY srv)
@@ -43,6 +45,18 @@ add_library(flyaware_config
 target_compile_definitions(flyaware_config PRIVATE FLYAWARE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(flyaware_config PUBLIC flyaware_core PRIVATE yaml-cpp)
 
+# --- Simulator core: ROS-free MuJoCo 2.2 (headless EGL rendering, OSMesa fallback) --------------
+add_library(flyaware_sim
+  sim/src/simulator.cpp
+  sim/src/offscreen_renderer.cpp
+  sim/src/sim_config_yaml.cpp
+  sim/src/hover_controller.cpp)
+target_include_directories(flyaware_sim PUBLIC sim/include PRIVATE src/config)
+target_compile_definitions(flyaware_sim PRIVATE FLYAWARE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# Exactly one GL library (EGL): MuJoCo picks the GL loader it finds in the process.
+target_link_libraries(flyaware_sim PUBLIC flyaware_config PRIVATE mujoco::mujoco OpenGL::EGL
+  yaml-cpp ${CMAKE_DL_LIBS})
+
 # --- ROS glue shared by the nodes -------------------------------------------------------------
 add_library(flyaware_ros src/ros/params_ros.cpp)
 target_link_libraries(flyaware_ros PUBLIC flyaware_config ${catkin_LIBRARIES})
@@ -57,6 +71,8 @@ if(benchmark_FOUND)
   add_executable(flyaware_core_bench bench/core_bench.cpp)
   target_link_libraries(flyaware_core_bench flyaware_core benchmark::benchmark)
 endif()
+add_executable(flyaware_sim_bench bench/sim_bench.cpp)
+target_link_libraries(flyaware_sim_bench flyaware_sim)
 
 # --- Tests ---------------------------------------------------------------------------------------
 if(CATKIN_ENABLE_TESTING)
@@ -67,6 +83,9 @@ if(CATKIN_ENABLE_TESTING)
     target_compile_definitions(test_${name} PRIVATE
       FLYAWARE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   endforeach()
+  catkin_add_gtest(test_simulator sim/test/test_simulator.cpp)
+  target_link_libraries(test_simulator flyaware_sim yaml-cpp gtest_main)
+  target_compile_definitions(test_simulator PRIVATE FLYAWARE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_rostest_gtest(test_platform_ros test/ros/platform_ros.test test/ros/test_platform_ros.cpp)
   target_link_libraries(test_platform_ros flyaware_ros)
   catkin_add_nosetests(test/cli/test_cli.py DEPENDENCIES flyaware_cli)

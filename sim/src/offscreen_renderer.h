@@ -1,0 +1,45 @@
+// Headless MuJoCo rendering: an EGL surfaceless context (Mesa), OSMesa as a fallback.
+// Private to the simulator: keeps MuJoCo's and EGL's headers out of the public API.
+#pragma once
+
+#include <mujoco/mujoco.h>
+
+#include <memory>
+#include <string>
+
+#include "flyaware/core/result.h"
+
+namespace flyaware::sim {
+
+/// Owns a GL context and MuJoCo's render context. Not thread-safe: use from one thread.
+class OffscreenRenderer {
+ public:
+  /// Creates the context (EGL first; OSMesa if EGL fails or FLYAWARE_GL=osmesa) and the scene.
+  static Result<std::unique_ptr<OffscreenRenderer>> create(const mjModel* m, int width, int height);
+  ~OffscreenRenderer();
+
+  /// Renders fixed camera `camera_id`; rgb (3 * w * h) and depth (w * h, [0, 1] buffer values)
+  /// come bottom row first, as OpenGL returns them.
+  void render(const mjModel* m, mjData* d, int camera_id, unsigned char* rgb, float* depth);
+  const std::string& backend() const { return backend_; }
+
+ private:
+  OffscreenRenderer() = default;
+  bool initEgl(std::string* why);
+  bool initOsMesa(std::string* why);
+
+  std::string backend_;
+  int width_ = 0, height_ = 0;
+  void* egl_display_ = nullptr;
+  void* egl_context_ = nullptr;
+  void* osmesa_lib_ = nullptr;
+  void* osmesa_context_ = nullptr;
+  std::unique_ptr<unsigned char[]> osmesa_buffer_;
+  mjvScene scene_{};
+  mjvOption option_{};
+  mjvCamera camera_{};
+  mjrContext context_{};
+  bool scene_made_ = false;
+};
+
+}  // namespace flyaware::sim

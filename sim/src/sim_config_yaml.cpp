@@ -1,0 +1,114 @@
+#include "flyaware/sim/sim_config_yaml.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "yaml_fields.h"
+
+#ifndef FLYAWARE_SOURCE_DIR
+#define FLYAWARE_SOURCE_DIR "."
+#endif
+
+namespace flyaware::sim {
+
+std::string packageRoot() {
+  return FLYAWARE_SOURCE_DIR;
+}
+std::string defaultSimConfigFile() {
+  return packageRoot() + "/config/sim.yaml";
+}
+
+Result<SimConfig> parseSimConfigYaml(const std::string& yaml_text, const std::string& source_name,
+                                     const std::string& base_dir) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& e) {
+    return makeError(ErrorCode::kInvalidArgument, source_name + ": malformed YAML: " + e.what());
+  }
+  if (!root.IsMap())
+    return makeError(ErrorCode::kInvalidArgument, source_name + ": expected a mapping");
+  SimConfig c;
+  YamlFields f(root, source_name);
+  f.text("model_file", true, &c.model_file);
+  double seed = static_cast<double>(c.seed), decimation = c.control_decimation;
+  f.number("seed", false, &seed);
+  f.boolean("noise", false, &c.noise);
+  f.number("control_decimation", false, &decimation);
+  f.vector3("initial_position_m", false, &c.initial_position_m);
+  f.number("initial_yaw_rad", false, &c.initial_yaw_rad);
+  f.vector3("initial_theta_rad", false, &c.initial_theta_rad);
+  f.number("reference_theta_rad", false, &c.reference_theta_rad);
+  f.number("initial_rotor_speed_rad_s", false, &c.initial_rotor_speed_rad_s);
+  f.text("object", false, &c.object);
+  f.vector3("object_position_m", false, &c.object_position_m);
+  f.number("object_yaw_rad", false, &c.object_yaw_rad);
+  f.number("motor.thrust_coefficient", false, &c.motor.thrust_coefficient);
+  f.number("motor.torque_coefficient", false, &c.motor.torque_coefficient);
+  f.number("motor.time_constant_s", false, &c.motor.time_constant_s);
+  f.number("motor.min_speed_rad_s", false, &c.motor.min_speed_rad_s);
+  f.number("motor.max_speed_rad_s", false, &c.motor.max_speed_rad_s);
+  f.number("motor.telemetry_noise_rad_s", false, &c.motor.telemetry_noise_rad_s);
+  f.number("servo.max_speed_rad_s", false, &c.servo.max_speed_rad_s);
+  f.number("servo.tracking_gain", false, &c.servo.tracking_gain);
+  f.number("imu.gyro_noise_rad_s", false, &c.imu.gyro_noise_rad_s);
+  f.number("imu.gyro_bias_rad_s", false, &c.imu.gyro_bias_rad_s);
+  f.number("imu.gyro_bias_walk", false, &c.imu.gyro_bias_walk);
+  f.number("imu.accel_noise_m_s2", false, &c.imu.accel_noise_m_s2);
+  f.number("imu.accel_bias_m_s2", false, &c.imu.accel_bias_m_s2);
+  f.number("imu.accel_bias_walk", false, &c.imu.accel_bias_walk);
+  f.number("mocap.rate_hz", false, &c.mocap.rate_hz);
+  f.number("mocap.position_noise_m", false, &c.mocap.position_noise_m);
+  f.number("mocap.attitude_noise_rad", false, &c.mocap.attitude_noise_rad);
+  f.number("mocap.velocity_noise_m_s", false, &c.mocap.velocity_noise_m_s);
+  f.number("mocap.angular_velocity_noise_rad_s", false, &c.mocap.angular_velocity_noise_rad_s);
+  double width = c.camera.width, height = c.camera.height;
+  f.boolean("camera.enabled", false, &c.camera.enabled);
+  f.number("camera.rate_hz", false, &c.camera.rate_hz);
+  f.number("camera.width", false, &width);
+  f.number("camera.height", false, &height);
+  f.number("camera.depth_sigma_at_1m_m", false, &c.camera.depth_sigma_at_1m_m);
+  f.number("camera.min_depth_m", false, &c.camera.min_depth_m);
+  f.number("camera.max_depth_m", false, &c.camera.max_depth_m);
+  f.number("camera.edge_jump_ratio", false, &c.camera.edge_jump_ratio);
+  f.number("camera.edge_invalid_probability", false, &c.camera.edge_invalid_probability);
+  f.boolean("wind.enabled", false, &c.wind.enabled);
+  f.vector3("wind.velocity_m_s", false, &c.wind.velocity_m_s);
+  f.vector3("wind.region_min_m", false, &c.wind.region_min_m);
+  f.vector3("wind.region_max_m", false, &c.wind.region_max_m);
+  f.number("wind.drag_coefficient", false, &c.wind.drag_coefficient);
+  if (f.ok() && (seed < 0 || seed != static_cast<double>(static_cast<std::uint64_t>(seed)))) {
+    f.fail("seed", "must be a non-negative whole number");
+  }
+  if (f.ok() && (decimation < 1 || decimation != static_cast<int>(decimation))) {
+    f.fail("control_decimation", "must be a whole number of at least 1");
+  }
+  if (f.ok() && (width != static_cast<int>(width) || height != static_cast<int>(height))) {
+    f.fail("camera.width", "width and height must be whole numbers");
+  }
+  if (!f.ok())
+    return makeError(ErrorCode::kInvalidArgument, f.error());
+  c.seed = static_cast<std::uint64_t>(seed);
+  c.control_decimation = static_cast<int>(decimation);
+  c.camera.width = static_cast<int>(width);
+  c.camera.height = static_cast<int>(height);
+  if (!c.model_file.empty() && c.model_file[0] != '/')
+    c.model_file = base_dir + "/" + c.model_file;
+  const std::string invalid = c.validate();
+  if (!invalid.empty())
+    return makeError(ErrorCode::kInvalidArgument, source_name + ": " + invalid);
+  return c;
+}
+
+Result<SimConfig> loadSimConfigFile(const std::string& path) {
+  std::ifstream in(path);
+  if (!in)
+    return makeError(ErrorCode::kInvalidArgument, "cannot read sim config '" + path + "'");
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return parseSimConfigYaml(buffer.str(), path, packageRoot());
+}
+
+}  // namespace flyaware::sim
