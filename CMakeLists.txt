@@ -10,7 +10,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 add_compile_options(-Wall -Wextra -Wpedantic)
 
 find_package(catkin REQUIRED COMPONENTS
-  roscpp std_msgs geometry_msgs sensor_msgs message_generation)
+  roscpp std_msgs geometry_msgs sensor_msgs nav_msgs rosgraph_msgs tf2_ros urdf message_generation)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json REQUIRED)
@@ -25,7 +25,7 @@ generate_messages(DEPENDENCIES std_msgs geometry_msgs sensor_msgs)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES flyaware_core flyaware_config flyaware_ros
-  CATKIN_DEPENDS roscpp std_msgs geometry_msgs sensor_msgs message_runtime
+  CATKIN_DEPENDS roscpp std_msgs geometry_msgs sensor_msgs nav_msgs rosgraph_msgs tf2_ros message_runtime
   DEPENDS EIGEN3)
 
 include_directories(include)
@@ -62,6 +62,12 @@ add_library(flyaware_ros src/ros/params_ros.cpp)
 target_link_libraries(flyaware_ros PUBLIC flyaware_config ${catkin_LIBRARIES})
 add_dependencies(flyaware_ros ${PROJECT_NAME}_generate_messages_cpp)
 
+# --- Simulator nodes -------------------------------------------------------------------------------
+add_executable(mujoco_sim sim/src/nodes/mujoco_sim_node.cpp)
+target_link_libraries(mujoco_sim flyaware_sim flyaware_ros ${catkin_LIBRARIES})
+add_executable(sim_hover_harness sim/src/nodes/sim_hover_harness_node.cpp)
+target_link_libraries(sim_hover_harness flyaware_sim flyaware_ros ${catkin_LIBRARIES})
+
 # --- The `flyaware` command-line tool (no ROS master) -------------------------------------------
 add_executable(flyaware_cli src/tools/flyaware_cli.cpp src/tools/cli_args.cpp)
 target_link_libraries(flyaware_cli flyaware_config nlohmann_json::nlohmann_json)
@@ -86,7 +92,16 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_simulator sim/test/test_simulator.cpp)
   target_link_libraries(test_simulator flyaware_sim yaml-cpp gtest_main)
   target_compile_definitions(test_simulator PRIVATE FLYAWARE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  catkin_add_gtest(test_urdf sim/test/test_urdf.cpp)
+  target_link_libraries(test_urdf flyaware_sim ${catkin_LIBRARIES} gtest_main)
+  target_compile_definitions(test_urdf PRIVATE FLYAWARE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_rostest_gtest(test_platform_ros test/ros/platform_ros.test test/ros/test_platform_ros.cpp)
   target_link_libraries(test_platform_ros flyaware_ros)
+  add_rostest_gtest(test_sim_node test/ros/sim_node.test test/ros/test_sim_node.cpp)
+  target_link_libraries(test_sim_node ${catkin_LIBRARIES})
+  add_dependencies(test_sim_node ${PROJECT_NAME}_generate_messages_cpp mujoco_sim sim_hover_harness)
+  add_rostest_gtest(test_sim_lockstep test/ros/sim_lockstep.test test/ros/test_sim_lockstep.cpp)
+  target_link_libraries(test_sim_lockstep ${catkin_LIBRARIES})
+  add_dependencies(test_sim_lockstep ${PROJECT_NAME}_generate_messages_cpp mujoco_sim)
   catkin_add_nosetests(test/cli/test_cli.py DEPENDENCIES flyaware_cli)
 endif()

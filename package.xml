@@ -20,9 +20,14 @@
   <depend>std_msgs</depend>
   <depend>geometry_msgs</depend>
   <depend>sensor_msgs</depend>
+  <depend>nav_msgs</depend>
+  <depend>rosgraph_msgs</depend>
+  <depend>tf2_ros</depend>
+  <exec_depend>robot_state_publisher</exec_depend>
   <depend>eigen</depend>
   <depend>yaml-cpp</depend>
 
   <test_depend>rostest</test_depend>
+  <test_depend>urdf</test_depend>
   <test_depend>rosunit</test_depend>
 </package>

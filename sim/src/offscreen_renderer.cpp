@@ -143,14 +143,30 @@ Result<std::unique_ptr<OffscreenRenderer>> OffscreenRenderer::create(const mjMod
   return r;
 }
 
-void OffscreenRenderer::render(const mjModel* m, mjData* d, int camera_id, unsigned char* rgb,
-                               float* depth) {
+void OffscreenRenderer::capture(const mjModel* m, mjData* d, int camera_id) {
   camera_.fixedcamid = camera_id;
   mjv_updateScene(m, d, &option_, nullptr, &camera_, mjCAT_ALL, &scene_);
+}
+
+void OffscreenRenderer::renderCaptured(unsigned char* rgb, float* depth) {
   const mjrRect viewport{0, 0, width_, height_};
   mjr_setBuffer(mjFB_OFFSCREEN, &context_);
   mjr_render(viewport, &scene_, &context_);
   mjr_readPixels(rgb, depth, viewport, &context_);
+}
+
+bool OffscreenRenderer::release() {
+  if (egl_display_) {
+    return eglMakeCurrent(egl_display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT) == EGL_TRUE;
+  }
+  return false;  // an OSMesa context stays with its thread
+}
+
+bool OffscreenRenderer::acquire() {
+  if (egl_display_) {
+    return eglMakeCurrent(egl_display_, EGL_NO_SURFACE, EGL_NO_SURFACE, egl_context_) == EGL_TRUE;
+  }
+  return false;
 }
 
 OffscreenRenderer::~OffscreenRenderer() {

@@ -18,9 +18,16 @@ class OffscreenRenderer {
   static Result<std::unique_ptr<OffscreenRenderer>> create(const mjModel* m, int width, int height);
   ~OffscreenRenderer();
 
-  /// Renders fixed camera `camera_id`; rgb (3 * w * h) and depth (w * h, [0, 1] buffer values)
-  /// come bottom row first, as OpenGL returns them.
-  void render(const mjModel* m, mjData* d, int camera_id, unsigned char* rgb, float* depth);
+  /// Snapshots the scene as fixed camera `camera_id` sees it (cheap; no GL calls): call it
+  /// where mjData is consistent, e.g. between physics steps.
+  void capture(const mjModel* m, mjData* d, int camera_id);
+  /// Renders the last capture; rgb (3 * w * h) and depth (w * h, [0, 1] buffer values) come
+  /// bottom row first, as OpenGL returns them. Needs the GL context current on this thread.
+  void renderCaptured(unsigned char* rgb, float* depth);
+  /// Releases the GL context from the calling thread, so another thread can acquire it.
+  bool release();
+  /// Makes the GL context current on the calling thread.
+  bool acquire();
   const std::string& backend() const { return backend_; }
 
  private:

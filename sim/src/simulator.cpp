@@ -125,12 +125,16 @@ struct Simulator::Impl {
   std::uint64_t ticks = 0;
   double next_camera = 0.0, next_mocap = 0.0, last_imu = 0.0;
 
-  std::mt19937_64 rng;
+  std::mt19937_64 rng, camera_rng;  // camera noise apart: frames are rendered on demand
   Eigen::Vector3d gyro_bias = Eigen::Vector3d::Zero(), accel_bias = Eigen::Vector3d::Zero();
   std::vector<float> normal_table, uniform_table;
   std::unique_ptr<OffscreenRenderer> renderer;
   std::vector<unsigned char> rgb_buf;
   std::vector<float> depth_buf, depth_m;
+  bool captured = false;  // a capture awaits rendering
+  double capture_time = 0.0;
+  Eigen::Isometry3d T_world_optical = Eigen::Isometry3d::Identity(),
+                    T_base_optical = Eigen::Isometry3d::Identity();
 
   ~Impl() {
     renderer.reset();
@@ -428,6 +432,7 @@ void Simulator::Impl::reset() {
   ticks = 0;
   next_camera = next_mocap = last_imu = 0.0;
   rng.seed(cfg.seed);
+  camera_rng.seed(cfg.seed ^ 0xca3e7aULL);
   gyro_bias = gauss3(cfg.imu.gyro_bias_rad_s);
   accel_bias = gauss3(cfg.imu.accel_bias_m_s2);
   mj_forward(m, d);
@@ -706,15 +711,51 @@ CameraIntrinsics Simulator::cameraIntrinsics() const {
 }
 
 Result<RgbdFrame> Simulator::renderCamera() {
+  if (!captureCamera())
+    return makeError(ErrorCode::kInvalidArgument, "the camera is disabled");
+  return renderCaptured();
+}
+
+bool Simulator::releaseRenderContext() {
+  return impl_->renderer && impl_->renderer->release();
+}
+bool Simulator::acquireRenderContext() {
+  return impl_->renderer && impl_->renderer->acquire();
+}
+
+bool Simulator::captureCamera() {
+  Impl& s = *impl_;
+  if (!s.renderer)
+    return false;
+  s.renderer->capture(s.m, s.d, s.camera);
+  // MuJoCo cameras look along -z with y up; the optical frame is x right, y down, z forward.
+  const Eigen::Matrix3d flip = Eigen::Vector3d(1.0, -1.0, -1.0).asDiagonal();
+  s.capture_time = s.d->time;
+  s.T_world_optical.linear() = mat3(s.d->cam_xmat + 9 * s.camera) * flip;
+  s.T_world_optical.translation() = vec3(s.d->cam_xpos + 3 * s.camera);
+  Eigen::Isometry3d T_world_base = Eigen::Isometry3d::Identity();
+  T_world_base.linear() = mat3(s.d->xmat + 9 * s.base);
+  T_world_base.translation() = vec3(s.d->xpos + 3 * s.base);
+  s.T_base_optical = T_world_base.inverse() * s.T_world_optical;
+  s.captured = true;
+  return true;
+}
+
+Result<RgbdFrame> Simulator::renderCaptured() {
   Impl& s = *impl_;
   if (!s.renderer)
     return makeError(ErrorCode::kInvalidArgument, "the camera is disabled");
+  if (!s.captured)
+    return makeError(ErrorCode::kInvalidArgument, "no camera capture to render");
+  s.captured = false;
   const CameraParams& cp = s.cfg.camera;
   const int W = cp.width, H = cp.height;
-  s.renderer->render(s.m, s.d, s.camera, s.rgb_buf.data(), s.depth_buf.data());
+  s.renderer->renderCaptured(s.rgb_buf.data(), s.depth_buf.data());
   RgbdFrame f;
-  f.time_s = s.d->time;
+  f.time_s = s.capture_time;
   f.intrinsics = cameraIntrinsics();
+  f.T_world_optical = s.T_world_optical;
+  f.T_base_optical = s.T_base_optical;
   f.rgb.resize(3 * static_cast<std::size_t>(W) * H);
   f.depth_mm.assign(static_cast<std::size_t>(W) * H, 0);
   // Depth buffer to metric z (PLATFORM.md): z = n f / (f - d (f - n)); d = 1: no return.
@@ -733,7 +774,7 @@ Result<RgbdFrame> Simulator::renderCamera() {
   }
   // Noise from the tables, read sequentially from a fresh offset per frame (cache friendly).
   const std::size_t mask = s.normal_table.size() - 1;
-  std::size_t k = s.cfg.noise ? (s.rng() & mask) : 0;
+  std::size_t k = s.cfg.noise ? (s.camera_rng() & mask) : 0;
   const float sigma1 = s.cfg.noise ? static_cast<float>(cp.depth_sigma_at_1m_m) : 0.0f;
   const float edge_p = s.cfg.noise ? static_cast<float>(cp.edge_invalid_probability) : 0.0f;
   const float zmin = static_cast<float>(cp.min_depth_m), zmax = static_cast<float>(cp.max_depth_m);
@@ -760,14 +801,6 @@ Result<RgbdFrame> Simulator::renderCamera() {
       f.depth_mm[i] = static_cast<std::uint16_t>(std::min(std::max(mm, 1), 65535));
     }
   }
-  // MuJoCo cameras look along -z with y up; the optical frame is x right, y down, z forward.
-  const Eigen::Matrix3d flip = Eigen::Vector3d(1.0, -1.0, -1.0).asDiagonal();
-  f.T_world_optical.linear() = mat3(s.d->cam_xmat + 9 * s.camera) * flip;
-  f.T_world_optical.translation() = vec3(s.d->cam_xpos + 3 * s.camera);
-  Eigen::Isometry3d T_world_base = Eigen::Isometry3d::Identity();
-  T_world_base.linear() = mat3(s.d->xmat + 9 * s.base);
-  T_world_base.translation() = vec3(s.d->xpos + 3 * s.base);
-  f.T_base_optical = T_world_base.inverse() * f.T_world_optical;
   return f;
 }
 

@@ -167,9 +167,9 @@ std::array<InertiaModel::PointMass, 7> InertiaModel::armPointMasses(
   return pts;
 }
 
-Result<SystemInertia> InertiaModel::systemInertiaAt(const Eigen::Vector3d& theta_rad,
-                                                    const Eigen::Vector3d& p_m_e,
-                                                    const std::optional<Payload>& payload) const {
+Result<SystemMassProperties> InertiaModel::systemInertiaAt(
+    const Eigen::Vector3d& theta_rad, const Eigen::Vector3d& p_m_e,
+    const std::optional<Payload>& payload) const {
   if (!theta_rad.allFinite() || !p_m_e.allFinite()) {
     return makeError(ErrorCode::kInvalidArgument, "system inertia needs finite theta and p_E");
   }
@@ -183,7 +183,7 @@ Result<SystemInertia> InertiaModel::systemInertiaAt(const Eigen::Vector3d& theta
   // ^M p_O = ^M p_E(theta) + ^E p_O (E is parallel to M).
   const Eigen::Vector3d p_mo = payload ? Eigen::Vector3d(p_m_e + payload->p_eo_m) : p_m_e;
 
-  SystemInertia s;
+  SystemMassProperties s;
   s.p_m_e_m = p_m_e;
   s.mass_kg = m_a + m_o;  // Eq. (6)
   Eigen::Vector3d first_moment = m_a * platform_.p_mb_m + m_o * p_mo;
@@ -221,7 +221,7 @@ Result<InertiaModel::Update> InertiaModel::update(const Eigen::Vector3d& theta_r
   Result<Eigen::Vector3d> p_m_e = kinematics_.forward(theta_rad);
   if (!p_m_e)
     return p_m_e.error();
-  Result<SystemInertia> s = systemInertiaAt(theta_rad, *p_m_e, payload);
+  Result<SystemMassProperties> s = systemInertiaAt(theta_rad, *p_m_e, payload);
   if (!s)
     return s.error();
   Update u;

@@ -120,7 +120,7 @@ TEST_F(InertiaModelTest, TwoPointMassesGiveTheReducedMassInertia) {
   point.mass_kg = 0.3;
   point.inertia_kg_m2 = 1e-12 * Eigen::Matrix3d::Identity();
   point.p_eo_m = Eigen::Vector3d(0.0, 0.0, -0.04);
-  const SystemInertia s = *model.systemInertiaAt(th, p_e, point);
+  const SystemMassProperties s = *model.systemInertiaAt(th, p_e, point);
   const double D = platform.p_mb_m.z() - (p_e.z() - 0.04);
   const double m_a = platform.mass_kg, m_o = 0.3;
   const double mu = m_a * m_o / (m_a + m_o);
@@ -151,7 +151,7 @@ TEST_F(InertiaModelTest, HandComputedParallelAxisCase) {
   o.inertia_kg_m2 = Eigen::Vector3d(0.001, 0.002, 0.003).asDiagonal();
   o.p_eo_m = Eigen::Vector3d(0.0, 0.0, -0.02);
   const Eigen::Vector3d p_e(0.03, 0.0, -0.08);
-  const SystemInertia s = *model.systemInertiaAt(Eigen::Vector3d::Constant(0.5), p_e, o);
+  const SystemMassProperties s = *model.systemInertiaAt(Eigen::Vector3d::Constant(0.5), p_e, o);
   EXPECT_NEAR(s.mass_kg, 1.5, 1e-15);
   EXPECT_LT((s.com_m_m - Eigen::Vector3d(0.01, 0.0, 0.0)).norm(), 1e-15);
   Eigen::Matrix3d expected;
@@ -165,9 +165,9 @@ TEST_F(InertiaModelTest, ObjectInertiaIsRotatedIntoBodyAxes) {
   Payload o = cubePayload(0.2, 0.1, Eigen::Vector3d::Zero());
   o.inertia_kg_m2 = Eigen::Vector3d(0.001, 0.004, 0.002).asDiagonal();
   const Eigen::Vector3d th = Eigen::Vector3d::Constant(0.6);
-  const SystemInertia aligned = model.update(th, o)->system;
+  const SystemMassProperties aligned = model.update(th, o)->system;
   o.R_eo = Eigen::AngleAxisd(kPi / 2.0, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  const SystemInertia turned = model.update(th, o)->system;
+  const SystemMassProperties turned = model.update(th, o)->system;
   // A quarter turn about z swaps the object's x and y moments.
   EXPECT_NEAR(turned.inertia_kg_m2(0, 0) - aligned.inertia_kg_m2(0, 0), 0.003, 1e-12);
   EXPECT_NEAR(turned.inertia_kg_m2(1, 1) - aligned.inertia_kg_m2(1, 1), -0.003, 1e-12);

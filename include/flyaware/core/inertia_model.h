@@ -1,4 +1,5 @@
-// Inertia of the object and of the loaded system: the pre-sensing prior (Eq. 3), MoI
+// Inertia of the object and of the loaded system (core types avoid the names of the
+// package's ROS messages, which share the flyaware:: namespace): the pre-sensing prior (Eq. 3), MoI
 // scaling after mass adaptation (Eq. 5), system mass, CoM and MoI (Eq. 6-8), and the
 // inertia-aware gain K_k (Eq. 14).
 #pragma once
@@ -62,7 +63,7 @@ struct Payload {
 };
 
 /// Mass, CoM and MoI of the loaded system.
-struct SystemInertia {
+struct SystemMassProperties {
   double mass_kg = 0.0;                               ///< m^_t, Eq. (6) [kg]
   Eigen::Vector3d com_m_m = Eigen::Vector3d::Zero();  ///< c_t in the manipulator frame, Eq. (7)
   Eigen::Matrix3d inertia_kg_m2 = Eigen::Matrix3d::Zero();  ///< J^_t about c_t, body axes, Eq. (8)
@@ -87,7 +88,7 @@ class InertiaModel {
  public:
   /// The result of one update.
   struct Update {
-    SystemInertia system;
+    SystemMassProperties system;
     InertiaAwareGain gain;
   };
 
@@ -102,9 +103,9 @@ class InertiaModel {
                         const std::optional<Payload>& payload) const;
 
   /// Eq. (6-8) when ^M p_E is already known.
-  Result<SystemInertia> systemInertiaAt(const Eigen::Vector3d& theta_rad,
-                                        const Eigen::Vector3d& p_m_e,
-                                        const std::optional<Payload>& payload) const;
+  Result<SystemMassProperties> systemInertiaAt(const Eigen::Vector3d& theta_rad,
+                                               const Eigen::Vector3d& p_m_e,
+                                               const std::optional<Payload>& payload) const;
 
  private:
   struct PointMass {

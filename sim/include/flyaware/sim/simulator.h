@@ -122,6 +122,16 @@ class Simulator {
   bool cameraDue();
   /// Renders the camera now; fails when the camera is disabled or rendering is unavailable.
   Result<RgbdFrame> renderCamera();
+  /// The two halves of renderCamera(), for rendering on another thread while physics goes on:
+  /// captureCamera() snapshots the scene (call it on the stepping thread, between steps);
+  /// renderCaptured() renders that snapshot, on the thread that holds the GL context. Capture
+  /// again only after the previous renderCaptured() returned.
+  bool captureCamera();
+  Result<RgbdFrame> renderCaptured();
+  /// Hands the GL context to another thread (EGL only): release on the creating thread, then
+  /// acquire on the rendering thread. False when the backend cannot move (OSMesa).
+  bool releaseRenderContext();
+  bool acquireRenderContext();
   CameraIntrinsics cameraIntrinsics() const;
   /// True when a mocap sample is due (rate_hz), and marks it taken.
   bool mocapDue();

@@ -1,0 +1,34 @@
+<launch>
+  <!-- The MuJoCo simulator with robot_state_publisher (URDF) and optional rviz. -->
+  <arg name="platform_file" default="$(find flyaware)/config/platform.yaml"/>
+  <arg name="sim_file" default="$(find flyaware)/config/sim.yaml"/>
+  <arg name="scene" default="scene_table.xml"/>
+  <arg name="object" default="coffee_can"/>
+  <arg name="seed" default="1"/>
+  <arg name="lockstep" default="true"/>
+  <arg name="camera" default="true"/>
+  <arg name="initial_position" default="[0.0, 0.0, 0.22]"/>
+  <arg name="initial_rotor_speed" default="0.0"/>
+  <arg name="max_sim_time" default="0.0"/>
+  <arg name="rviz" default="false"/>
+
+  <param name="use_sim_time" value="true"/>
+  <param name="robot_description" textfile="$(find flyaware)/sim/urdf/aerial_manipulator.urdf"/>
+
+  <node name="mujoco_sim" pkg="flyaware" type="mujoco_sim" output="screen" required="true">
+    <param name="platform_file" value="$(arg platform_file)"/>
+    <param name="sim_file" value="$(arg sim_file)"/>
+    <param name="scene" value="$(arg scene)"/>
+    <param name="object" value="$(arg object)"/>
+    <param name="seed" value="$(arg seed)"/>
+    <param name="lockstep" value="$(arg lockstep)"/>
+    <param name="camera" value="$(arg camera)"/>
+    <rosparam param="initial_position_m" subst_value="true">$(arg initial_position)</rosparam>
+    <param name="initial_rotor_speed_rad_s" value="$(arg initial_rotor_speed)"/>
+    <param name="max_sim_time_s" value="$(arg max_sim_time)"/>
+  </node>
+
+  <node name="robot_state_publisher" pkg="robot_state_publisher" type="robot_state_publisher"/>
+
+  <node if="$(arg rviz)" name="rviz" pkg="rviz" type="rviz"/>
+</launch>
