@@ -16,7 +16,6 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(benchmark QUIET)
 find_package(mujoco REQUIRED)
-find_package(OpenGL REQUIRED COMPONENTS EGL)
 
 add_message_files(DIRECTORY msg)
 add_service_files(DIRECTORY srv)
@@ -53,9 +52,9 @@ add_library(flyaware_sim
   sim/src/hover_controller.cpp)
 target_include_directories(flyaware_sim PUBLIC sim/include PRIVATE src/config)
 target_compile_definitions(flyaware_sim PRIVATE FLYAWARE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-# Exactly one GL library (EGL): MuJoCo picks the GL loader it finds in the process.
-target_link_libraries(flyaware_sim PUBLIC flyaware_config PRIVATE mujoco::mujoco OpenGL::EGL
-  yaml-cpp ${CMAKE_DL_LIBS})
+# No GL library is linked: the renderer opens EGL (or, failing that, OSMesa) at run time and
+# makes exactly that one visible to MuJoCo's GL loader.
+target_link_libraries(flyaware_sim PUBLIC flyaware_config PRIVATE mujoco::mujoco yaml-cpp ${CMAKE_DL_LIBS})
 
 # --- ROS glue shared by the nodes -------------------------------------------------------------
 add_library(flyaware_ros src/ros/params_ros.cpp)
@@ -104,4 +103,5 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_sim_lockstep ${catkin_LIBRARIES})
   add_dependencies(test_sim_lockstep ${PROJECT_NAME}_generate_messages_cpp mujoco_sim)
   catkin_add_nosetests(test/cli/test_cli.py DEPENDENCIES flyaware_cli)
+  catkin_add_nosetests(test/cli/test_render_fallback.py DEPENDENCIES test_simulator)
 endif()

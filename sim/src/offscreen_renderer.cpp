@@ -10,7 +10,15 @@
 namespace flyaware::sim {
 namespace {
 
-// OSMesa entry points, looked up at run time so that only EGL is linked.
+// GL libraries are opened at run time, and only the one in use is made global: MuJoCo's GL
+// loader takes the first of glX/egl/OSMesaGetProcAddress it finds in the process, so exactly
+// one GL library may be visible to it (linking EGL would hide an OSMesa fallback).
+template <typename Fn>
+Fn symbol(void* lib, const char* name) {
+  return reinterpret_cast<Fn>(dlsym(lib, name));
+}
+
+// OSMesa entry points.
 using OSMesaContextPtr = void*;
 using CreateContextExtFn = OSMesaContextPtr (*)(unsigned format, int depth, int stencil, int accum,
                                                 OSMesaContextPtr share);
@@ -22,18 +30,52 @@ constexpr unsigned kGlUnsignedByte = 0x1401;  // GL_UNSIGNED_BYTE
 
 }  // namespace
 
+struct OffscreenRenderer::Egl {
+  decltype(&eglGetProcAddress) getProcAddress = nullptr;
+  decltype(&eglInitialize) initialize = nullptr;
+  decltype(&eglChooseConfig) chooseConfig = nullptr;
+  decltype(&eglBindAPI) bindApi = nullptr;
+  decltype(&eglCreateContext) createContext = nullptr;
+  decltype(&eglMakeCurrent) makeCurrent = nullptr;
+  decltype(&eglDestroyContext) destroyContext = nullptr;
+  decltype(&eglTerminate) terminate = nullptr;
+};
+
 bool OffscreenRenderer::initEgl(std::string* why) {
-  auto get_display = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
-      eglGetProcAddress("eglGetPlatformDisplayEXT"));
-  if (!get_display) {
-    *why = "eglGetPlatformDisplayEXT unavailable";
+  egl_lib_ = dlopen("libEGL.so.1", RTLD_NOW | RTLD_LOCAL);
+  if (!egl_lib_) {
+    *why = "libEGL.so.1 not found";
     return false;
   }
+  egl_ = std::make_unique<Egl>();
+  Egl& e = *egl_;
+  e.getProcAddress = symbol<decltype(e.getProcAddress)>(egl_lib_, "eglGetProcAddress");
+  e.initialize = symbol<decltype(e.initialize)>(egl_lib_, "eglInitialize");
+  e.chooseConfig = symbol<decltype(e.chooseConfig)>(egl_lib_, "eglChooseConfig");
+  e.bindApi = symbol<decltype(e.bindApi)>(egl_lib_, "eglBindAPI");
+  e.createContext = symbol<decltype(e.createContext)>(egl_lib_, "eglCreateContext");
+  e.makeCurrent = symbol<decltype(e.makeCurrent)>(egl_lib_, "eglMakeCurrent");
+  e.destroyContext = symbol<decltype(e.destroyContext)>(egl_lib_, "eglDestroyContext");
+  e.terminate = symbol<decltype(e.terminate)>(egl_lib_, "eglTerminate");
+  const auto fail = [&](const std::string& what) {
+    *why = what;
+    egl_.reset();
+    dlclose(egl_lib_);
+    egl_lib_ = nullptr;
+    return false;
+  };
+  if (!e.getProcAddress || !e.initialize || !e.chooseConfig || !e.bindApi || !e.createContext ||
+      !e.makeCurrent || !e.destroyContext || !e.terminate) {
+    return fail("libEGL lacks EGL 1.4 entry points");
+  }
+  auto get_display = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
+      e.getProcAddress("eglGetPlatformDisplayEXT"));
+  if (!get_display)
+    return fail("eglGetPlatformDisplayEXT unavailable");
   EGLDisplay dpy = get_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
   EGLint major = 0, minor = 0;
-  if (dpy == EGL_NO_DISPLAY || !eglInitialize(dpy, &major, &minor)) {
-    *why = "no surfaceless EGL display";
-    return false;
+  if (dpy == EGL_NO_DISPLAY || !e.initialize(dpy, &major, &minor)) {
+    return fail("no surfaceless EGL display");
   }
   const EGLint config_attribs[] = {EGL_SURFACE_TYPE,
                                    EGL_PBUFFER_BIT,
@@ -54,26 +96,25 @@ bool OffscreenRenderer::initEgl(std::string* why) {
                                    EGL_NONE};
   EGLConfig config;
   EGLint n = 0;
-  if (!eglChooseConfig(dpy, config_attribs, &config, 1, &n) || n < 1) {
-    eglTerminate(dpy);
-    *why = "no EGL config with a 24-bit depth buffer";
-    return false;
+  if (!e.chooseConfig(dpy, config_attribs, &config, 1, &n) || n < 1) {
+    e.terminate(dpy);
+    return fail("no EGL config with a 24-bit depth buffer");
   }
-  if (!eglBindAPI(EGL_OPENGL_API)) {
-    eglTerminate(dpy);
-    *why = "eglBindAPI(EGL_OPENGL_API) failed";
-    return false;
+  if (!e.bindApi(EGL_OPENGL_API)) {
+    e.terminate(dpy);
+    return fail("eglBindAPI(EGL_OPENGL_API) failed");
   }
   const EGLint context_attribs[] = {EGL_CONTEXT_OPENGL_PROFILE_MASK,
                                     EGL_CONTEXT_OPENGL_COMPATIBILITY_PROFILE_BIT, EGL_NONE};
-  EGLContext ctx = eglCreateContext(dpy, config, EGL_NO_CONTEXT, context_attribs);
-  if (ctx == EGL_NO_CONTEXT || !eglMakeCurrent(dpy, EGL_NO_SURFACE, EGL_NO_SURFACE, ctx)) {
+  EGLContext ctx = e.createContext(dpy, config, EGL_NO_CONTEXT, context_attribs);
+  if (ctx == EGL_NO_CONTEXT || !e.makeCurrent(dpy, EGL_NO_SURFACE, EGL_NO_SURFACE, ctx)) {
     if (ctx != EGL_NO_CONTEXT)
-      eglDestroyContext(dpy, ctx);
-    eglTerminate(dpy);
-    *why = "cannot make a compatibility-profile EGL context current";
-    return false;
+      e.destroyContext(dpy, ctx);
+    e.terminate(dpy);
+    return fail("cannot make a compatibility-profile EGL context current");
   }
+  // Now let MuJoCo's loader see EGL (promote the library to global scope).
+  dlopen("libEGL.so.1", RTLD_NOW | RTLD_GLOBAL | RTLD_NOLOAD);
   egl_display_ = dpy;
   egl_context_ = ctx;
   backend_ = "egl";
@@ -157,14 +198,16 @@ void OffscreenRenderer::renderCaptured(unsigned char* rgb, float* depth) {
 
 bool OffscreenRenderer::release() {
   if (egl_display_) {
-    return eglMakeCurrent(egl_display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT) == EGL_TRUE;
+    return egl_->makeCurrent(egl_display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT) ==
+           EGL_TRUE;
   }
   return false;  // an OSMesa context stays with its thread
 }
 
 bool OffscreenRenderer::acquire() {
   if (egl_display_) {
-    return eglMakeCurrent(egl_display_, EGL_NO_SURFACE, EGL_NO_SURFACE, egl_context_) == EGL_TRUE;
+    return egl_->makeCurrent(egl_display_, EGL_NO_SURFACE, EGL_NO_SURFACE, egl_context_) ==
+           EGL_TRUE;
   }
   return false;
 }
@@ -174,10 +217,10 @@ OffscreenRenderer::~OffscreenRenderer() {
   if (scene_made_)
     mjv_freeScene(&scene_);
   if (egl_display_) {
-    eglMakeCurrent(egl_display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+    egl_->makeCurrent(egl_display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     if (egl_context_)
-      eglDestroyContext(egl_display_, egl_context_);
-    eglTerminate(egl_display_);
+      egl_->destroyContext(egl_display_, egl_context_);
+    egl_->terminate(egl_display_);
   }
   if (osmesa_context_ && osmesa_lib_) {
     auto destroy = reinterpret_cast<DestroyContextFn>(dlsym(osmesa_lib_, "OSMesaDestroyContext"));

@@ -35,6 +35,9 @@ class OffscreenRenderer {
   bool initEgl(std::string* why);
   bool initOsMesa(std::string* why);
 
+  struct Egl;  // EGL entry points, looked up at run time
+  std::unique_ptr<Egl> egl_;
+  void* egl_lib_ = nullptr;
   std::string backend_;
   int width_ = 0, height_ = 0;
   void* egl_display_ = nullptr;

@@ -8,6 +8,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 
 #include "flyaware/config/platform_yaml.h"
@@ -168,6 +169,8 @@ TEST(SimulatorTest, DepthOfTheFloorIsExactAndPointsProjectThroughTheIntrinsics) 
   Result<std::unique_ptr<Simulator>> made = Simulator::create(c, platform());
   ASSERT_TRUE(made.ok()) << made.error().message;
   Simulator& sim = **made;
+  const char* gl = std::getenv("FLYAWARE_GL");
+  EXPECT_EQ(sim.renderBackend(), gl && std::string(gl) == "osmesa" ? "osmesa" : "egl");
   Result<RgbdFrame> f = sim.renderCamera();
   ASSERT_TRUE(f.ok()) << f.error().message;
   const CameraIntrinsics& K = f->intrinsics;
