@@ -34,7 +34,12 @@ include_directories(SYSTEM ${catkin_INCLUDE_DIRS})
 add_library(flyaware_core
   src/core/delta_kinematics.cpp
   src/core/inertia_model.cpp
-  src/core/platform_params.cpp)
+  src/core/platform_params.cpp
+  src/core/rate_controller.cpp
+  src/core/attitude_controller.cpp
+  src/core/position_controller.cpp
+  src/core/mixer.cpp
+  src/core/rate_augmentation.cpp)
 target_link_libraries(flyaware_core PUBLIC Eigen3::Eigen)
 
 # --- Config loaders: ROS-free, yaml-cpp kept out of public headers ---------------------------
@@ -82,7 +87,8 @@ target_link_libraries(flyaware_sim_bench flyaware_sim)
 # --- Tests ---------------------------------------------------------------------------------------
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
-  foreach(name delta_kinematics inertia_model platform_params platform_yaml)
+  foreach(name delta_kinematics inertia_model platform_params platform_yaml rate_controller
+      attitude_controller position_controller mixer rate_augmentation)
     catkin_add_gtest(test_${name} test/core/test_${name}.cpp)
     target_link_libraries(test_${name} flyaware_config gtest_main)
     target_compile_definitions(test_${name} PRIVATE

@@ -1,0 +1,56 @@
+// Differential-flatness position controller (paper Sec. IV-B): from the position error to a
+// collective thrust and an attitude setpoint, with the paper's K_pos and K_vel.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <string>
+
+namespace flyaware {
+
+struct PositionControlParams {
+  Eigen::Vector3d K_pos = Eigen::Vector3d(4.0, 4.0, 3.0);   ///< paper Table I [1/s^2]
+  Eigen::Vector3d K_vel = Eigen::Vector3d(3.5, 3.4, 3.0);   ///< paper Table I [1/s]
+  Eigen::Vector3d K_int = Eigen::Vector3d(0.5, 0.5, 1.0);   ///< integral of the position error [1/s^3]
+  double integral_limit_m_s = 2.0;                          ///< |K_int int(e)| bound [m/s^2]
+  double max_tilt_rad = 0.6;                                ///< tilt limit of the thrust vector
+  double min_thrust_n = 1.0, max_thrust_n = 40.0;
+  double g = 9.81;
+
+  std::string validate() const;
+};
+
+/// A flat-output reference: position, velocity, acceleration (world) and yaw.
+struct FlatReference {
+  Eigen::Vector3d p = Eigen::Vector3d::Zero();
+  Eigen::Vector3d v = Eigen::Vector3d::Zero();
+  Eigen::Vector3d a = Eigen::Vector3d::Zero();
+  double yaw = 0.0;
+};
+
+/// Thrust and attitude setpoint.
+struct ThrustAttitude {
+  double thrust_n = 0.0;
+  Eigen::Quaterniond q_des = Eigen::Quaterniond::Identity();
+  bool valid = false;
+};
+
+class PositionController {
+ public:
+  explicit PositionController(const PositionControlParams& params = {}) : params_(params) {}
+
+  /// a_des = a_ref + K_pos e_p + K_vel e_v + K_int int(e_p) + g e3; thrust m a_des . b3 and the
+  /// attitude whose z axis is a_des with the reference yaw (flatness). `mass_kg` is the mass the
+  /// controller believes (m_a, or m^_t when the payload is estimated). Holds the last output on
+  /// non-finite input.
+  ThrustAttitude update(const Eigen::Vector3d& p, const Eigen::Vector3d& v, const Eigen::Quaterniond& q,
+                        const FlatReference& ref, double mass_kg, double dt_s, bool integrate = true);
+  void resetIntegral() { integral_.setZero(); }
+
+ private:
+  PositionControlParams params_;
+  Eigen::Vector3d integral_ = Eigen::Vector3d::Zero();
+  ThrustAttitude last_;
+};
+
+}  // namespace flyaware
