@@ -45,7 +45,8 @@ target_link_libraries(flyaware_core PUBLIC Eigen3::Eigen)
 # --- Config loaders: ROS-free, yaml-cpp kept out of public headers ---------------------------
 add_library(flyaware_config
   src/config/yaml_fields.cpp
-  src/config/platform_yaml.cpp)
+  src/config/platform_yaml.cpp
+  src/config/control_yaml.cpp)
 target_compile_definitions(flyaware_config PRIVATE FLYAWARE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(flyaware_config PUBLIC flyaware_core PRIVATE yaml-cpp)
 
@@ -71,6 +72,12 @@ add_executable(mujoco_sim sim/src/nodes/mujoco_sim_node.cpp)
 target_link_libraries(mujoco_sim flyaware_sim flyaware_ros ${catkin_LIBRARIES})
 add_executable(sim_hover_harness sim/src/nodes/sim_hover_harness_node.cpp)
 target_link_libraries(sim_hover_harness flyaware_sim flyaware_ros ${catkin_LIBRARIES})
+
+# --- Onboard nodes -------------------------------------------------------------------------------------
+foreach(node rate_controller flight_controller delta_arm)
+  add_executable(${node} src/nodes/${node}_node.cpp)
+  target_link_libraries(${node} flyaware_ros ${catkin_LIBRARIES})
+endforeach()
 
 # --- The `flyaware` command-line tool (no ROS master) -------------------------------------------
 add_executable(flyaware_cli src/tools/flyaware_cli.cpp src/tools/cli_args.cpp)

@@ -10,6 +10,8 @@
   <arg name="initial_position" default="[0.0, 0.0, 0.22]"/>
   <arg name="initial_rotor_speed" default="0.0"/>
   <arg name="max_sim_time" default="0.0"/>
+  <arg name="object_attached" default="false"/>
+  <arg name="lockstep_servo" default="false"/>
   <arg name="rviz" default="false"/>
 
   <param name="use_sim_time" value="true"/>
@@ -26,6 +28,8 @@
     <rosparam param="initial_position_m" subst_value="true">$(arg initial_position)</rosparam>
     <param name="initial_rotor_speed_rad_s" value="$(arg initial_rotor_speed)"/>
     <param name="max_sim_time_s" value="$(arg max_sim_time)"/>
+    <param name="object_attached" value="$(arg object_attached)"/>
+    <param name="lockstep_servo" value="$(arg lockstep_servo)"/>
   </node>
 
   <node name="robot_state_publisher" pkg="robot_state_publisher" type="robot_state_publisher"/>

@@ -45,6 +45,7 @@ Result<SimConfig> parseSimConfigYaml(const std::string& yaml_text, const std::st
   f.text("object", false, &c.object);
   f.vector3("object_position_m", false, &c.object_position_m);
   f.number("object_yaw_rad", false, &c.object_yaw_rad);
+  f.boolean("object_attached", false, &c.object_attached);
   f.number("motor.thrust_coefficient", false, &c.motor.thrust_coefficient);
   f.number("motor.torque_coefficient", false, &c.motor.torque_coefficient);
   f.number("motor.time_constant_s", false, &c.motor.time_constant_s);

@@ -17,6 +17,7 @@ namespace {
 constexpr int kArms = 3;
 constexpr int kRotors = 4;
 constexpr double kStandingHeight = 0.22;  // O_B above the floor on the landing gear [m]
+constexpr double kCupDepth = 0.012;       // suction face below O_E (site 'suction') [m]
 
 Eigen::Map<const Eigen::Vector3d> vec3(const mjtNum* p) {
   return Eigen::Map<const Eigen::Vector3d>(p);
@@ -423,12 +424,31 @@ void Simulator::Impl::reset() {
     d->xfrc_applied[6 * object_body[k] + 2] =
         used ? 0.0 : -m->opt.gravity[2] * m->body_mass[object_body[k]];
   }
+  if (scenario_object >= 0 && cfg.object_attached) {
+    // Held from the start: top face on the cup, axes parallel to the end effector's.
+    const double h = objects[scenario_object].size_m.z();
+    const Eigen::Vector3d rel(0.0, 0.0, -(kCupDepth + 0.5 * h));
+    const Eigen::Quaterniond q_ee = quat(d->qpos + ee_qpos + 3);
+    const Eigen::Vector3d p = vec3(d->qpos + ee_qpos) + q_ee * rel;
+    mjtNum* q = d->qpos + object_qpos[scenario_object];
+    for (int k = 0; k < 3; ++k)
+      q[k] = p[k];
+    putQuat(q + 3, q_ee);
+    mjtNum* data = m->eq_data + mjNEQDATA * object_weld[scenario_object];
+    for (int k = 0; k < 3; ++k) {
+      data[k] = 0.0;
+      data[3 + k] = rel[k];
+    }
+    putQuat(data + 6, Eigen::Quaterniond::Identity());
+    data[10] = 1.0;
+    m->eq_active[object_weld[scenario_object]] = 1;
+  }
   servo_set = servo_cmd = th0;
   servo_ff.setZero();
   rotor.fill(cfg.initial_rotor_speed_rad_s);
   rotor_cmd.fill(cfg.initial_rotor_speed_rad_s);
-  suction_on = false;
-  attached = -1;
+  suction_on = scenario_object >= 0 && cfg.object_attached;
+  attached = suction_on ? scenario_object : -1;
   ticks = 0;
   next_camera = next_mocap = last_imu = 0.0;
   rng.seed(cfg.seed);

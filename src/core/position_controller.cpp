@@ -7,21 +7,28 @@
 namespace flyaware {
 
 std::string PositionControlParams::validate() const {
-  const auto nonneg = [](const Eigen::Vector3d& v) { return v.allFinite() && (v.array() >= 0.0).all(); };
-  if (!nonneg(K_pos)) return "position.K_pos must be non-negative";
-  if (!nonneg(K_vel)) return "position.K_vel must be non-negative";
-  if (!nonneg(K_int)) return "position.K_int must be non-negative";
-  if (!(max_tilt_rad > 0.0 && max_tilt_rad < 1.5)) return "position.max_tilt_rad must lie in (0, 1.5)";
-  if (!(min_thrust_n >= 0.0 && max_thrust_n > min_thrust_n)) return "position.min/max_thrust_n invalid";
+  const auto nonneg = [](const Eigen::Vector3d& v) {
+    return v.allFinite() && (v.array() >= 0.0).all();
+  };
+  if (!nonneg(K_pos))
+    return "position.K_pos must be non-negative";
+  if (!nonneg(K_vel))
+    return "position.K_vel must be non-negative";
+  if (!nonneg(K_int))
+    return "position.K_int must be non-negative";
+  if (!(max_tilt_rad > 0.0 && max_tilt_rad < 1.5))
+    return "position.max_tilt_rad must lie in (0, 1.5)";
+  if (!(min_thrust_n >= 0.0 && max_thrust_n > min_thrust_n))
+    return "position.min/max_thrust_n invalid";
   return {};
 }
 
 ThrustAttitude PositionController::update(const Eigen::Vector3d& p, const Eigen::Vector3d& v,
-                                          const Eigen::Quaterniond& q, const FlatReference& ref, double mass,
-                                          double dt, bool integrate) {
-  if (!p.allFinite() || !v.allFinite() || !q.coeffs().allFinite() || !ref.p.allFinite() || !ref.v.allFinite() ||
-      !ref.a.allFinite() || !std::isfinite(ref.yaw) || !std::isfinite(mass) || mass <= 0.0 || !std::isfinite(dt) ||
-      dt < 0.0) {
+                                          const Eigen::Quaterniond& q, const FlatReference& ref,
+                                          double mass, double dt, bool integrate) {
+  if (!p.allFinite() || !v.allFinite() || !q.coeffs().allFinite() || !ref.p.allFinite() ||
+      !ref.v.allFinite() || !ref.a.allFinite() || !std::isfinite(ref.yaw) || !std::isfinite(mass) ||
+      mass <= 0.0 || !std::isfinite(dt) || dt < 0.0) {
     ThrustAttitude held = last_;
     held.valid = false;
     return held;
@@ -30,15 +37,18 @@ ThrustAttitude PositionController::update(const Eigen::Vector3d& p, const Eigen:
   if (integrate && dt > 0.0) {
     integral_ += e_p * dt;
     const Eigen::Vector3d i_term = params_.K_int.cwiseProduct(integral_);
-    if (i_term.norm() > params_.integral_limit_m_s) integral_ *= params_.integral_limit_m_s / i_term.norm();
+    if (i_term.norm() > params_.integral_limit_m_s)
+      integral_ *= params_.integral_limit_m_s / i_term.norm();
   }
-  Eigen::Vector3d a_des = ref.a + params_.K_pos.cwiseProduct(e_p) + params_.K_vel.cwiseProduct(ref.v - v) +
-                          params_.K_int.cwiseProduct(integral_) + Eigen::Vector3d(0.0, 0.0, params_.g);
+  Eigen::Vector3d a_des =
+      ref.a + params_.K_pos.cwiseProduct(e_p) + params_.K_vel.cwiseProduct(ref.v - v) +
+      params_.K_int.cwiseProduct(integral_) + Eigen::Vector3d(0.0, 0.0, params_.g);
   // Tilt limit: keep the vertical component, shorten the horizontal one.
   a_des.z() = std::max(a_des.z(), 0.1 * params_.g);
   const double max_h = a_des.z() * std::tan(params_.max_tilt_rad);
   const double h = a_des.head<2>().norm();
-  if (h > max_h) a_des.head<2>() *= max_h / h;
+  if (h > max_h)
+    a_des.head<2>() *= max_h / h;
   const Eigen::Vector3d b3 = a_des.normalized();
   const Eigen::Vector3d b1c(std::cos(ref.yaw), std::sin(ref.yaw), 0.0);
   const Eigen::Vector3d b2 = b3.cross(b1c).normalized();

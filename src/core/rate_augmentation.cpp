@@ -6,7 +6,9 @@
 namespace flyaware {
 namespace {
 
-bool goodDt(double dt) { return std::isfinite(dt) && dt > 0.0 && dt < 0.1; }
+bool goodDt(double dt) {
+  return std::isfinite(dt) && dt > 0.0 && dt < 0.1;
+}
 
 // One step of a first-order low-pass at `cutoff` [rad/s] (exact discretization).
 void lowPass(Eigen::Vector3d& state, const Eigen::Vector3d& input, double cutoff, double dt) {
@@ -16,13 +18,16 @@ void lowPass(Eigen::Vector3d& state, const Eigen::Vector3d& input, double cutoff
 }  // namespace
 
 std::string L1Params::validate() const {
-  if (!A_s.allFinite() || (A_s.array() >= 0.0).any()) return "l1.A_s must be negative (Hurwitz)";
-  if (!(cutoff1_rad_s > 0.0 && cutoff2_rad_s > 0.0)) return "l1.cutoff1/2_rad_s must be positive";
+  if (!A_s.allFinite() || (A_s.array() >= 0.0).any())
+    return "l1.A_s must be negative (Hurwitz)";
+  if (!(cutoff1_rad_s > 0.0 && cutoff2_rad_s > 0.0))
+    return "l1.cutoff1/2_rad_s must be positive";
   return {};
 }
 
 std::string DobParams::validate() const {
-  if (!(cutoff_rad_s > 0.0 && accel_cutoff_rad_s > 0.0)) return "dob cut-offs must be positive";
+  if (!(cutoff_rad_s > 0.0 && accel_cutoff_rad_s > 0.0))
+    return "dob cut-offs must be positive";
   return {};
 }
 
@@ -36,13 +41,16 @@ void L1RotationalAugmentation::reset() {
   lpf2_.setZero();
 }
 
-Eigen::Vector3d L1RotationalAugmentation::update(const Eigen::Vector3d& w, const Eigen::Vector3d& tau, double dt) {
-  if (!w.allFinite() || !tau.allFinite() || !goodDt(dt)) return -lpf2_;
+Eigen::Vector3d L1RotationalAugmentation::update(const Eigen::Vector3d& w,
+                                                 const Eigen::Vector3d& tau, double dt) {
+  if (!w.allFinite() || !tau.allFinite() || !goodDt(dt))
+    return -lpf2_;
   if (!init_) {
     w_hat_ = w;
     init_ = true;
   }
-  // Piecewise-constant adaptation: sigma^ = -Phi^-1 mu e, Phi = A_s^-1 (e^{A_s T} - I), mu = e^{A_s T}.
+  // Piecewise-constant adaptation: sigma^ = -Phi^-1 mu e, Phi = A_s^-1 (e^{A_s T} - I), mu = e^{A_s
+  // T}.
   const Eigen::Vector3d e = w_hat_ - w;
   Eigen::Vector3d sigma_acc;
   for (int i = 0; i < 3; ++i) {
@@ -59,7 +67,8 @@ Eigen::Vector3d L1RotationalAugmentation::update(const Eigen::Vector3d& w, const
   return -lpf2_;
 }
 
-RotationalDisturbanceObserver::RotationalDisturbanceObserver(const Eigen::Matrix3d& J, const DobParams& p)
+RotationalDisturbanceObserver::RotationalDisturbanceObserver(const Eigen::Matrix3d& J,
+                                                             const DobParams& p)
     : J_(J), p_(p) {}
 
 void RotationalDisturbanceObserver::reset() {
@@ -68,8 +77,10 @@ void RotationalDisturbanceObserver::reset() {
   d_hat_.setZero();
 }
 
-Eigen::Vector3d RotationalDisturbanceObserver::update(const Eigen::Vector3d& w, const Eigen::Vector3d& tau, double dt) {
-  if (!w.allFinite() || !tau.allFinite() || !goodDt(dt)) return -d_hat_;
+Eigen::Vector3d RotationalDisturbanceObserver::update(const Eigen::Vector3d& w,
+                                                      const Eigen::Vector3d& tau, double dt) {
+  if (!w.allFinite() || !tau.allFinite() || !goodDt(dt))
+    return -d_hat_;
   if (!init_) {
     last_w_ = w;
     init_ = true;

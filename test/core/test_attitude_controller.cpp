@@ -8,7 +8,8 @@ namespace flyaware {
 namespace {
 
 Eigen::Quaterniond rpy(double r, double p, double y) {
-  return Eigen::AngleAxisd(y, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(p, Eigen::Vector3d::UnitY()) *
+  return Eigen::AngleAxisd(y, Eigen::Vector3d::UnitZ()) *
+         Eigen::AngleAxisd(p, Eigen::Vector3d::UnitY()) *
          Eigen::AngleAxisd(r, Eigen::Vector3d::UnitX());
 }
 
@@ -39,8 +40,9 @@ TEST(AttitudeControllerTest, ClosedLoopConvergesFromALargeError) {
   const Eigen::Quaterniond target = rpy(0.0, 0.1, -0.5);
   for (int k = 0; k < 4000; ++k) {  // kinematic loop: q_dot = q w / 2 with w = the setpoint
     const Eigen::Vector3d w = ctl.update(q, target);
-    q = (q * Eigen::Quaterniond(Eigen::AngleAxisd(w.norm() * 0.002, w.norm() > 0 ? Eigen::Vector3d(w.normalized())
-                                                                                  : Eigen::Vector3d::UnitX())))
+    q = (q * Eigen::Quaterniond(
+                 Eigen::AngleAxisd(w.norm() * 0.002, w.norm() > 0 ? Eigen::Vector3d(w.normalized())
+                                                                  : Eigen::Vector3d::UnitX())))
             .normalized();
   }
   EXPECT_LT(q.angularDistance(target), 1e-3);

@@ -10,7 +10,8 @@ namespace {
 TEST(MixerTest, HoverGivesEqualSpeedsAndTheDemandedWrench) {
   Mixer mixer;
   const MixerOutput out = mixer.mix(1.379 * 9.81, Eigen::Vector3d::Zero());
-  for (double w : out.speed_rad_s) EXPECT_NEAR(w, 1364.3, 0.1);
+  for (double w : out.speed_rad_s)
+    EXPECT_NEAR(w, 1364.3, 0.1);
   EXPECT_FALSE(out.thrust_saturated);
 }
 
@@ -61,7 +62,8 @@ TEST(MixerTest, ExcessiveRollIsScaledAndFlagged) {
 TEST(MixerTest, NonFiniteDemandHoldsTheLastOutput) {
   Mixer mixer;
   const MixerOutput good = mixer.mix(14.0, Eigen::Vector3d::Zero());
-  const MixerOutput held = mixer.mix(std::numeric_limits<double>::quiet_NaN(), Eigen::Vector3d::Zero());
+  const MixerOutput held =
+      mixer.mix(std::numeric_limits<double>::quiet_NaN(), Eigen::Vector3d::Zero());
   EXPECT_EQ(held.speed_rad_s, good.speed_rad_s);
 }
 

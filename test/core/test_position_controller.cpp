@@ -23,8 +23,8 @@ TEST(PositionControllerTest, PositionErrorTiltsTheThrustTowardsTheTarget) {
   FlatReference ref;
   ref.p = Eigen::Vector3d(1.0, -0.5, 0.0);
   ref.yaw = 0.7;
-  const ThrustAttitude out =
-      ctl.update(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), Eigen::Quaterniond::Identity(), ref, 1.5, 0.0);
+  const ThrustAttitude out = ctl.update(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(),
+                                        Eigen::Quaterniond::Identity(), ref, 1.5, 0.0);
   const Eigen::Vector3d b3 = out.q_des * Eigen::Vector3d::UnitZ();
   // a_des = K_pos e_p + g e3 = (4, -2, 9.81).
   EXPECT_NEAR(b3.x() / b3.z(), 4.0 / 9.81, 1e-9);
@@ -38,8 +38,8 @@ TEST(PositionControllerTest, TiltIsLimited) {
   PositionController ctl;
   FlatReference ref;
   ref.p = Eigen::Vector3d(100.0, 0.0, 0.0);
-  const ThrustAttitude out =
-      ctl.update(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), Eigen::Quaterniond::Identity(), ref, 1.5, 0.0);
+  const ThrustAttitude out = ctl.update(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(),
+                                        Eigen::Quaterniond::Identity(), ref, 1.5, 0.0);
   const Eigen::Vector3d b3 = out.q_des * Eigen::Vector3d::UnitZ();
   EXPECT_NEAR(std::acos(b3.z()), 0.6, 1e-9);
 }
@@ -61,16 +61,16 @@ TEST(PositionControllerTest, IntegratorRemovesAnUnknownPayload) {
 TEST(PositionControllerTest, NonFiniteInputHoldsAndFlags) {
   PositionController ctl;
   FlatReference ref;
-  const ThrustAttitude good =
-      ctl.update(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), Eigen::Quaterniond::Identity(), ref, 1.5, 0.01);
+  const ThrustAttitude good = ctl.update(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(),
+                                         Eigen::Quaterniond::Identity(), ref, 1.5, 0.01);
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  const ThrustAttitude held =
-      ctl.update(Eigen::Vector3d(nan, 0, 0), Eigen::Vector3d::Zero(), Eigen::Quaterniond::Identity(), ref, 1.5, 0.01);
+  const ThrustAttitude held = ctl.update(Eigen::Vector3d(nan, 0, 0), Eigen::Vector3d::Zero(),
+                                         Eigen::Quaterniond::Identity(), ref, 1.5, 0.01);
   EXPECT_FALSE(held.valid);
   EXPECT_EQ(held.thrust_n, good.thrust_n);
-  EXPECT_FALSE(
-      ctl.update(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), Eigen::Quaterniond::Identity(), ref, -1.0, 0.01)
-          .valid);
+  EXPECT_FALSE(ctl.update(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(),
+                          Eigen::Quaterniond::Identity(), ref, -1.0, 0.01)
+                   .valid);
 }
 
 }  // namespace

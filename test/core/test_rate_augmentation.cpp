@@ -12,7 +12,8 @@ const Eigen::Matrix3d kJ = Eigen::Vector3d(0.0092, 0.0105, 0.0147).asDiagonal();
 
 // J w_dot = tau + d with a proportional rate loop; returns the estimate after `seconds`.
 template <typename Augmentation>
-Eigen::Vector3d estimateConstantDisturbance(Augmentation& aug, const Eigen::Vector3d& d, Eigen::Vector3d* w_out) {
+Eigen::Vector3d estimateConstantDisturbance(Augmentation& aug, const Eigen::Vector3d& d,
+                                            Eigen::Vector3d* w_out) {
   Eigen::Vector3d w = Eigen::Vector3d::Zero(), extra = Eigen::Vector3d::Zero();
   const double dt = 0.002;
   for (int k = 0; k < 2000; ++k) {
@@ -51,7 +52,8 @@ TEST(AugmentationTest, BadInputHoldsTheCompensation) {
     l1.update(Eigen::Vector3d(0.1, 0, 0), Eigen::Vector3d::Zero(), 0.002);
     dob.update(Eigen::Vector3d(0.1 * k, 0, 0), Eigen::Vector3d::Zero(), 0.002);
   }
-  const Eigen::Vector3d l1_before = l1.update(Eigen::Vector3d(0.1, 0, 0), Eigen::Vector3d::Zero(), 0.002);
+  const Eigen::Vector3d l1_before =
+      l1.update(Eigen::Vector3d(0.1, 0, 0), Eigen::Vector3d::Zero(), 0.002);
   EXPECT_EQ(l1.update(Eigen::Vector3d(nan, 0, 0), Eigen::Vector3d::Zero(), 0.002), l1_before);
   EXPECT_EQ(l1.update(Eigen::Vector3d(0.1, 0, 0), Eigen::Vector3d::Zero(), 0.0), l1_before);
   const Eigen::Vector3d dob_before = -dob.disturbance();

@@ -16,7 +16,8 @@ struct Loop {
   Eigen::Vector3d w = Eigen::Vector3d::Zero();
   Eigen::Vector3d J;
   explicit Loop(const Eigen::Vector3d& inertia) : J(inertia) {}
-  void run(const Eigen::Vector3d& sp, double seconds, const Eigen::Vector3d& kk = Eigen::Vector3d::Ones()) {
+  void run(const Eigen::Vector3d& sp, double seconds,
+           const Eigen::Vector3d& kk = Eigen::Vector3d::Ones()) {
     for (int k = 0; k < static_cast<int>(seconds / kDt); ++k) {
       const Eigen::Vector3d tau = ctl.update(w, sp, kDt, false, kk);
       w += kDt * tau.cwiseQuotient(J);
@@ -54,7 +55,8 @@ TEST(RateControllerTest, InertiaAwareScheduleRestoresTheUnloadedResponse) {
 
 TEST(RateControllerTest, IntegratorIsLimited) {
   RateController ctl;
-  for (int k = 0; k < 10000; ++k) ctl.update(Eigen::Vector3d::Zero(), Eigen::Vector3d(1.0, 1.0, 1.0), kDt, false);
+  for (int k = 0; k < 10000; ++k)
+    ctl.update(Eigen::Vector3d::Zero(), Eigen::Vector3d(1.0, 1.0, 1.0), kDt, false);
   EXPECT_NEAR(ctl.status().integral.x(), 0.3, 1e-12);
   EXPECT_NEAR(ctl.status().integral.z(), 0.3, 1e-12);
 }
@@ -62,12 +64,14 @@ TEST(RateControllerTest, IntegratorIsLimited) {
 TEST(RateControllerTest, AntiWindupFreezesTheSaturatedDirection) {
   RateController ctl;
   ctl.setSaturation(Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0, 1, 0));
-  for (int k = 0; k < 100; ++k) ctl.update(Eigen::Vector3d::Zero(), Eigen::Vector3d(0.5, -0.5, 0.5), kDt, false);
+  for (int k = 0; k < 100; ++k)
+    ctl.update(Eigen::Vector3d::Zero(), Eigen::Vector3d(0.5, -0.5, 0.5), kDt, false);
   EXPECT_DOUBLE_EQ(ctl.status().integral.x(), 0.0);  // positive roll saturated: no further winding
   EXPECT_DOUBLE_EQ(ctl.status().integral.y(), 0.0);  // negative pitch saturated
   EXPECT_GT(ctl.status().integral.z(), 0.0);
   // Unwinding out of saturation is allowed.
-  for (int k = 0; k < 10; ++k) ctl.update(Eigen::Vector3d::Zero(), Eigen::Vector3d(-0.5, 0.5, 0.0), kDt, false);
+  for (int k = 0; k < 10; ++k)
+    ctl.update(Eigen::Vector3d::Zero(), Eigen::Vector3d(-0.5, 0.5, 0.0), kDt, false);
   EXPECT_LT(ctl.status().integral.x(), 0.0);
   EXPECT_GT(ctl.status().integral.y(), 0.0);
 }
@@ -82,19 +86,24 @@ TEST(RateControllerTest, LargeErrorsDoNotIntegrate) {
 
 TEST(RateControllerTest, LandedFreezesTheIntegrator) {
   RateController ctl;
-  for (int k = 0; k < 100; ++k) ctl.update(Eigen::Vector3d::Zero(), Eigen::Vector3d::Ones(), kDt, true);
+  for (int k = 0; k < 100; ++k)
+    ctl.update(Eigen::Vector3d::Zero(), Eigen::Vector3d::Ones(), kDt, true);
   EXPECT_EQ(ctl.status().integral, Eigen::Vector3d::Zero());
 }
 
 TEST(RateControllerTest, NonFiniteInputHoldsTheLastGoodOutput) {
   RateController ctl;
-  const Eigen::Vector3d good = ctl.update(Eigen::Vector3d(0.1, 0, 0), Eigen::Vector3d(0.5, 0.2, 0), kDt, false);
+  const Eigen::Vector3d good =
+      ctl.update(Eigen::Vector3d(0.1, 0, 0), Eigen::Vector3d(0.5, 0.2, 0), kDt, false);
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  const Eigen::Vector3d held = ctl.update(Eigen::Vector3d(nan, 0, 0), Eigen::Vector3d(0.5, 0.2, 0), kDt, false);
+  const Eigen::Vector3d held =
+      ctl.update(Eigen::Vector3d(nan, 0, 0), Eigen::Vector3d(0.5, 0.2, 0), kDt, false);
   EXPECT_EQ(held, good);
   EXPECT_TRUE(ctl.status().holding);
   EXPECT_EQ(ctl.status().invalid_inputs, 1u);
-  EXPECT_EQ(ctl.update(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), kDt, false, Eigen::Vector3d(1, nan, 1)), good);
+  EXPECT_EQ(ctl.update(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), kDt, false,
+                       Eigen::Vector3d(1, nan, 1)),
+            good);
   EXPECT_TRUE(ctl.status().integral.allFinite());
   ctl.update(Eigen::Vector3d(0.1, 0, 0), Eigen::Vector3d(0.5, 0.2, 0), kDt, false);
   EXPECT_FALSE(ctl.status().holding);
@@ -102,9 +111,11 @@ TEST(RateControllerTest, NonFiniteInputHoldsTheLastGoodOutput) {
 
 TEST(RateControllerTest, DtGuardHoldsTheOutput) {
   RateController ctl;
-  const Eigen::Vector3d good = ctl.update(Eigen::Vector3d::Zero(), Eigen::Vector3d(0.5, 0, 0), kDt, false);
+  const Eigen::Vector3d good =
+      ctl.update(Eigen::Vector3d::Zero(), Eigen::Vector3d(0.5, 0, 0), kDt, false);
   for (double dt : {0.0, -0.002, 1.0, std::numeric_limits<double>::infinity()}) {
-    EXPECT_EQ(ctl.update(Eigen::Vector3d::Zero(), Eigen::Vector3d(2.0, 0, 0), dt, false), good) << dt;
+    EXPECT_EQ(ctl.update(Eigen::Vector3d::Zero(), Eigen::Vector3d(2.0, 0, 0), dt, false), good)
+        << dt;
     EXPECT_TRUE(ctl.status().holding);
   }
 }
@@ -116,9 +127,11 @@ TEST(RateControllerTest, DerivativeActsOnTheMeasurementNotTheSetpoint) {
   RateController ctl(p);
   ctl.update(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), kDt, false);
   // A setpoint step alone gives no derivative kick.
-  EXPECT_EQ(ctl.update(Eigen::Vector3d::Zero(), Eigen::Vector3d(5.0, 0, 0), kDt, false), Eigen::Vector3d::Zero());
+  EXPECT_EQ(ctl.update(Eigen::Vector3d::Zero(), Eigen::Vector3d(5.0, 0, 0), kDt, false),
+            Eigen::Vector3d::Zero());
   // A measured acceleration is opposed.
-  EXPECT_LT(ctl.update(Eigen::Vector3d(0.1, 0, 0), Eigen::Vector3d(5.0, 0, 0), kDt, false).x(), 0.0);
+  EXPECT_LT(ctl.update(Eigen::Vector3d(0.1, 0, 0), Eigen::Vector3d(5.0, 0, 0), kDt, false).x(),
+            0.0);
 }
 
 TEST(RateControllerTest, ParamsValidateNamesTheField) {

@@ -23,7 +23,8 @@ class AttitudeController {
 
   /// Holds the last output (and returns false in `ok`) on non-finite input.
   Eigen::Vector3d update(const Eigen::Quaterniond& q, const Eigen::Quaterniond& q_des,
-                         const Eigen::Vector3d& rate_ff_rad_s = Eigen::Vector3d::Zero(), bool* ok = nullptr);
+                         const Eigen::Vector3d& rate_ff_rad_s = Eigen::Vector3d::Zero(),
+                         bool* ok = nullptr);
 
   /// The geometric attitude error e_R (body axes) of the last update.
   const Eigen::Vector3d& error() const { return error_; }

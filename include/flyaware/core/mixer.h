@@ -10,7 +10,7 @@
 namespace flyaware {
 
 struct MixerParams {
-  double arm_xy_m = 0.0849;              ///< |x| = |y| of each rotor in base_link [m]
+  double arm_xy_m = 0.0849;                ///< |x| = |y| of each rotor in base_link [m]
   double thrust_coefficient = 1.81712e-6;  ///< c_T [N/(rad/s)^2]
   double torque_coefficient = 2.9074e-8;   ///< c_Q [N m/(rad/s)^2]
   double min_speed_rad_s = 100.0;

@@ -9,11 +9,12 @@
 namespace flyaware {
 
 struct PositionControlParams {
-  Eigen::Vector3d K_pos = Eigen::Vector3d(4.0, 4.0, 3.0);   ///< paper Table I [1/s^2]
-  Eigen::Vector3d K_vel = Eigen::Vector3d(3.5, 3.4, 3.0);   ///< paper Table I [1/s]
-  Eigen::Vector3d K_int = Eigen::Vector3d(0.5, 0.5, 1.0);   ///< integral of the position error [1/s^3]
-  double integral_limit_m_s = 2.0;                          ///< |K_int int(e)| bound [m/s^2]
-  double max_tilt_rad = 0.6;                                ///< tilt limit of the thrust vector
+  Eigen::Vector3d K_pos = Eigen::Vector3d(4.0, 4.0, 3.0);  ///< paper Table I [1/s^2]
+  Eigen::Vector3d K_vel = Eigen::Vector3d(3.5, 3.4, 3.0);  ///< paper Table I [1/s]
+  Eigen::Vector3d K_int =
+      Eigen::Vector3d(0.5, 0.5, 1.0);  ///< integral of the position error [1/s^3]
+  double integral_limit_m_s = 2.0;     ///< |K_int int(e)| bound [m/s^2]
+  double max_tilt_rad = 0.6;           ///< tilt limit of the thrust vector
   double min_thrust_n = 1.0, max_thrust_n = 40.0;
   double g = 9.81;
 
@@ -43,8 +44,9 @@ class PositionController {
   /// attitude whose z axis is a_des with the reference yaw (flatness). `mass_kg` is the mass the
   /// controller believes (m_a, or m^_t when the payload is estimated). Holds the last output on
   /// non-finite input.
-  ThrustAttitude update(const Eigen::Vector3d& p, const Eigen::Vector3d& v, const Eigen::Quaterniond& q,
-                        const FlatReference& ref, double mass_kg, double dt_s, bool integrate = true);
+  ThrustAttitude update(const Eigen::Vector3d& p, const Eigen::Vector3d& v,
+                        const Eigen::Quaterniond& q, const FlatReference& ref, double mass_kg,
+                        double dt_s, bool integrate = true);
   void resetIntegral() { integral_.setZero(); }
 
  private:

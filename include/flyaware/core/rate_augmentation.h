@@ -9,9 +9,10 @@
 namespace flyaware {
 
 struct L1Params {
-  Eigen::Vector3d A_s = Eigen::Vector3d::Constant(-10.0);  ///< Hurwitz predictor matrix (diag) [1/s]
-  double cutoff1_rad_s = 5.0;                              ///< first moment low-pass
-  double cutoff2_rad_s = 10.0;                             ///< second moment low-pass (cascaded)
+  Eigen::Vector3d A_s =
+      Eigen::Vector3d::Constant(-10.0);  ///< Hurwitz predictor matrix (diag) [1/s]
+  double cutoff1_rad_s = 5.0;            ///< first moment low-pass
+  double cutoff2_rad_s = 10.0;           ///< second moment low-pass (cascaded)
   std::string validate() const;
 };
 

@@ -9,11 +9,12 @@ namespace flyaware {
 
 /// PX4 v1.14 defaults; gains act on normalized torque, torque_scale_nm maps it to N m.
 struct RateControlParams {
-  Eigen::Vector3d P = Eigen::Vector3d(0.15, 0.15, 0.2);     ///< MC_*RATE_P [1/(rad/s)]
-  Eigen::Vector3d I = Eigen::Vector3d(0.2, 0.2, 0.1);       ///< MC_*RATE_I [1/rad]
-  Eigen::Vector3d D = Eigen::Vector3d(0.003, 0.003, 0.0);   ///< MC_*RATE_D [s/rad], on the measurement
-  Eigen::Vector3d FF = Eigen::Vector3d::Zero();             ///< MC_*RATE_FF
-  Eigen::Vector3d K = Eigen::Vector3d::Ones();              ///< MC_*RATE_K (static part)
+  Eigen::Vector3d P = Eigen::Vector3d(0.15, 0.15, 0.2);  ///< MC_*RATE_P [1/(rad/s)]
+  Eigen::Vector3d I = Eigen::Vector3d(0.2, 0.2, 0.1);    ///< MC_*RATE_I [1/rad]
+  Eigen::Vector3d D =
+      Eigen::Vector3d(0.003, 0.003, 0.0);        ///< MC_*RATE_D [s/rad], on the measurement
+  Eigen::Vector3d FF = Eigen::Vector3d::Zero();  ///< MC_*RATE_FF
+  Eigen::Vector3d K = Eigen::Vector3d::Ones();   ///< MC_*RATE_K (static part)
   Eigen::Vector3d integrator_limit = Eigen::Vector3d::Constant(0.3);  ///< MC_*R_INT_LIM
   /// Normalized torque 1 in N m per axis (the airframe's torque authority, from the mixer).
   Eigen::Vector3d torque_scale_nm = Eigen::Vector3d(1.93, 1.93, 0.36);
@@ -27,7 +28,7 @@ struct RateControlParams {
 
 /// What the last update did.
 struct RateControlStatus {
-  bool holding = false;       ///< the input was invalid: the last good output was held
+  bool holding = false;         ///< the input was invalid: the last good output was held
   unsigned invalid_inputs = 0;  ///< invalid updates since construction
   Eigen::Vector3d integral = Eigen::Vector3d::Zero();  ///< int(K_i w_e), normalized torque
 };
@@ -44,8 +45,9 @@ class RateController {
 
   /// One update: measured rate and setpoint [rad/s], dt [s], landed (integrator frozen) and the
   /// gain schedule diag(K_k) (Eq. 14; ones for the PX4 baseline). Returns the torque [N m].
-  Eigen::Vector3d update(const Eigen::Vector3d& rate_rad_s, const Eigen::Vector3d& rate_sp_rad_s, double dt_s,
-                         bool landed, const Eigen::Vector3d& kk_diag = Eigen::Vector3d::Ones());
+  Eigen::Vector3d update(const Eigen::Vector3d& rate_rad_s, const Eigen::Vector3d& rate_sp_rad_s,
+                         double dt_s, bool landed,
+                         const Eigen::Vector3d& kk_diag = Eigen::Vector3d::Ones());
 
   void resetIntegral();
   const RateControlStatus& status() const { return status_; }

@@ -67,6 +67,7 @@ class SimNode {
         rate_factor_(rate_factor) {
     pnh.param("lockstep_timeout_s", lockstep_timeout_s_, 2.0);
     pnh.param("max_sim_time_s", max_sim_time_s_, 0.0);
+    pnh.param("lockstep_servo", lockstep_servo_, false);
     clock_pub_ = nh.advertise<rosgraph_msgs::Clock>("/clock", 10);
     imu_pub_ = nh.advertise<sensor_msgs::Imu>("imu/data_raw", 50);
     esc_pub_ = nh.advertise<MotorSpeeds>("esc/rotor_speeds", 50);
@@ -142,6 +143,8 @@ class SimNode {
     const Eigen::Vector3d v(msg.velocity_rad_s[0], msg.velocity_rad_s[1], msg.velocity_rad_s[2]);
     if (!sim_->setServoCommand(th, v))
       ROS_WARN_THROTTLE(1.0, "mujoco_sim: refused a non-finite servo command");
+    last_servo_stamp_ = msg.header.stamp;
+    have_servo_ = true;
   }
   void onSuction(const std_msgs::Bool& msg) {
     suction_on_ = msg.data;
@@ -367,7 +370,8 @@ class SimNode {
   rosgraph_msgs::Clock last_clock_;
   sensor_msgs::Imu last_imu_;
   nav_msgs::Odometry last_mocap_;
-  bool have_command_ = false, suction_on_ = false;
+  bool have_command_ = false, suction_on_ = false, lockstep_servo_ = false, have_servo_ = false;
+  ros::Time last_servo_stamp_;
   std::uint32_t timeouts_ = 0;
   ros::Publisher clock_pub_, imu_pub_, esc_pub_, joint_pub_, mocap_pub_, color_pub_,
       color_info_pub_, depth_pub_, depth_info_pub_, gt_odom_pub_, gt_inertia_pub_, gt_object_pub_,
@@ -414,6 +418,7 @@ int main(int argc, char** argv) {
   if (pnh.getParam("initial_position_m", p0) && p0.size() == 3)
     c.initial_position_m = Eigen::Vector3d(p0[0], p0[1], p0[2]);
   pnh.param("initial_rotor_speed_rad_s", c.initial_rotor_speed_rad_s, c.initial_rotor_speed_rad_s);
+  pnh.param("object_attached", c.object_attached, c.object_attached);
   bool lockstep = true;
   double rate_factor = 1.0;
   pnh.param("lockstep", lockstep, lockstep);

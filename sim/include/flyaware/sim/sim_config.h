@@ -82,6 +82,8 @@ struct SimConfig {
   std::string object;                ///< object placed in the scene ("" = none)
   Eigen::Vector3d object_position_m = Eigen::Vector3d(3.0, 0.0, 0.75);  ///< its bottom centre
   double object_yaw_rad = 0.0;
+  bool object_attached =
+      false;  ///< start with the object held by the suction cup (hover benchmark)
   MotorParams motor;
   ServoParams servo;
   ImuParams imu;

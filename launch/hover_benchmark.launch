@@ -1,0 +1,32 @@
+<launch>
+  <!-- Table II hover benchmark: carrying an object, the arm makes 5 back-and-forth moves of
+       +-5 cm at 10 cm/s along body y while the vehicle holds (0, 0, 1). -->
+  <arg name="mode" default="iags"/>
+  <arg name="object" default="iron_disc_400g"/>
+  <arg name="seed" default="1"/>
+  <arg name="output" default="/tmp/flyaware_hover.json"/>
+  <arg name="inertia_topic" default="ground_truth/system_inertia"/>
+  <arg name="initial_rotor_speed" default="1364.3"/>
+  <include file="$(find flyaware)/launch/sim.launch">
+    <arg name="scene" value="scene_hover.xml"/>
+    <arg name="object" value="$(arg object)"/>
+    <arg name="object_attached" value="true"/>
+    <arg name="seed" value="$(arg seed)"/>
+    <arg name="camera" value="false"/>
+    <arg name="lockstep_servo" value="true"/>
+    <arg name="initial_position" value="[0.0, 0.0, 1.0]"/>
+    <arg name="initial_rotor_speed" value="$(arg initial_rotor_speed)"/>
+  </include>
+  <include file="$(find flyaware)/launch/onboard.launch">
+    <arg name="mode" value="$(arg mode)"/>
+    <arg name="inertia_topic" value="$(arg inertia_topic)"/>
+    <arg name="arm_trajectory" value="sweep"/>
+    <arg name="arm_start_time" value="3.0"/>
+  </include>
+  <node name="hover_probe" pkg="flyaware" type="hover_probe.py" output="screen" required="true">
+    <param name="output" value="$(arg output)"/>
+    <param name="start_s" value="3.0"/>
+    <param name="end_s" value="13.0"/>
+    <rosparam param="setpoint">[0.0, 0.0, 1.0]</rosparam>
+  </node>
+</launch>

@@ -1,0 +1,107 @@
+#include "flyaware/config/control_yaml.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "yaml_fields.h"
+
+#ifndef FLYAWARE_SOURCE_DIR
+#define FLYAWARE_SOURCE_DIR "."
+#endif
+
+namespace flyaware {
+
+Result<RateMode> parseRateMode(const std::string& name) {
+  if (name == "px4")
+    return RateMode::kPx4;
+  if (name == "l1")
+    return RateMode::kL1;
+  if (name == "dob")
+    return RateMode::kDob;
+  if (name == "iags")
+    return RateMode::kIags;
+  return makeError(ErrorCode::kInvalidArgument,
+                   "unknown mode '" + name + "' (px4, l1, dob or iags)");
+}
+
+const char* rateModeName(RateMode mode) {
+  switch (mode) {
+    case RateMode::kPx4:
+      return "px4";
+    case RateMode::kL1:
+      return "l1";
+    case RateMode::kDob:
+      return "dob";
+    case RateMode::kIags:
+      return "iags";
+  }
+  return "px4";
+}
+
+std::string defaultControlFile() {
+  return std::string(FLYAWARE_SOURCE_DIR) + "/config/control.yaml";
+}
+
+Result<ControlParams> parseControlYaml(const std::string& text, const std::string& source) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    return makeError(ErrorCode::kInvalidArgument, source + ": malformed YAML: " + e.what());
+  }
+  if (!root.IsMap())
+    return makeError(ErrorCode::kInvalidArgument, source + ": expected a mapping");
+  ControlParams c;
+  YamlFields f(root, source);
+  std::string mode = rateModeName(c.mode);
+  f.text("mode", false, &mode);
+  f.vector3("position.K_pos", false, &c.position.K_pos);
+  f.vector3("position.K_vel", false, &c.position.K_vel);
+  f.vector3("position.K_int", false, &c.position.K_int);
+  f.number("position.max_tilt_rad", false, &c.position.max_tilt_rad);
+  f.vector3("attitude.P", false, &c.attitude.P);
+  f.vector3("attitude.rate_limit_rad_s", false, &c.attitude.rate_limit_rad_s);
+  f.vector3("rate.P", false, &c.rate.P);
+  f.vector3("rate.I", false, &c.rate.I);
+  f.vector3("rate.D", false, &c.rate.D);
+  f.vector3("rate.FF", false, &c.rate.FF);
+  f.vector3("rate.K", false, &c.rate.K);
+  f.vector3("rate.integrator_limit", false, &c.rate.integrator_limit);
+  f.vector3("rate.torque_scale_nm", false, &c.rate.torque_scale_nm);
+  f.number("rate.dgyro_cutoff_hz", false, &c.rate.dgyro_cutoff_hz);
+  f.number("mixer.arm_xy_m", false, &c.mixer.arm_xy_m);
+  f.number("mixer.thrust_coefficient", false, &c.mixer.thrust_coefficient);
+  f.number("mixer.torque_coefficient", false, &c.mixer.torque_coefficient);
+  f.number("mixer.min_speed_rad_s", false, &c.mixer.min_speed_rad_s);
+  f.number("mixer.max_speed_rad_s", false, &c.mixer.max_speed_rad_s);
+  f.vector3("l1.A_s", false, &c.l1.A_s);
+  f.number("l1.cutoff1_rad_s", false, &c.l1.cutoff1_rad_s);
+  f.number("l1.cutoff2_rad_s", false, &c.l1.cutoff2_rad_s);
+  f.number("dob.cutoff_rad_s", false, &c.dob.cutoff_rad_s);
+  f.number("dob.accel_cutoff_rad_s", false, &c.dob.accel_cutoff_rad_s);
+  if (!f.ok())
+    return makeError(ErrorCode::kInvalidArgument, f.error());
+  Result<RateMode> m = parseRateMode(mode);
+  if (!m)
+    return makeError(ErrorCode::kInvalidArgument, source + ": key 'mode': " + m.error().message);
+  c.mode = *m;
+  for (const std::string& e : {c.position.validate(), c.attitude.validate(), c.rate.validate(),
+                               c.mixer.validate(), c.l1.validate(), c.dob.validate()}) {
+    if (!e.empty())
+      return makeError(ErrorCode::kInvalidArgument, source + ": " + e);
+  }
+  return c;
+}
+
+Result<ControlParams> loadControlFile(const std::string& path) {
+  std::ifstream in(path);
+  if (!in)
+    return makeError(ErrorCode::kInvalidArgument, "cannot read control config '" + path + "'");
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return parseControlYaml(buffer.str(), path);
+}
+
+}  // namespace flyaware

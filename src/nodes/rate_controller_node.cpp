@@ -1,0 +1,197 @@
+// rate_controller: attitude and angular-rate loops with the mixer, answering each IMU sample with
+// a MotorCommand stamped with its time (lockstep). ~mode selects the PX4 baseline, L1 or DOB
+// augmentation, or IAGS (K_k from SystemInertia, Eq. 11 and 14).
+//
+// Determinism: odometry and SystemInertia are used only once stamped before the IMU sample being
+// answered (they arrived a lockstep round trip ago); the attitude target computed from that
+// odometry is waited for. So every run with the same seed sees the same data.
+#include <nav_msgs/Odometry.h>
+#include <ros/callback_queue.h>
+#include <ros/ros.h>
+#include <sensor_msgs/Imu.h>
+
+#include <deque>
+
+#include "flyaware/AttitudeTarget.h"
+#include "flyaware/MotorCommand.h"
+#include "flyaware/RateControllerStatus.h"
+#include "flyaware/SystemInertia.h"
+#include "flyaware/config/control_yaml.h"
+#include "flyaware/ros/params_ros.h"
+
+namespace flyaware {
+namespace {
+
+// Moves the queued messages stamped before t (or at t, if inclusive) into *latest; true if any.
+template <typename Msg>
+bool absorbBefore(std::deque<Msg>& queue, const ros::Time& t, Msg* latest, bool inclusive = false) {
+  bool any = false;
+  while (!queue.empty() &&
+         (queue.front().header.stamp < t || (inclusive && queue.front().header.stamp == t))) {
+    *latest = queue.front();
+    queue.pop_front();
+    any = true;
+  }
+  return any;
+}
+
+class RateNode {
+ public:
+  RateNode(ros::NodeHandle& nh, ros::NodeHandle& pnh, const PlatformParams& platform,
+           const ControlParams& c)
+      : platform_(platform),
+        c_(c),
+        att_(c.attitude),
+        rate_(c.rate),
+        mixer_(c.mixer),
+        l1_(platform.inertia_kg_m2, c.l1),
+        dob_(platform.inertia_kg_m2, c.dob) {
+    pnh.param("target_timeout_s", target_timeout_s_, 1.0);
+    std::string inertia_topic = "system_inertia";
+    pnh.param("inertia_topic", inertia_topic, inertia_topic);
+    motor_pub_ = nh.advertise<MotorCommand>("motor_command", 10);
+    status_pub_ = nh.advertise<RateControllerStatus>("rate_controller/status", 10);
+    const auto nodelay = ros::TransportHints().tcpNoDelay();
+    odom_sub_ = nh.subscribe<nav_msgs::Odometry>(
+        "mocap/odom", 20, [this](const nav_msgs::OdometryConstPtr& m) { odom_q_.push_back(*m); },
+        {}, nodelay);
+    inertia_sub_ = nh.subscribe<SystemInertia>(
+        inertia_topic, 20, [this](const SystemInertiaConstPtr& m) { inertia_q_.push_back(*m); }, {},
+        nodelay);
+    ros::SubscribeOptions opts = ros::SubscribeOptions::create<AttitudeTarget>(
+        "flight/attitude_target", 20,
+        [this](const AttitudeTargetConstPtr& m) { target_q_.push_back(*m); }, ros::VoidPtr(),
+        &target_queue_);
+    opts.transport_hints = nodelay;
+    target_sub_ = nh.subscribe(opts);
+    imu_sub_ = nh.subscribe("imu/data_raw", 20, &RateNode::onImu, this, nodelay);
+  }
+
+ private:
+  void onImu(const sensor_msgs::Imu& imu) {
+    const ros::Time t = imu.header.stamp;
+    // The first tick may use odometry stamped at it (the simulator holds tick 0 until answered).
+    have_odom_ |= absorbBefore(odom_q_, t, &odom_, !have_answered_);
+    absorbBefore(inertia_q_, t, &inertia_);
+    if (!have_odom_)
+      return;  // nothing to fly on yet: do not answer (lockstep holds)
+    // The attitude target of the latest odometry used: wait for it.
+    const ros::Time expected = odom_.header.stamp;
+    const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(target_timeout_s_);
+    while (ros::ok() && (!have_target_ || target_.header.stamp < expected)) {
+      have_target_ |= absorbBefore(target_q_, expected, &target_, true);
+      if (have_target_ && target_.header.stamp >= expected)
+        break;
+      if (ros::WallTime::now() > deadline)
+        break;
+      target_queue_.callAvailable(ros::WallDuration(0.0005));
+    }
+    if (!have_target_)
+      return;
+    if (target_.header.stamp < expected) {
+      ROS_WARN_THROTTLE(1.0, "rate_controller: no attitude target for t = %.3f s; using the latest",
+                        expected.toSec());
+    }
+    const double dt = have_answered_ ? (t - last_t_).toSec() : 0.002;
+    last_t_ = t;
+    const auto& o = odom_.pose.pose.orientation;
+    const auto& qd = target_.orientation;
+    bool att_ok = true;
+    const Eigen::Vector3d rate_sp =
+        att_.update(Eigen::Quaterniond(o.w, o.x, o.y, o.z),
+                    Eigen::Quaterniond(qd.w, qd.x, qd.y, qd.z), Eigen::Vector3d::Zero(), &att_ok);
+    const Eigen::Vector3d w(imu.angular_velocity.x, imu.angular_velocity.y, imu.angular_velocity.z);
+    Eigen::Vector3d kk = Eigen::Vector3d::Ones();
+    if (c_.mode == RateMode::kIags && !inertia_.header.stamp.isZero()) {
+      kk = Eigen::Vector3d(inertia_.K_k_diag.x, inertia_.K_k_diag.y, inertia_.K_k_diag.z);
+    }
+    const bool landed = target_.thrust_n < 0.3 * platform_.mass_kg * 9.81;
+    Eigen::Vector3d tau = rate_.update(w, rate_sp, dt, landed, kk);
+    if (c_.mode == RateMode::kL1)
+      tau += l1_.update(w, applied_, dt);
+    if (c_.mode == RateMode::kDob)
+      tau += dob_.update(w, applied_, dt);
+    const MixerOutput out = mixer_.mix(target_.thrust_n, tau);
+    rate_.setSaturation(out.saturated_positive, out.saturated_negative);
+    applied_ = out.achieved.tail<3>();
+    MotorCommand cmd;
+    cmd.header.stamp = t;
+    cmd.speed_rad_s.assign(out.speed_rad_s.begin(), out.speed_rad_s.end());
+    motor_pub_.publish(cmd);
+    have_answered_ = true;
+
+    RateControllerStatus st;
+    st.header.stamp = t;
+    st.mode = rateModeName(c_.mode);
+    st.torque_nm.x = tau.x();
+    st.torque_nm.y = tau.y();
+    st.torque_nm.z = tau.z();
+    st.K_k_diag.x = kk.x();
+    st.K_k_diag.y = kk.y();
+    st.K_k_diag.z = kk.z();
+    st.saturated =
+        (out.saturated_positive + out.saturated_negative).sum() > 0 || out.thrust_saturated;
+    st.holding = rate_.status().holding || !att_ok;
+    st.invalid_inputs = rate_.status().invalid_inputs;
+    status_pub_.publish(st);
+    if (st.holding)
+      ROS_WARN_THROTTLE(1.0, "rate_controller: invalid input, holding the last good output");
+  }
+
+  PlatformParams platform_;
+  ControlParams c_;
+  AttitudeController att_;
+  RateController rate_;
+  Mixer mixer_;
+  L1RotationalAugmentation l1_;
+  RotationalDisturbanceObserver dob_;
+  double target_timeout_s_ = 1.0;
+  std::deque<nav_msgs::Odometry> odom_q_;
+  std::deque<SystemInertia> inertia_q_;
+  std::deque<AttitudeTarget> target_q_;
+  nav_msgs::Odometry odom_;
+  SystemInertia inertia_;
+  AttitudeTarget target_;
+  bool have_answered_ = false, have_target_ = false, have_odom_ = false;
+  ros::Time last_t_;
+  Eigen::Vector3d applied_ = Eigen::Vector3d::Zero();
+  ros::CallbackQueue target_queue_;
+  ros::Publisher motor_pub_, status_pub_;
+  ros::Subscriber odom_sub_, inertia_sub_, target_sub_, imu_sub_;
+};
+
+}  // namespace
+}  // namespace flyaware
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "rate_controller");
+  ros::NodeHandle nh, pnh("~");
+  auto platform = flyaware::loadPlatformFromRos(pnh);
+  if (!platform) {
+    ROS_FATAL("rate_controller: %s", platform.error().message.c_str());
+    return 1;
+  }
+  std::string file = flyaware::defaultControlFile();
+  pnh.param("control_file", file, file);
+  auto control = flyaware::loadControlFile(file);
+  if (!control) {
+    ROS_FATAL("rate_controller: parameter '%s': %s", pnh.resolveName("control_file").c_str(),
+              control.error().message.c_str());
+    return 1;
+  }
+  flyaware::ControlParams params = control.value();
+  std::string mode;
+  if (pnh.getParam("mode", mode)) {
+    auto m = flyaware::parseRateMode(mode);
+    if (!m) {
+      ROS_FATAL("rate_controller: parameter '%s': %s", pnh.resolveName("mode").c_str(),
+                m.error().message.c_str());
+      return 1;
+    }
+    params.mode = *m;
+  }
+  ROS_INFO("rate_controller: mode %s", flyaware::rateModeName(params.mode));
+  flyaware::RateNode node(nh, pnh, platform->params, params);
+  ros::spin();
+  return 0;
+}
