@@ -39,7 +39,9 @@ add_library(flyaware_core
   src/core/attitude_controller.cpp
   src/core/position_controller.cpp
   src/core/mixer.cpp
-  src/core/rate_augmentation.cpp)
+  src/core/rate_augmentation.cpp
+  src/core/robustness.cpp
+  src/core/rate_loop.cpp)
 target_link_libraries(flyaware_core PUBLIC Eigen3::Eigen)
 
 # --- Config loaders: ROS-free, yaml-cpp kept out of public headers ---------------------------
@@ -55,7 +57,8 @@ add_library(flyaware_sim
   sim/src/simulator.cpp
   sim/src/offscreen_renderer.cpp
   sim/src/sim_config_yaml.cpp
-  sim/src/hover_controller.cpp)
+  sim/src/hover_controller.cpp
+  sim/src/inprocess_flight.cpp)
 target_include_directories(flyaware_sim PUBLIC sim/include PRIVATE src/config)
 target_compile_definitions(flyaware_sim PRIVATE FLYAWARE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # No GL library is linked: the renderer opens EGL (or, failing that, OSMesa) at run time and
@@ -95,7 +98,7 @@ target_link_libraries(flyaware_sim_bench flyaware_sim)
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   foreach(name delta_kinematics inertia_model platform_params platform_yaml rate_controller
-      attitude_controller position_controller mixer rate_augmentation)
+      attitude_controller position_controller mixer rate_augmentation robustness)
     catkin_add_gtest(test_${name} test/core/test_${name}.cpp)
     target_link_libraries(test_${name} flyaware_config gtest_main)
     target_compile_definitions(test_${name} PRIVATE
@@ -104,6 +107,9 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_simulator sim/test/test_simulator.cpp)
   target_link_libraries(test_simulator flyaware_sim yaml-cpp gtest_main)
   target_compile_definitions(test_simulator PRIVATE FLYAWARE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  catkin_add_gtest(test_closed_loop sim/test/test_closed_loop.cpp)
+  target_link_libraries(test_closed_loop flyaware_sim gtest_main)
+  target_compile_definitions(test_closed_loop PRIVATE FLYAWARE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   catkin_add_gtest(test_urdf sim/test/test_urdf.cpp)
   target_link_libraries(test_urdf flyaware_sim ${catkin_LIBRARIES} gtest_main)
   target_compile_definitions(test_urdf PRIVATE FLYAWARE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -41,11 +41,7 @@ class RateNode {
            const ControlParams& c)
       : platform_(platform),
         c_(c),
-        att_(c.attitude),
-        rate_(c.rate),
-        mixer_(c.mixer),
-        l1_(platform.inertia_kg_m2, c.l1),
-        dob_(platform.inertia_kg_m2, c.dob) {
+        loop_(c.mode, platform.inertia_kg_m2, c.attitude, c.rate, c.mixer, c.l1, c.dob) {
     pnh.param("target_timeout_s", target_timeout_s_, 1.0);
     std::string inertia_topic = "system_inertia";
     pnh.param("inertia_topic", inertia_topic, inertia_topic);
@@ -96,24 +92,16 @@ class RateNode {
     last_t_ = t;
     const auto& o = odom_.pose.pose.orientation;
     const auto& qd = target_.orientation;
-    bool att_ok = true;
-    const Eigen::Vector3d rate_sp =
-        att_.update(Eigen::Quaterniond(o.w, o.x, o.y, o.z),
-                    Eigen::Quaterniond(qd.w, qd.x, qd.y, qd.z), Eigen::Vector3d::Zero(), &att_ok);
     const Eigen::Vector3d w(imu.angular_velocity.x, imu.angular_velocity.y, imu.angular_velocity.z);
     Eigen::Vector3d kk = Eigen::Vector3d::Ones();
     if (c_.mode == RateMode::kIags && !inertia_.header.stamp.isZero()) {
       kk = Eigen::Vector3d(inertia_.K_k_diag.x, inertia_.K_k_diag.y, inertia_.K_k_diag.z);
     }
     const bool landed = target_.thrust_n < 0.3 * platform_.mass_kg * 9.81;
-    Eigen::Vector3d tau = rate_.update(w, rate_sp, dt, landed, kk);
-    if (c_.mode == RateMode::kL1)
-      tau += l1_.update(w, applied_, dt);
-    if (c_.mode == RateMode::kDob)
-      tau += dob_.update(w, applied_, dt);
-    const MixerOutput out = mixer_.mix(target_.thrust_n, tau);
-    rate_.setSaturation(out.saturated_positive, out.saturated_negative);
-    applied_ = out.achieved.tail<3>();
+    const RateLoopOutput r = loop_.update(Eigen::Quaterniond(o.w, o.x, o.y, o.z), Eigen::Quaterniond(qd.w, qd.x, qd.y, qd.z),
+                                          target_.thrust_n, w, kk, dt, landed);
+    const MixerOutput& out = r.mixer;
+    const Eigen::Vector3d& tau = r.torque_demand_nm;
     MotorCommand cmd;
     cmd.header.stamp = t;
     cmd.speed_rad_s.assign(out.speed_rad_s.begin(), out.speed_rad_s.end());
@@ -131,8 +119,8 @@ class RateNode {
     st.K_k_diag.z = kk.z();
     st.saturated =
         (out.saturated_positive + out.saturated_negative).sum() > 0 || out.thrust_saturated;
-    st.holding = rate_.status().holding || !att_ok;
-    st.invalid_inputs = rate_.status().invalid_inputs;
+    st.holding = r.holding;
+    st.invalid_inputs = loop_.rate().status().invalid_inputs;
     status_pub_.publish(st);
     if (st.holding)
       ROS_WARN_THROTTLE(1.0, "rate_controller: invalid input, holding the last good output");
@@ -140,11 +128,7 @@ class RateNode {
 
   PlatformParams platform_;
   ControlParams c_;
-  AttitudeController att_;
-  RateController rate_;
-  Mixer mixer_;
-  L1RotationalAugmentation l1_;
-  RotationalDisturbanceObserver dob_;
+  RateLoop loop_;
   double target_timeout_s_ = 1.0;
   std::deque<nav_msgs::Odometry> odom_q_;
   std::deque<SystemInertia> inertia_q_;
@@ -154,7 +138,6 @@ class RateNode {
   AttitudeTarget target_;
   bool have_answered_ = false, have_target_ = false, have_odom_ = false;
   ros::Time last_t_;
-  Eigen::Vector3d applied_ = Eigen::Vector3d::Zero();
   ros::CallbackQueue target_queue_;
   ros::Publisher motor_pub_, status_pub_;
   ros::Subscriber odom_sub_, inertia_sub_, target_sub_, imu_sub_;

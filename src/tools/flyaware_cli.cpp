@@ -1,6 +1,7 @@
 // `flyaware`: the offline command-line tool (INTERFACES.md). One JSON object on stdout, SI
 // units; bad input prints one "error: ..." line on stderr and exits 2, internal failure exits 1.
 #include <cmath>
+#include <complex>
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
@@ -9,6 +10,7 @@
 #include <string>
 
 #include "cli_args.h"
+#include "flyaware/config/control_yaml.h"
 #include "flyaware/config/platform_yaml.h"
 #include "flyaware/core/delta_kinematics.h"
 #include "flyaware/core/inertia_model.h"
@@ -27,6 +29,8 @@ constexpr const char* kUsage = R"(usage: flyaware SUBCOMMAND [--platform FILE] [
   inertia         --case FILE                           Eq. (6-8), (14): system inertia, K_k
   gain-bounds     [--mass 0.4] [--edge 0.2] [--theta-range lo,hi] [--steps 31]
                                                         worst-case diag(K_k) over the workspace
+  margins         [--control FILE] [--bounds b1,b2,b3] [--bode]
+                                                        rate-loop margins and mu (Eq. 13b)
 The platform is config/platform.yaml unless --platform FILE (or $FLYAWARE_PLATFORM) is given.)";
 
 json toJson(const Eigen::Vector3d& v) {
@@ -200,6 +204,58 @@ json gainBoundsCmd(const Args& args, const PlatformParams& platform) {
           {"theta_range", json::array({range3[0], range3[1]})}};
 }
 
+json marginsCmd(const Args& args, const PlatformParams& platform) {
+  args.allowOnly({"platform", "control", "bounds", "bode"});
+  const std::string file = args.has("control") ? args.text("control") : defaultControlFile();
+  const ControlParams control = orFail(loadControlFile(file));
+  const Eigen::Vector3d bounds = args.has("bounds") ? args.vector3("bounds") : platform.kk_bounds;
+  if ((bounds.array() < 1.0).any()) throw InputError("--bounds must be at least 1");
+  const bool bode = args.has("bode") && args.text("bode") != "false";
+  json axes = json::object();
+  json worst = {{"mu_peak", 0.0}, {"phase_margin_deg", 1e9}};
+  const char* names[] = {"roll", "pitch", "yaw"};
+  for (int i = 0; i < 3; ++i) {
+    const AxisLoop loop = axisLoop(control.rate, platform.inertia_kg_m2, i);
+    const Margins nominal = margins(loop, control.plant);
+    const MuResult mu = muAnalysis(loop, control.plant, bounds[i]);
+    json a = {{"bound", bounds[i]},
+              {"crossover_rad_s", nominal.crossover_rad_s},
+              {"phase_margin_deg", nominal.phase_margin_deg},
+              {"gain_margin_db", nominal.gain_margin_db},
+              {"mu_peak", mu.mu_peak},
+              {"mu_peak_freq", mu.mu_peak_freq_rad_s},
+              {"critical_gain_ratio", mu.critical_gain_ratio},
+              {"critical_phase_margin_deg", mu.critical.phase_margin_deg},
+              {"critical_crossover_rad_s", mu.critical.crossover_rad_s}};
+    if (bode) {
+      json f = json::array(), mag = json::array(), ph = json::array(), mus = json::array();
+      for (std::size_t k = 0; k < mu.freq_rad_s.size(); ++k) {
+        const std::complex<double> L = openLoop(loop, control.plant, mu.freq_rad_s[k], mu.critical_gain_ratio);
+        f.push_back(mu.freq_rad_s[k]);
+        mag.push_back(20.0 * std::log10(std::abs(L)));
+        ph.push_back(std::arg(L) * 180.0 / M_PI);
+        mus.push_back(mu.mu[k]);
+      }
+      a["bode"] = {{"freq_rad_s", f}, {"magnitude_db", mag}, {"phase_deg", ph}, {"mu", mus}};
+    }
+    axes[names[i]] = a;
+    if (mu.mu_peak > worst["mu_peak"].get<double>()) {
+      worst["mu_peak"] = mu.mu_peak;
+      worst["mu_peak_freq"] = mu.mu_peak_freq_rad_s;
+    }
+    if (mu.critical.phase_margin_deg < worst["phase_margin_deg"].get<double>()) {
+      worst["phase_margin_deg"] = mu.critical.phase_margin_deg;
+      worst["crossover_rad_s"] = mu.critical.crossover_rad_s;
+      worst["axis"] = names[i];
+    }
+  }
+  json out = worst;
+  out["axes"] = axes;
+  out["plant"] = {{"K_m", control.plant.K_m}, {"tau_m_s", control.plant.tau_m_s}, {"delay_s", control.plant.delay_s}};
+  out["frequency_range_rad_s"] = json::array({1.0, 600.0});
+  return out;
+}
+
 int run(int argc, char** argv) {
   const Args args(argc, argv);
   const std::string& cmd = args.command();
@@ -222,6 +278,8 @@ int run(int argc, char** argv) {
         return inertiaCmd;
       if (cmd == "gain-bounds")
         return gainBoundsCmd;
+      if (cmd == "margins")
+        return marginsCmd;
       return nullptr;
     }();
     if (!handler)

@@ -146,3 +146,39 @@ TEST(RateControllerTest, ParamsValidateNamesTheField) {
 
 }  // namespace
 }  // namespace flyaware
+
+namespace flyaware {
+namespace {
+
+// Rate loop on one axis with the motor lag of Eq. (12) (tau_m = 30 ms) and 500 Hz sampling:
+// the plant's inertia and the scheduled gain each at 1 or at the bound, all four corners.
+TEST(RateControllerRobustnessTest, WorstCaseInertiaAndGainCornersStayStableWithoutOscillation) {
+  const Eigen::Vector3d bounds(3.52, 3.79, 1.61);
+  for (int corner = 0; corner < 4; ++corner) {
+    const Eigen::Vector3d inertia_scale = (corner & 1) ? bounds : Eigen::Vector3d::Ones();
+    const Eigen::Vector3d kk = (corner & 2) ? bounds : Eigen::Vector3d::Ones();
+    RateController ctl;
+    const Eigen::Vector3d J = kJa.cwiseProduct(inertia_scale);
+    Eigen::Vector3d w = Eigen::Vector3d::Zero(), tau = Eigen::Vector3d::Zero();
+    const Eigen::Vector3d sp(0.5, 0.5, 0.5);
+    double peak = 0.0, late_dev = 0.0;
+    Eigen::Vector3i crossings = Eigen::Vector3i::Zero();
+    Eigen::Vector3d last_err = sp;
+    for (int k = 0; k < 2500; ++k) {  // 5 s
+      const Eigen::Vector3d cmd = ctl.update(w, sp, kDt, false, kk);
+      tau += (1.0 - std::exp(-kDt / 0.03)) * (cmd - tau);  // G_m, Eq. (12)
+      w += kDt * tau.cwiseQuotient(J);
+      peak = std::max(peak, w.cwiseAbs().maxCoeff());
+      const Eigen::Vector3d err = sp - w;
+      for (int i = 0; i < 3; ++i) crossings[i] += (err[i] * last_err[i] < 0.0 && std::abs(err[i]) > 1e-3);
+      last_err = err;
+      if (k > 2000) late_dev = std::max(late_dev, err.cwiseAbs().maxCoeff());
+    }
+    EXPECT_LT(peak, 0.5 * 1.6) << "corner " << corner;              // bounded overshoot
+    EXPECT_LE(crossings.maxCoeff(), 3) << "corner " << corner;      // no sustained oscillation
+    EXPECT_LT(late_dev, 0.03) << "corner " << corner;               // converging, not diverging
+  }
+}
+
+}  // namespace
+}  // namespace flyaware

@@ -8,12 +8,11 @@
 #include "flyaware/core/position_controller.h"
 #include "flyaware/core/rate_augmentation.h"
 #include "flyaware/core/rate_controller.h"
+#include "flyaware/core/rate_loop.h"
 #include "flyaware/core/result.h"
+#include "flyaware/core/robustness.h"
 
 namespace flyaware {
-
-/// The rate-loop variant: the PX4 baseline, L1 or DOB augmentation, or IAGS (Eq. 11, 14).
-enum class RateMode { kPx4, kL1, kDob, kIags };
 
 Result<RateMode> parseRateMode(const std::string& name);
 const char* rateModeName(RateMode mode);
@@ -26,6 +25,7 @@ struct ControlParams {
   MixerParams mixer;
   L1Params l1;
   DobParams dob;
+  ActuatorModel plant;  ///< G_m of Eq. (12), from system identification
 };
 
 Result<ControlParams> loadControlFile(const std::string& path);

@@ -58,6 +58,11 @@
       <inertial pos="0 0 0" mass="0.4" diaginertia="2.045803e-04 2.045803e-04 4.050000e-04"/>
       <geom name="iron_disc_400g" class="object" type="cylinder" size="0.0450 0.0040" rgba="0.50 0.50 0.55 1"/>
     </body>
+    <body name="payload_envelope_400g" pos="-6.40 -10 0.1010">
+      <freejoint name="payload_envelope_400g_free"/>
+      <inertial pos="0 0 0" mass="0.4" diaginertia="2.666667e-03 2.666667e-03 2.666667e-03"/>
+      <geom name="payload_envelope_400g" class="object" type="box" size="0.1000 0.1000 0.1000" rgba="0.35 0.65 0.35 1"/>
+    </body>
   </worldbody>
   <equality>
     <weld name="suction_solid_plastic_box" body1="end_effector" body2="solid_plastic_box" active="false"/>
@@ -69,5 +74,6 @@
     <weld name="suction_extinguisher_box" body1="end_effector" body2="extinguisher_box" active="false"/>
     <weld name="suction_coke_can" body1="end_effector" body2="coke_can" active="false"/>
     <weld name="suction_iron_disc_400g" body1="end_effector" body2="iron_disc_400g" active="false"/>
+    <weld name="suction_payload_envelope_400g" body1="end_effector" body2="payload_envelope_400g" active="false"/>
   </equality>
 </mujoco>

@@ -68,3 +68,10 @@ objects:
     color: gray
     description: a gray iron disc
     source: paper Table II payload; steel 7870 kg/m^3, 90 mm diameter gives 7.9 mm thickness
+  payload_envelope_400g:
+    shape: box
+    size_m: [0.200, 0.200, 0.200]
+    mass_kg: 0.400
+    color: green
+    description: a green foam cube with a steel core
+    source: the paper's payload envelope (heaviest 400 g inside 20 x 20 x 20 cm, Table I), the worst case for K_k

@@ -151,32 +151,39 @@ class SimNode {
     sim_->setSuction(msg.data);
   }
 
+  // True when every lockstep participant has answered tick `want`: the rate loop always, the
+  // arm (with ~lockstep_servo) on its joint-state ticks.
+  bool answered(const ros::Time& want) const {
+    if (!have_command_ || last_command_stamp_ < want) return false;
+    const bool servo_due = lockstep_servo_ && sim_->tick() % 5 == 0;
+    return !servo_due || (have_servo_ && last_servo_stamp_ >= want);
+  }
+
   void waitForCommand() {
     const ros::Time want = stamp_;
-    const auto deadline =
-        std::chrono::steady_clock::now() + std::chrono::duration<double>(lockstep_timeout_s_);
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(lockstep_timeout_s_);
     auto republish = std::chrono::steady_clock::now() + std::chrono::milliseconds(500);
     while (ros::ok()) {
       ros::getGlobalCallbackQueue()->callAvailable(ros::WallDuration(0.0005));
-      if (have_command_ && last_command_stamp_ >= want)
+      if (answered(want)) {
+        started_ = true;
         return;
+      }
       const auto now = std::chrono::steady_clock::now();
-      if (!have_command_ && now > republish) {
-        // No controller yet: repeat this tick's clock, odometry and IMU so that a controller
-        // that joins late starts from the same tick with the same data.
+      if (!started_ && now > republish) {
+        // Not every participant is up yet: repeat the first tick's data so that one joining
+        // late starts from the same tick with the same data.
         clock_pub_.publish(last_clock_);
-        if (last_mocap_.header.stamp == stamp_)
-          mocap_pub_.publish(last_mocap_);
+        if (last_joints_.header.stamp == stamp_) joint_pub_.publish(last_joints_);
+        if (last_mocap_.header.stamp == stamp_) mocap_pub_.publish(last_mocap_);
         imu_pub_.publish(last_imu_);
         republish = now + std::chrono::milliseconds(500);
         continue;
       }
-      if (have_command_ && now > deadline) {
+      if (started_ && now > deadline) {
         ++timeouts_;
-        ROS_WARN_THROTTLE(
-            1.0,
-            "mujoco_sim: no motor command for t = %.4f s within %.1f s; advancing with the last",
-            want.toSec(), lockstep_timeout_s_);
+        ROS_WARN_THROTTLE(1.0, "mujoco_sim: tick t = %.4f s not answered within %.1f s; advancing with the last commands",
+                          want.toSec(), lockstep_timeout_s_);
         return;
       }
     }
@@ -223,6 +230,7 @@ class SimNode {
     js.velocity = {v[0], v[1], v[2], 0.0, 0.0, 0.0};
     js.effort = {f[0], f[1], f[2], 0.0, 0.0, 0.0};
     joint_pub_.publish(js);
+    last_joints_ = js;
 
     nav_msgs::Odometry odom;
     odom.header.stamp = stamp_;
@@ -370,6 +378,8 @@ class SimNode {
   rosgraph_msgs::Clock last_clock_;
   sensor_msgs::Imu last_imu_;
   nav_msgs::Odometry last_mocap_;
+  sensor_msgs::JointState last_joints_;
+  bool started_ = false;
   bool have_command_ = false, suction_on_ = false, lockstep_servo_ = false, have_servo_ = false;
   ros::Time last_servo_stamp_;
   std::uint32_t timeouts_ = 0;
