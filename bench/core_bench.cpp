@@ -7,6 +7,7 @@
 
 #include "flyaware/core/delta_kinematics.h"
 #include "flyaware/core/inertia_model.h"
+#include "flyaware/core/rate_controller.h"
 
 namespace {
 
@@ -60,6 +61,18 @@ void BM_InertiaAndGainUpdate(benchmark::State& state) {
     benchmark::DoNotOptimize(model.update(thetaAt(i++), payload));
 }
 BENCHMARK(BM_InertiaAndGainUpdate);
+
+void BM_RateControllerUpdate(benchmark::State& state) {
+  flyaware::RateController ctl;
+  const Eigen::Vector3d kk(2.4, 2.2, 1.0);
+  std::int64_t i = 0;
+  for (auto _ : state) {
+    const double s = 0.001 * static_cast<double>(i++ % 100);
+    benchmark::DoNotOptimize(ctl.update(Eigen::Vector3d(s, -s, 0.5 * s),
+                                        Eigen::Vector3d(0.2, 0.1, -0.1), 0.002, false, kk));
+  }
+}
+BENCHMARK(BM_RateControllerUpdate);
 
 // Baseline: Newton's method on |p + r u_i - elbow_i|^2 = l^2 from the workspace centre.
 void BM_BaselineNewtonForward(benchmark::State& state) {

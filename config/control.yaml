@@ -34,6 +34,6 @@ dob:
   cutoff_rad_s: 15.0
   accel_cutoff_rad_s: 60.0
 plant:                      # G_m(s) = K_m / (tau_m s + 1) of Eq. (12) with the loop delay, for
-  K_m: 1.0                  # the robustness analysis; identified from a chirp in the simulator
-  tau_m_s: 0.030            # (scripts/experiment sysid)
+  K_m: 0.994                # the robustness analysis; identified from a chirp in the simulator
+  tau_m_s: 0.0294           # (scripts/experiment sysid: K_m 0.994, tau_m 29.4 ms on all axes)
   delay_s: 0.002            # one control tick

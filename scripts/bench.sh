@@ -20,3 +20,20 @@ echo "== simulator: real-time factor, render and physics cost (medians of 5 runs
 echo
 echo "== experiment sim-check (10 s hover through ROS, lockstep) =="
 "$here/scripts/experiment" sim-check --seed 1 | tee "$results/sim_check.json"
+
+echo
+echo "== rate-loop robustness (paper's bounds) and Bode plot =="
+"$here/scripts/flyaware" margins --bode true > "$results/margins.json"
+/usr/bin/python3 -c "import json; d=json.load(open('$results/margins.json')); d.pop('axes'); print(json.dumps(d))"
+/usr/bin/python3 "$here/scripts/plot_bode.py" "$results/margins.json" "$results/bode.png"
+
+echo
+echo "== system identification of G_m (Eq. 12) =="
+"$here/scripts/experiment" sysid | tee "$results/sysid.json" | /usr/bin/python3 -c "import json,sys; d=json.load(sys.stdin); print('K_m %.3f tau_m %.4f s' % (d['K_m'], d['tau_m_s']))"
+
+echo
+echo "== Table II hover benchmark (9 objects per controller) =="
+for c in px4 l1 dob iags; do
+  "$here/scripts/experiment" hover --controller "$c" > "$results/hover_$c.json"
+  /usr/bin/python3 -c "import json; d=json.load(open('$results/hover_$c.json')); print('%-5s pos RMSE %.4f max %.4f m, roll RMSE %.4f max %.4f rad' % ('$c', d['pos_rmse_m'], d['pos_max_m'], d['roll_rmse_rad'], d['roll_max_rad']))"
+done

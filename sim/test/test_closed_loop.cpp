@@ -9,8 +9,8 @@
 #include "flyaware/config/control_yaml.h"
 #include "flyaware/config/platform_yaml.h"
 #include "flyaware/core/inertia_model.h"
-#include "flyaware/sim/sim_config_yaml.h"
 #include "flyaware/sim/inprocess_flight.h"
+#include "flyaware/sim/sim_config_yaml.h"
 #include "flyaware/sim/simulator.h"
 
 namespace flyaware::sim {
@@ -34,7 +34,8 @@ Flight fly(RateMode mode) {
   c.object_attached = true;
   c.initial_theta_rad = Eigen::Vector3d::Constant(0.25);
   c.initial_position_m = Eigen::Vector3d(0.0, 0.0, 1.5);
-  c.initial_rotor_speed_rad_s = std::sqrt((platform.mass_kg + 0.4) * 9.81 / (4 * c.motor.thrust_coefficient));
+  c.initial_rotor_speed_rad_s =
+      std::sqrt((platform.mass_kg + 0.4) * 9.81 / (4 * c.motor.thrust_coefficient));
   auto sim = Simulator::create(c, platform).value();
   sim->setServoCommand(c.initial_theta_rad, Eigen::Vector3d::Zero());
   ControlParams params = control;
@@ -46,12 +47,15 @@ Flight fly(RateMode mode) {
   FlatReference ref;
   ref.p = Eigen::Vector3d(0.0, 0.0, 1.5);
   while (sim->time() < 8.0) {
-    if (sim->time() > 2.0) ref.p = Eigen::Vector3d(0.5, 0.0, 1.5);
+    if (sim->time() > 2.0)
+      ref.p = Eigen::Vector3d(0.5, 0.0, 1.5);
     flight.setReference(ref);
     flight.tick();
     out.kk_used = flight.gainSchedule();
     const GroundTruth g = sim->groundTruth();
-    out.max_tilt = std::max(out.max_tilt, std::acos(std::clamp((g.orientation * Eigen::Vector3d::UnitZ()).z(), -1.0, 1.0)));
+    out.max_tilt =
+        std::max(out.max_tilt,
+                 std::acos(std::clamp((g.orientation * Eigen::Vector3d::UnitZ()).z(), -1.0, 1.0)));
     if (sim->time() > 6.0) {
       rate_sq += g.angular_velocity_rad_s.squaredNorm();
       ++late;

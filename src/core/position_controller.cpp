@@ -35,7 +35,11 @@ ThrustAttitude PositionController::update(const Eigen::Vector3d& p, const Eigen:
   }
   const Eigen::Vector3d e_p = ref.p - p;
   if (integrate && dt > 0.0) {
-    integral_ += e_p * dt;
+    // Quasi-static only: a hover under an unknown load integrates, a manoeuvre does not.
+    if (v.norm() < params_.integral_speed_window_m_s &&
+        ref.v.norm() < params_.integral_speed_window_m_s) {
+      integral_ += e_p * dt;
+    }
     const Eigen::Vector3d i_term = params_.K_int.cwiseProduct(integral_);
     if (i_term.norm() > params_.integral_limit_m_s)
       integral_ *= params_.integral_limit_m_s / i_term.norm();

@@ -9,7 +9,9 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 using cd = std::complex<double>;
 
-double phaseDeg(const cd& z) { return std::arg(z) * 180.0 / kPi; }
+double phaseDeg(const cd& z) {
+  return std::arg(z) * 180.0 / kPi;
+}
 
 }  // namespace
 
@@ -27,12 +29,13 @@ AxisLoop axisLoop(const RateControlParams& r, const Eigen::Matrix3d& J_a, int ax
 cd openLoop(const AxisLoop& l, const ActuatorModel& a, double w, double ratio) {
   const cd s(0.0, w);
   const cd pid = l.P_nm + l.I_nm / s + l.D_nm * s / (s / l.d_cutoff_rad_s + 1.0);  // Eq. (10)
-  const cd gm = a.K_m / (a.tau_m_s * s + 1.0) * std::exp(-s * a.delay_s);           // Eq. (12)
-  const cd gd = 1.0 / (l.inertia_kg_m2 * s);                                        // Eq. (13)
-  return ratio * pid * gm * gd;                                                      // Eq. (13b)
+  const cd gm = a.K_m / (a.tau_m_s * s + 1.0) * std::exp(-s * a.delay_s);          // Eq. (12)
+  const cd gd = 1.0 / (l.inertia_kg_m2 * s);                                       // Eq. (13)
+  return ratio * pid * gm * gd;                                                    // Eq. (13b)
 }
 
-Margins margins(const AxisLoop& l, const ActuatorModel& a, double ratio, double w_min, double w_max) {
+Margins margins(const AxisLoop& l, const ActuatorModel& a, double ratio, double w_min,
+                double w_max) {
   Margins m;
   m.gain_margin_db = 1e9;
   const int n = 20000;
@@ -45,8 +48,10 @@ Margins margins(const AxisLoop& l, const ActuatorModel& a, double ratio, double 
     const double w = w_min * std::pow(w_max / w_min, static_cast<double>(i) / n);
     const cd L = openLoop(l, a, w, ratio);
     double phase = phaseDeg(L) + unwrap;
-    while (phase - prev_phase > 180.0) phase -= 360.0, unwrap -= 360.0;
-    while (phase - prev_phase < -180.0) phase += 360.0, unwrap += 360.0;
+    while (phase - prev_phase > 180.0)
+      phase -= 360.0, unwrap -= 360.0;
+    while (phase - prev_phase < -180.0)
+      phase += 360.0, unwrap += 360.0;
     if (!found_c && std::abs(prev) >= 1.0 && std::abs(L) < 1.0) {
       const double f = (std::abs(prev) - 1.0) / (std::abs(prev) - std::abs(L));
       m.crossover_rad_s = prev_w + f * (w - prev_w);
@@ -67,7 +72,8 @@ Margins margins(const AxisLoop& l, const ActuatorModel& a, double ratio, double 
   return m;
 }
 
-MuResult muAnalysis(const AxisLoop& l, const ActuatorModel& a, double bound, double w_min, double w_max, int points) {
+MuResult muAnalysis(const AxisLoop& l, const ActuatorModel& a, double bound, double w_min,
+                    double w_max, int points) {
   MuResult r;
   const double lo = 1.0 / bound, hi = bound;
   const double r0 = 0.5 * (lo + hi), wgt = (hi - lo) / (hi + lo);
@@ -94,13 +100,16 @@ MuResult muAnalysis(const AxisLoop& l, const ActuatorModel& a, double bound, dou
   return r;
 }
 
-std::vector<cd> estimateFrequencyResponse(const std::vector<double>& u, const std::vector<double>& y, double dt,
+std::vector<cd> estimateFrequencyResponse(const std::vector<double>& u,
+                                          const std::vector<double>& y, double dt,
                                           const std::vector<double>& freqs, int segment) {
   std::vector<cd> G(freqs.size(), cd(0.0, 0.0));
   const int n = static_cast<int>(std::min(u.size(), y.size()));
-  if (segment < 16 || n < segment) return G;
+  if (segment < 16 || n < segment)
+    return G;
   std::vector<double> window(segment);
-  for (int k = 0; k < segment; ++k) window[k] = 0.5 - 0.5 * std::cos(2.0 * kPi * k / (segment - 1));
+  for (int k = 0; k < segment; ++k)
+    window[k] = 0.5 - 0.5 * std::cos(2.0 * kPi * k / (segment - 1));
   for (std::size_t f = 0; f < freqs.size(); ++f) {
     cd Suy(0.0, 0.0), Suu(0.0, 0.0);
     for (int start = 0; start + segment <= n; start += segment / 2) {
@@ -132,7 +141,8 @@ ActuatorModel fitFirstOrder(const std::vector<double>& freqs, const std::vector<
     }
     const double K = num.real() / den;
     double cost = 0.0;
-    for (std::size_t i = 0; i < freqs.size(); ++i) cost += std::norm(G[i] - K / cd(1.0, freqs[i] * tau));
+    for (std::size_t i = 0; i < freqs.size(); ++i)
+      cost += std::norm(G[i] - K / cd(1.0, freqs[i] * tau));
     if (cost < best_cost) {
       best_cost = cost;
       best.K_m = K;

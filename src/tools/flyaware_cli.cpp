@@ -209,7 +209,8 @@ json marginsCmd(const Args& args, const PlatformParams& platform) {
   const std::string file = args.has("control") ? args.text("control") : defaultControlFile();
   const ControlParams control = orFail(loadControlFile(file));
   const Eigen::Vector3d bounds = args.has("bounds") ? args.vector3("bounds") : platform.kk_bounds;
-  if ((bounds.array() < 1.0).any()) throw InputError("--bounds must be at least 1");
+  if ((bounds.array() < 1.0).any())
+    throw InputError("--bounds must be at least 1");
   const bool bode = args.has("bode") && args.text("bode") != "false";
   json axes = json::object();
   json worst = {{"mu_peak", 0.0}, {"phase_margin_deg", 1e9}};
@@ -230,7 +231,8 @@ json marginsCmd(const Args& args, const PlatformParams& platform) {
     if (bode) {
       json f = json::array(), mag = json::array(), ph = json::array(), mus = json::array();
       for (std::size_t k = 0; k < mu.freq_rad_s.size(); ++k) {
-        const std::complex<double> L = openLoop(loop, control.plant, mu.freq_rad_s[k], mu.critical_gain_ratio);
+        const std::complex<double> L =
+            openLoop(loop, control.plant, mu.freq_rad_s[k], mu.critical_gain_ratio);
         f.push_back(mu.freq_rad_s[k]);
         mag.push_back(20.0 * std::log10(std::abs(L)));
         ph.push_back(std::arg(L) * 180.0 / M_PI);
@@ -251,7 +253,9 @@ json marginsCmd(const Args& args, const PlatformParams& platform) {
   }
   json out = worst;
   out["axes"] = axes;
-  out["plant"] = {{"K_m", control.plant.K_m}, {"tau_m_s", control.plant.tau_m_s}, {"delay_s", control.plant.delay_s}};
+  out["plant"] = {{"K_m", control.plant.K_m},
+                  {"tau_m_s", control.plant.tau_m_s},
+                  {"delay_s", control.plant.delay_s}};
   out["frequency_range_rad_s"] = json::array({1.0, 600.0});
   return out;
 }

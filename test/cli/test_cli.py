@@ -97,6 +97,18 @@ class CliContractTest(unittest.TestCase):
         out = ok("inertia", "--platform", path, "--case", write('{"theta": [0.5, 0.5, 0.5]}', ".json"))
         self.assertEqual(out["mass"], 2.0)
 
+    def test_margins(self):
+        out = ok("margins")
+        for key in ("mu_peak", "mu_peak_freq", "phase_margin_deg", "crossover_rad_s", "axes"):
+            self.assertIn(key, out)
+        self.assertEqual(sorted(out["axes"]), ["pitch", "roll", "yaw"])
+        self.assertLess(out["mu_peak"], 1.0)  # the paper's bounds are verified
+        self.assertGreater(out["phase_margin_deg"], 45.0)
+        wider = ok("margins", "--bounds", "7.0,6.3,1.6")
+        self.assertGreater(wider["mu_peak"], out["mu_peak"])
+        bode = ok("margins", "--bode", "true")["axes"]["roll"]["bode"]
+        self.assertEqual(len(bode["freq_rad_s"]), len(bode["mu"]))
+
     def test_bad_input_exits_2_with_one_error_line(self):
         self.assertBadInput("delta-fk", "--theta", "0.1,nan,0.2")
         self.assertBadInput("delta-fk", "--theta", "0.1,0.2")
@@ -118,6 +130,8 @@ class CliContractTest(unittest.TestCase):
         line = self.assertBadInput("delta-fk", "--theta", "0,0,0", "--platform", write("mass_kg: [1\n", ".yaml"))
         self.assertIn("malformed", line)
         self.assertBadInput("no-such-command")
+        self.assertBadInput("margins", "--bounds", "0.5,1,1")
+        self.assertBadInput("margins", "--control", "/nonexistent/control.yaml")
         self.assertBadInput("delta-fk", "--bogus", "1")
 
 

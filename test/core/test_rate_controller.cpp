@@ -170,13 +170,15 @@ TEST(RateControllerRobustnessTest, WorstCaseInertiaAndGainCornersStayStableWitho
       w += kDt * tau.cwiseQuotient(J);
       peak = std::max(peak, w.cwiseAbs().maxCoeff());
       const Eigen::Vector3d err = sp - w;
-      for (int i = 0; i < 3; ++i) crossings[i] += (err[i] * last_err[i] < 0.0 && std::abs(err[i]) > 1e-3);
+      for (int i = 0; i < 3; ++i)
+        crossings[i] += (err[i] * last_err[i] < 0.0 && std::abs(err[i]) > 1e-3);
       last_err = err;
-      if (k > 2000) late_dev = std::max(late_dev, err.cwiseAbs().maxCoeff());
+      if (k > 2000)
+        late_dev = std::max(late_dev, err.cwiseAbs().maxCoeff());
     }
-    EXPECT_LT(peak, 0.5 * 1.6) << "corner " << corner;              // bounded overshoot
-    EXPECT_LE(crossings.maxCoeff(), 3) << "corner " << corner;      // no sustained oscillation
-    EXPECT_LT(late_dev, 0.03) << "corner " << corner;               // converging, not diverging
+    EXPECT_LT(peak, 0.5 * 1.6) << "corner " << corner;          // bounded overshoot
+    EXPECT_LE(crossings.maxCoeff(), 3) << "corner " << corner;  // no sustained oscillation
+    EXPECT_LT(late_dev, 0.03) << "corner " << corner;           // converging, not diverging
   }
 }
 

@@ -46,7 +46,8 @@ TEST(RobustnessTest, SchedulingTheGainWithTheInertiaLeavesTheLoopUnchanged) {
 TEST(RobustnessTest, MuBelowOneOverTheBoundsForTheDefaultGains) {
   const Eigen::Vector3d bounds(3.52, 3.79, 1.61);
   for (int axis = 0; axis < 3; ++axis) {
-    const MuResult r = muAnalysis(axisLoop(RateControlParams(), kJa, axis), ActuatorModel(), bounds[axis]);
+    const MuResult r =
+        muAnalysis(axisLoop(RateControlParams(), kJa, axis), ActuatorModel(), bounds[axis]);
     EXPECT_LT(r.mu_peak, 1.0) << "axis " << axis;
     EXPECT_GT(r.critical.phase_margin_deg, 30.0) << "axis " << axis;
   }
@@ -68,7 +69,8 @@ TEST(RobustnessTest, FrequencyResponseEstimateAndFitRecoverAFirstOrderSystem) {
     y.push_back(state + noise(rng));
   }
   std::vector<double> freqs;
-  for (double w = 5.0; w < 200.0; w *= 1.15) freqs.push_back(w);
+  for (double w = 5.0; w < 200.0; w *= 1.15)
+    freqs.push_back(w);
   const auto G = estimateFrequencyResponse(u, y, dt, freqs, 2048);
   const ActuatorModel fit = fitFirstOrder(freqs, G);
   EXPECT_NEAR(fit.K_m, K, 0.05);

@@ -14,7 +14,10 @@ struct PositionControlParams {
   Eigen::Vector3d K_int =
       Eigen::Vector3d(0.5, 0.5, 1.0);  ///< integral of the position error [1/s^3]
   double integral_limit_m_s = 2.0;     ///< |K_int int(e)| bound [m/s^2]
-  double max_tilt_rad = 0.6;           ///< tilt limit of the thrust vector
+  /// Integrate only while the vehicle and the reference are slower than this (quasi-static): a
+  /// sag under an unknown load is integrated away, a manoeuvre does not wind the integrator [m/s].
+  double integral_speed_window_m_s = 0.3;
+  double max_tilt_rad = 0.6;  ///< tilt limit of the thrust vector
   double min_thrust_n = 1.0, max_thrust_n = 40.0;
   double g = 9.81;
 

@@ -27,12 +27,14 @@ struct RateLoopOutput {
 class RateLoop {
  public:
   RateLoop(RateMode mode, const Eigen::Matrix3d& J_a, const AttitudeControlParams& attitude,
-           const RateControlParams& rate, const MixerParams& mixer, const L1Params& l1, const DobParams& dob);
+           const RateControlParams& rate, const MixerParams& mixer, const L1Params& l1,
+           const DobParams& dob);
 
   /// Attitude q (world <- base), target q_des and thrust [N], gyro [rad/s], schedule diag(K_k)
   /// (used in IAGS mode only), dt [s]; `injection_nm` is added to the torque demand.
-  RateLoopOutput update(const Eigen::Quaterniond& q, const Eigen::Quaterniond& q_des, double thrust_n,
-                        const Eigen::Vector3d& gyro_rad_s, const Eigen::Vector3d& kk_diag, double dt, bool landed,
+  RateLoopOutput update(const Eigen::Quaterniond& q, const Eigen::Quaterniond& q_des,
+                        double thrust_n, const Eigen::Vector3d& gyro_rad_s,
+                        const Eigen::Vector3d& kk_diag, double dt, bool landed,
                         const Eigen::Vector3d& injection_nm = Eigen::Vector3d::Zero());
 
   RateMode mode() const { return mode_; }

@@ -154,14 +154,16 @@ class SimNode {
   // True when every lockstep participant has answered tick `want`: the rate loop always, the
   // arm (with ~lockstep_servo) on its joint-state ticks.
   bool answered(const ros::Time& want) const {
-    if (!have_command_ || last_command_stamp_ < want) return false;
+    if (!have_command_ || last_command_stamp_ < want)
+      return false;
     const bool servo_due = lockstep_servo_ && sim_->tick() % 5 == 0;
     return !servo_due || (have_servo_ && last_servo_stamp_ >= want);
   }
 
   void waitForCommand() {
     const ros::Time want = stamp_;
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(lockstep_timeout_s_);
+    const auto deadline =
+        std::chrono::steady_clock::now() + std::chrono::duration<double>(lockstep_timeout_s_);
     auto republish = std::chrono::steady_clock::now() + std::chrono::milliseconds(500);
     while (ros::ok()) {
       ros::getGlobalCallbackQueue()->callAvailable(ros::WallDuration(0.0005));
@@ -174,15 +176,19 @@ class SimNode {
         // Not every participant is up yet: repeat the first tick's data so that one joining
         // late starts from the same tick with the same data.
         clock_pub_.publish(last_clock_);
-        if (last_joints_.header.stamp == stamp_) joint_pub_.publish(last_joints_);
-        if (last_mocap_.header.stamp == stamp_) mocap_pub_.publish(last_mocap_);
+        if (last_joints_.header.stamp == stamp_)
+          joint_pub_.publish(last_joints_);
+        if (last_mocap_.header.stamp == stamp_)
+          mocap_pub_.publish(last_mocap_);
         imu_pub_.publish(last_imu_);
         republish = now + std::chrono::milliseconds(500);
         continue;
       }
       if (started_ && now > deadline) {
         ++timeouts_;
-        ROS_WARN_THROTTLE(1.0, "mujoco_sim: tick t = %.4f s not answered within %.1f s; advancing with the last commands",
+        ROS_WARN_THROTTLE(1.0,
+                          "mujoco_sim: tick t = %.4f s not answered within %.1f s; advancing with "
+                          "the last commands",
                           want.toSec(), lockstep_timeout_s_);
         return;
       }
