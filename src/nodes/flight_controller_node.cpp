@@ -104,12 +104,9 @@ int main(int argc, char** argv) {
     ROS_FATAL("flight_controller: %s", platform.error().message.c_str());
     return 1;
   }
-  std::string file = flyaware::defaultControlFile();
-  pnh.param("control_file", file, file);
-  auto control = flyaware::loadControlFile(file);
+  auto control = flyaware::loadControlFromRos(pnh);
   if (!control) {
-    ROS_FATAL("flight_controller: parameter '%s': %s", pnh.resolveName("control_file").c_str(),
-              control.error().message.c_str());
+    ROS_FATAL("flight_controller: %s", control.error().message.c_str());
     return 1;
   }
   flyaware::FlightNode node(nh, pnh, platform->params, *control);

@@ -155,25 +155,12 @@ int main(int argc, char** argv) {
     ROS_FATAL("rate_controller: %s", platform.error().message.c_str());
     return 1;
   }
-  std::string file = flyaware::defaultControlFile();
-  pnh.param("control_file", file, file);
-  auto control = flyaware::loadControlFile(file);
+  auto control = flyaware::loadControlFromRos(pnh);
   if (!control) {
-    ROS_FATAL("rate_controller: parameter '%s': %s", pnh.resolveName("control_file").c_str(),
-              control.error().message.c_str());
+    ROS_FATAL("rate_controller: %s", control.error().message.c_str());
     return 1;
   }
-  flyaware::ControlParams params = control.value();
-  std::string mode;
-  if (pnh.getParam("mode", mode)) {
-    auto m = flyaware::parseRateMode(mode);
-    if (!m) {
-      ROS_FATAL("rate_controller: parameter '%s': %s", pnh.resolveName("mode").c_str(),
-                m.error().message.c_str());
-      return 1;
-    }
-    params.mode = *m;
-  }
+  const flyaware::ControlParams params = control.value();
   ROS_INFO("rate_controller: mode %s", flyaware::rateModeName(params.mode));
   flyaware::RateNode node(nh, pnh, platform->params, params);
   ros::spin();

@@ -19,4 +19,24 @@ Result<LoadedPlatform> loadPlatformFromRos(const ros::NodeHandle& private_nh) {
   return loaded;
 }
 
+Result<ControlParams> loadControlFromRos(const ros::NodeHandle& pnh) {
+  std::string file = defaultControlFile();
+  pnh.param("control_file", file, file);
+  Result<ControlParams> c = loadControlFile(file);
+  if (!c) {
+    return makeError(c.error().code,
+                     "parameter '" + pnh.resolveName("control_file") + "': " + c.error().message);
+  }
+  ControlParams params = c.value();
+  std::string mode;
+  if (pnh.getParam("mode", mode)) {
+    Result<RateMode> m = parseRateMode(mode);
+    if (!m)
+      return makeError(m.error().code,
+                       "parameter '" + pnh.resolveName("mode") + "': " + m.error().message);
+    params.mode = *m;
+  }
+  return params;
+}
+
 }  // namespace flyaware

@@ -6,20 +6,13 @@
 
 #include <functional>
 
+#include "wait_for.h"
+
 #include "flyaware/MotorCommand.h"
 
 namespace {
 
-bool waitFor(const std::function<bool()>& done, double wall_timeout_s) {
-  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(wall_timeout_s);
-  while (ros::ok() && ros::WallTime::now() < deadline) {
-    ros::spinOnce();
-    if (done())
-      return true;
-    ros::WallDuration(0.001).sleep();
-  }
-  return done();
-}
+using flyaware::test::waitFor;
 
 TEST(SimLockstepTest, OneTickPerCommand) {
   ros::NodeHandle nh;

@@ -12,21 +12,13 @@
 #include <cmath>
 #include <functional>
 
+#include "wait_for.h"
+
 #include "flyaware/SimStatus.h"
 
 namespace {
 
-// Spins until `done` holds or `wall_timeout_s` passes; true if it held.
-bool waitFor(const std::function<bool()>& done, double wall_timeout_s) {
-  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(wall_timeout_s);
-  while (ros::ok() && ros::WallTime::now() < deadline) {
-    ros::spinOnce();
-    if (done())
-      return true;
-    ros::WallDuration(0.001).sleep();
-  }
-  return done();
-}
+using flyaware::test::waitFor;
 
 class SimNodeTest : public ::testing::Test {
  protected:
