@@ -1,0 +1,125 @@
+// Post-grasp adaptation (paper Sec. III-B): the DOB external force, grasp and release detection,
+// the DOBm mass observer (Eq. 4) with MoI scaling (Eq. 5), and in-situ thrust calibration.
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <string>
+
+namespace flyaware {
+
+/// One synchronized sample of what the observers need (100 Hz).
+struct ThrustSample {
+  double time_s = 0.0;
+  Eigen::Vector3d specific_force_b = Eigen::Vector3d::Zero();  ///< IMU accelerometer, body [m/s^2]
+  Eigen::Matrix3d R_wb = Eigen::Matrix3d::Identity();          ///< attitude, world <- body
+  std::array<double, 4> rotor_speed_rad_s{};                   ///< ESC telemetry
+};
+
+/// Sum of c_T w_i^2 over the rotors: the collective thrust along body z [N].
+double collectiveThrust(const std::array<double, 4>& w, double thrust_coefficient);
+
+struct ExternalForceParams {
+  double mass_kg = 1.379;  ///< m_a
+  double thrust_coefficient = 1.81712e-6;
+  double cutoff_hz = 50.0;  ///< force low-pass (paper: 50 Hz)
+  std::string validate() const;
+};
+
+/// DOB external force: m_a a = R T e3 - m_a g e3 + F_ext, with a + g e3 = R f (specific force),
+/// so F_ext = R (m_a f - T e3), low-passed. World frame; a held payload reads -m_o g e3.
+class ExternalForceObserver {
+ public:
+  explicit ExternalForceObserver(const ExternalForceParams& p = {}) : p_(p) {}
+  /// Holds (and returns false) on non-finite input or a non-increasing time.
+  bool update(const ThrustSample& s);
+  const Eigen::Vector3d& force() const { return force_; }
+  void setThrustCoefficient(double c_T) { p_.thrust_coefficient = c_T; }
+  double thrustCoefficient() const { return p_.thrust_coefficient; }
+
+ private:
+  ExternalForceParams p_;
+  Eigen::Vector3d force_ = Eigen::Vector3d::Zero();
+  double last_time_ = -1.0;
+  bool init_ = false;
+};
+
+struct GraspDetectorParams {
+  /// Downward external force that means "holding something" [N]: above the hover noise of the
+  /// DOB force (about 0.1 N RMS here) and below the lightest payload's weight (the 120 g tissue
+  /// box: 1.18 N).
+  double grasp_threshold_n = 0.6;
+  double release_threshold_n = 0.3;  ///< below this the load is gone [N]
+  double hold_time_s = 0.5;          ///< paper: the condition must persist 0.5 s
+  std::string validate() const;
+};
+
+enum class GraspState { kFree, kContact, kGrasped, kReleasing };
+
+/// Threshold with persistence on the downward external force, both ways.
+class GraspDetector {
+ public:
+  explicit GraspDetector(const GraspDetectorParams& p = {}) : p_(p) {}
+  GraspState update(double time_s, const Eigen::Vector3d& force_w);
+  GraspState state() const { return state_; }
+  /// When the grasp was confirmed (the start of the persistent contact) [s].
+  double graspTime() const { return grasp_time_; }
+
+ private:
+  GraspDetectorParams p_;
+  GraspState state_ = GraspState::kFree;
+  double since_ = 0.0, grasp_time_ = 0.0;
+};
+
+struct MassObserverParams {
+  double mass_kg = 1.379;  ///< m_a
+  double gain = 10.0;      ///< c of Eq. (4): time constant m_a / c
+  double g = 9.81;
+  double max_payload_kg = 2.0;  ///< estimates are clamped to [0, max]
+  std::string validate() const;
+};
+
+/// DOBm, Eq. (4) in its physically consistent form (REFERENCE.md): with f_w = a + g e3 = R f,
+/// d/dt(m^_o) g = (c / m_a) e3 . (R T e3 - m_a f_w - m^_o f_w). As printed, Eq. (4) has
+/// m_a a - m_a g e3; that equals the consistent residual only in hover (a = 0).
+class MassObserver {
+ public:
+  explicit MassObserver(const MassObserverParams& p = {}) : p_(p) {}
+  /// Starts from the vision prior m~_o (Eq. 3).
+  void reset(double prior_mass_kg) { m_ = prior_mass_kg; }
+  /// One step over dt from the previous sample; holds on non-finite input.
+  bool update(const ThrustSample& s, double thrust_coefficient, double dt_s);
+  double mass() const { return m_; }
+
+ private:
+  MassObserverParams p_;
+  double m_ = 0.0;
+};
+
+struct ThrustCalibrationParams {
+  double mass_kg = 1.379;
+  double max_speed_m_s = 0.2;    ///< hover window: |v| below
+  double max_accel_m_s2 = 0.5;   ///< and |a| below
+  double time_constant_s = 2.0;  ///< averaging of the estimate
+  std::string validate() const;
+};
+
+/// In-situ c_T while hovering unloaded (paper Sec. III-B): in quasi-static hover without an
+/// external force, m_a f_z = c_T sum(w^2), so c_T = m_a f_z / sum(w^2), averaged.
+class ThrustCalibrator {
+ public:
+  ThrustCalibrator(const ThrustCalibrationParams& p, double initial_c_T)
+      : p_(p), c_T_(initial_c_T) {}
+  /// Feeds one sample with the world velocity and acceleration; returns true if it was used.
+  bool update(const ThrustSample& s, const Eigen::Vector3d& v_w, const Eigen::Vector3d& a_w,
+              double dt_s);
+  double thrustCoefficient() const { return c_T_; }
+  double hoverSeconds() const { return hover_s_; }
+
+ private:
+  ThrustCalibrationParams p_;
+  double c_T_;
+  double hover_s_ = 0.0;
+};
+
+}  // namespace flyaware

@@ -1,0 +1,156 @@
+#include "flyaware/core/post_grasp.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace flyaware {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+bool finite(const ThrustSample& s) {
+  if (!s.specific_force_b.allFinite() || !s.R_wb.allFinite() || !std::isfinite(s.time_s))
+    return false;
+  for (double w : s.rotor_speed_rad_s) {
+    if (!std::isfinite(w))
+      return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+double collectiveThrust(const std::array<double, 4>& w, double c_T) {
+  double sum = 0.0;
+  for (double v : w)
+    sum += v * v;
+  return c_T * sum;
+}
+
+std::string ExternalForceParams::validate() const {
+  if (!(mass_kg > 0.0))
+    return "dob.mass_kg must be positive";
+  if (!(thrust_coefficient > 0.0))
+    return "dob.thrust_coefficient must be positive";
+  if (!(cutoff_hz > 0.0))
+    return "dob.cutoff_hz must be positive";
+  return {};
+}
+
+bool ExternalForceObserver::update(const ThrustSample& s) {
+  if (!finite(s) || (init_ && s.time_s <= last_time_))
+    return false;
+  const double T = collectiveThrust(s.rotor_speed_rad_s, p_.thrust_coefficient);
+  const Eigen::Vector3d raw =
+      s.R_wb * (p_.mass_kg * s.specific_force_b - T * Eigen::Vector3d::UnitZ());
+  if (!init_) {
+    force_ = raw;
+    init_ = true;
+  } else {
+    const double dt = s.time_s - last_time_;
+    const double rc = 1.0 / (2.0 * kPi * p_.cutoff_hz);
+    force_ += dt / (rc + dt) * (raw - force_);
+  }
+  last_time_ = s.time_s;
+  return true;
+}
+
+std::string GraspDetectorParams::validate() const {
+  if (!(grasp_threshold_n > 0.0 && release_threshold_n >= 0.0 &&
+        release_threshold_n < grasp_threshold_n)) {
+    return "grasp.release_threshold_n must lie in [0, grasp_threshold_n)";
+  }
+  if (!(hold_time_s >= 0.0))
+    return "grasp.hold_time_s must be non-negative";
+  return {};
+}
+
+GraspState GraspDetector::update(double t, const Eigen::Vector3d& force_w) {
+  if (!force_w.allFinite() || !std::isfinite(t))
+    return state_;
+  const double down = -force_w.z();
+  switch (state_) {
+    case GraspState::kFree:
+      if (down > p_.grasp_threshold_n) {
+        state_ = GraspState::kContact;
+        since_ = t;
+      }
+      break;
+    case GraspState::kContact:
+      if (down <= p_.grasp_threshold_n) {
+        state_ = GraspState::kFree;
+      } else if (t - since_ >= p_.hold_time_s) {
+        state_ = GraspState::kGrasped;
+        grasp_time_ = since_;
+      }
+      break;
+    case GraspState::kGrasped:
+      if (down < p_.release_threshold_n) {
+        state_ = GraspState::kReleasing;
+        since_ = t;
+      }
+      break;
+    case GraspState::kReleasing:
+      if (down >= p_.release_threshold_n) {
+        state_ = GraspState::kGrasped;
+      } else if (t - since_ >= p_.hold_time_s) {
+        state_ = GraspState::kFree;
+      }
+      break;
+  }
+  return state_;
+}
+
+std::string MassObserverParams::validate() const {
+  if (!(mass_kg > 0.0))
+    return "dobm.mass_kg must be positive";
+  if (!(gain > 0.0))
+    return "dobm.gain must be positive";
+  if (!(max_payload_kg > 0.0))
+    return "dobm.max_payload_kg must be positive";
+  return {};
+}
+
+bool MassObserver::update(const ThrustSample& s, double c_T, double dt) {
+  if (!finite(s) || !std::isfinite(c_T) || !(dt > 0.0) || !std::isfinite(dt))
+    return false;
+  const Eigen::Vector3d f_w = s.R_wb * s.specific_force_b;  // a + g e3
+  const double T = collectiveThrust(s.rotor_speed_rad_s, c_T);
+  // Eq. (4), consistent form: the vertical residual of R T e3 - (m_a + m^_o)(a + g e3).
+  const double residual =
+      (s.R_wb * (T * Eigen::Vector3d::UnitZ())).z() - (p_.mass_kg + m_) * f_w.z();
+  m_ += dt * p_.gain / (p_.mass_kg * p_.g) * residual;
+  m_ = std::clamp(m_, 0.0, p_.max_payload_kg);
+  return true;
+}
+
+std::string ThrustCalibrationParams::validate() const {
+  if (!(mass_kg > 0.0 && max_speed_m_s > 0.0 && max_accel_m_s2 > 0.0 && time_constant_s > 0.0)) {
+    return "thrust_calibration parameters must be positive";
+  }
+  return {};
+}
+
+bool ThrustCalibrator::update(const ThrustSample& s, const Eigen::Vector3d& v,
+                              const Eigen::Vector3d& a, double dt) {
+  if (!finite(s) || !v.allFinite() || !a.allFinite() || !(dt > 0.0))
+    return false;
+  if (v.norm() > p_.max_speed_m_s || a.norm() > p_.max_accel_m_s2)
+    return false;
+  double sum = 0.0;
+  for (double w : s.rotor_speed_rad_s)
+    sum += w * w;
+  if (sum <= 0.0)
+    return false;
+  // Thrust along body z balances m_a times the specific force along body z.
+  const double sample = p_.mass_kg * s.specific_force_b.z() / sum;
+  if (!(sample > 0.0))
+    return false;
+  hover_s_ += dt;
+  // Running mean first, then an exponential average with the configured time constant.
+  const double weight = std::max(dt / hover_s_, dt / p_.time_constant_s);
+  c_T_ += std::min(1.0, weight) * (sample - c_T_);
+  return true;
+}
+
+}  // namespace flyaware
