@@ -102,7 +102,7 @@ if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   foreach(name delta_kinematics inertia_model platform_params platform_yaml rate_controller
       attitude_controller position_controller mixer rate_augmentation robustness
-      external_force_observer grasp_detector mass_observer thrust_calibrator)
+      external_force_observer grasp_detector mass_observer thrust_calibrator control_yaml)
     catkin_add_gtest(test_${name} test/core/test_${name}.cpp)
     target_link_libraries(test_${name} flyaware_config gtest_main)
     target_compile_definitions(test_${name} PRIVATE

@@ -22,14 +22,10 @@ std::string defaultSimConfigFile() {
 
 Result<SimConfig> parseSimConfigYaml(const std::string& yaml_text, const std::string& source_name,
                                      const std::string& base_dir) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::Exception& e) {
-    return makeError(ErrorCode::kInvalidArgument, source_name + ": malformed YAML: " + e.what());
-  }
-  if (!root.IsMap())
-    return makeError(ErrorCode::kInvalidArgument, source_name + ": expected a mapping");
+  Result<YAML::Node> parsed = parseYamlMapping(yaml_text, source_name);
+  if (!parsed)
+    return parsed.error();
+  const YAML::Node root = parsed.value();
   SimConfig c;
   YamlFields f(root, source_name);
   f.text("model_file", true, &c.model_file);
@@ -104,12 +100,10 @@ Result<SimConfig> parseSimConfigYaml(const std::string& yaml_text, const std::st
 }
 
 Result<SimConfig> loadSimConfigFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in)
-    return makeError(ErrorCode::kInvalidArgument, "cannot read sim config '" + path + "'");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return parseSimConfigYaml(buffer.str(), path, packageRoot());
+  Result<std::string> text = readTextFile(path, "sim config");
+  if (!text)
+    return text.error();
+  return parseSimConfigYaml(text.value(), path, packageRoot());
 }
 
 }  // namespace flyaware::sim

@@ -45,14 +45,10 @@ std::string defaultControlFile() {
 }
 
 Result<ControlParams> parseControlYaml(const std::string& text, const std::string& source) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    return makeError(ErrorCode::kInvalidArgument, source + ": malformed YAML: " + e.what());
-  }
-  if (!root.IsMap())
-    return makeError(ErrorCode::kInvalidArgument, source + ": expected a mapping");
+  Result<YAML::Node> parsed = parseYamlMapping(text, source);
+  if (!parsed)
+    return parsed.error();
+  const YAML::Node root = parsed.value();
   ControlParams c;
   YamlFields f(root, source);
   std::string mode = rateModeName(c.mode);
@@ -81,6 +77,12 @@ Result<ControlParams> parseControlYaml(const std::string& text, const std::strin
   f.number("l1.cutoff2_rad_s", false, &c.l1.cutoff2_rad_s);
   f.number("dob.cutoff_rad_s", false, &c.dob.cutoff_rad_s);
   f.number("dob.accel_cutoff_rad_s", false, &c.dob.accel_cutoff_rad_s);
+  f.number("plant.K_m", false, &c.plant.K_m);
+  f.number("plant.tau_m_s", false, &c.plant.tau_m_s);
+  f.number("plant.delay_s", false, &c.plant.delay_s);
+  if (f.ok() && !(c.plant.K_m > 0.0 && c.plant.tau_m_s >= 0.0 && c.plant.delay_s >= 0.0)) {
+    f.fail("plant", "K_m must be positive, tau_m_s and delay_s non-negative");
+  }
   if (!f.ok())
     return makeError(ErrorCode::kInvalidArgument, f.error());
   Result<RateMode> m = parseRateMode(mode);
@@ -96,12 +98,10 @@ Result<ControlParams> parseControlYaml(const std::string& text, const std::strin
 }
 
 Result<ControlParams> loadControlFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in)
-    return makeError(ErrorCode::kInvalidArgument, "cannot read control config '" + path + "'");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return parseControlYaml(buffer.str(), path);
+  Result<std::string> text = readTextFile(path, "control config");
+  if (!text)
+    return text.error();
+  return parseControlYaml(text.value(), path);
 }
 
 }  // namespace flyaware

@@ -19,16 +19,10 @@ std::string defaultPlatformFile() {
 
 Result<LoadedPlatform> parsePlatformYaml(const std::string& yaml_text,
                                          const std::string& source_name) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::Exception& e) {
-    return makeError(ErrorCode::kInvalidArgument,
-                     source_name + ": malformed YAML: " + std::string(e.what()));
-  }
-  if (!root.IsMap()) {
-    return makeError(ErrorCode::kInvalidArgument, source_name + ": expected a YAML mapping");
-  }
+  Result<YAML::Node> parsed = parseYamlMapping(yaml_text, source_name);
+  if (!parsed)
+    return parsed.error();
+  const YAML::Node root = parsed.value();
   LoadedPlatform out;
   PlatformParams& p = out.params;
   YamlFields f(root, source_name);
@@ -58,13 +52,10 @@ Result<LoadedPlatform> parsePlatformYaml(const std::string& yaml_text,
 }
 
 Result<LoadedPlatform> loadPlatformFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) {
-    return makeError(ErrorCode::kInvalidArgument, "cannot read platform file '" + path + "'");
-  }
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return parsePlatformYaml(buffer.str(), path);
+  Result<std::string> text = readTextFile(path, "platform file");
+  if (!text)
+    return text.error();
+  return parsePlatformYaml(text.value(), path);
 }
 
 }  // namespace flyaware

@@ -1,10 +1,33 @@
 #include "yaml_fields.h"
 
 #include <cmath>
+#include <fstream>
 #include <sstream>
 #include <utility>
 
 namespace flyaware {
+
+Result<std::string> readTextFile(const std::string& path, const std::string& what) {
+  std::ifstream in(path);
+  if (!in)
+    return makeError(ErrorCode::kInvalidArgument, "cannot read " + what + " '" + path + "'");
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return buffer.str();
+}
+
+Result<YAML::Node> parseYamlMapping(const std::string& text, const std::string& source) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    return makeError(ErrorCode::kInvalidArgument,
+                     source + ": malformed YAML: " + std::string(e.what()));
+  }
+  if (!root.IsMap())
+    return makeError(ErrorCode::kInvalidArgument, source + ": expected a YAML mapping");
+  return root;
+}
 
 YamlFields::YamlFields(YAML::Node root, std::string source)
     : root_(std::move(root)), source_(std::move(source)) {}

@@ -8,7 +8,15 @@
 #include <string>
 #include <vector>
 
+#include "flyaware/core/result.h"
+
 namespace flyaware {
+
+/// The whole text of a file; an unreadable file is an error naming `what` and the path.
+Result<std::string> readTextFile(const std::string& path, const std::string& what);
+
+/// Parses YAML text whose root must be a mapping; errors name `source`.
+Result<YAML::Node> parseYamlMapping(const std::string& text, const std::string& source);
 
 /// Reads dotted keys ("delta.forearm_m") from a YAML root. The first failure is kept in
 /// error(), naming the source and key; later reads after a failure are no-ops.

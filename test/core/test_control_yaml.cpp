@@ -1,0 +1,36 @@
+#include "flyaware/config/control_yaml.h"
+
+#include <gtest/gtest.h>
+
+namespace flyaware {
+namespace {
+
+TEST(ControlYamlTest, ShippedFileLoadsEverySection) {
+  Result<ControlParams> c =
+      loadControlFile(std::string(FLYAWARE_SOURCE_DIR) + "/config/control.yaml");
+  ASSERT_TRUE(c.ok()) << c.error().message;
+  EXPECT_EQ(c->mode, RateMode::kIags);
+  EXPECT_DOUBLE_EQ(c->rate.P.x(), 0.15);
+  EXPECT_DOUBLE_EQ(c->position.K_vel.y(), 3.4);
+  EXPECT_DOUBLE_EQ(c->l1.cutoff2_rad_s, 10.0);
+}
+
+TEST(ControlYamlTest, ValuesAreReadAndErrorsNameTheKey) {
+  Result<ControlParams> c = parseControlYaml(
+      "mode: px4\nplant: {K_m: 0.9, tau_m_s: 0.02}\nrate: {P: [0.1, 0.1, 0.1]}\n", "c.yaml");
+  ASSERT_TRUE(c.ok()) << c.error().message;
+  EXPECT_EQ(c->mode, RateMode::kPx4);
+  EXPECT_DOUBLE_EQ(c->plant.K_m, 0.9);
+  EXPECT_DOUBLE_EQ(c->plant.tau_m_s, 0.02);
+  EXPECT_DOUBLE_EQ(c->rate.P.z(), 0.1);
+  EXPECT_NE(parseControlYaml("mode: pid\n", "c.yaml").error().message.find("'mode'"),
+            std::string::npos);
+  EXPECT_NE(parseControlYaml("rate: {I: [1, 2]}\n", "c.yaml").error().message.find("rate.I"),
+            std::string::npos);
+  EXPECT_NE(parseControlYaml("plant: {K_m: -1}\n", "c.yaml").error().message.find("plant"),
+            std::string::npos);
+  EXPECT_FALSE(loadControlFile("/nonexistent/control.yaml").ok());
+}
+
+}  // namespace
+}  // namespace flyaware
