@@ -5,7 +5,10 @@
   <arg name="object" default="iron_disc_400g"/>
   <arg name="seed" default="1"/>
   <arg name="output" default="/tmp/flyaware_hover.json"/>
-  <arg name="inertia_topic" default="ground_truth/system_inertia"/>
+  <arg name="inertia_topic" default="system_inertia"/>   <!-- or ground_truth/system_inertia (oracle) -->
+  <arg name="prior_mass" default="0.0"/>
+  <arg name="prior_size" default="[0.1, 0.1, 0.1]"/>
+  <arg name="prior_shape" default="box"/>
   <arg name="initial_rotor_speed" default="1364.3"/>
   <include file="$(find flyaware)/launch/sim.launch">
     <arg name="scene" value="scene_hover.xml"/>
@@ -21,12 +24,15 @@
     <arg name="mode" value="$(arg mode)"/>
     <arg name="inertia_topic" value="$(arg inertia_topic)"/>
     <arg name="arm_trajectory" value="sweep"/>
-    <arg name="arm_start_time" value="3.0"/>
+    <arg name="arm_start_time" value="6.0"/>
+    <arg name="prior_mass" value="$(arg prior_mass)"/>
+    <arg name="prior_size" value="$(arg prior_size)"/>
+    <arg name="prior_shape" value="$(arg prior_shape)"/>
   </include>
   <node name="hover_probe" pkg="flyaware" type="hover_probe.py" output="screen" required="true">
     <param name="output" value="$(arg output)"/>
-    <param name="start_s" value="3.0"/>
-    <param name="end_s" value="13.0"/>
+    <param name="start_s" value="6.0"/>
+    <param name="end_s" value="16.0"/>
     <rosparam param="setpoint">[0.0, 0.0, 1.0]</rosparam>
   </node>
 </launch>

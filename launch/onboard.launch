@@ -5,13 +5,17 @@
   <arg name="platform_file" default="$(find flyaware)/config/platform.yaml"/>
   <arg name="control_file" default="$(find flyaware)/config/control.yaml"/>
   <arg name="mode" default="iags"/>                       <!-- px4 | l1 | dob | iags -->
-  <arg name="inertia_topic" default="system_inertia"/>    <!-- SystemInertia for K_k and m_t -->
+  <arg name="inertia_topic" default="system_inertia"/>    <!-- SystemInertia for K_k and m_t (the aggregator's) -->
   <arg name="hold_position" default="[0.0, 0.0, 1.0]"/>
   <arg name="arm_trajectory" default="hold"/>             <!-- hold | sweep -->
   <arg name="arm_start_time" default="2.0"/>
   <arg name="arm_cycles" default="5"/>
   <arg name="imu_topic" default="imu/data_raw"/>
   <arg name="odom_topic" default="mocap/odom"/>
+  <arg name="aggregator" default="true"/>                 <!-- run inertia_aggregator (post-grasp adaptation) -->
+  <arg name="prior_mass" default="0.0"/>                  <!-- object prior when no ObjectEstimate comes (0: none) -->
+  <arg name="prior_size" default="[0.1, 0.1, 0.1]"/>
+  <arg name="prior_shape" default="box"/>
 
   <node name="flight_controller" pkg="flyaware" type="flight_controller" output="screen" required="true">
     <param name="platform_file" value="$(arg platform_file)"/>
@@ -25,6 +29,7 @@
     <param name="control_file" value="$(arg control_file)"/>
     <param name="mode" value="$(arg mode)"/>
     <param name="inertia_topic" value="$(arg inertia_topic)"/>
+    <param name="wait_for_inertia" value="true"/>
     <remap from="imu/data_raw" to="$(arg imu_topic)"/>
     <remap from="mocap/odom" to="$(arg odom_topic)"/>
   </node>
@@ -33,5 +38,13 @@
     <param name="trajectory" value="$(arg arm_trajectory)"/>
     <param name="start_time_s" value="$(arg arm_start_time)"/>
     <param name="cycles" value="$(arg arm_cycles)"/>
+  </node>
+  <node if="$(arg aggregator)" name="inertia_aggregator" pkg="flyaware" type="inertia_aggregator" output="screen" required="true">
+    <param name="platform_file" value="$(arg platform_file)"/>
+    <param name="prior_mass_kg" value="$(arg prior_mass)"/>
+    <rosparam param="prior_size_m" subst_value="true">$(arg prior_size)</rosparam>
+    <param name="prior_shape" value="$(arg prior_shape)"/>
+    <remap from="imu/data_raw" to="$(arg imu_topic)"/>
+    <remap from="mocap/odom" to="$(arg odom_topic)"/>
   </node>
 </launch>

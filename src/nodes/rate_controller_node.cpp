@@ -45,15 +45,20 @@ class RateNode {
     pnh.param("target_timeout_s", target_timeout_s_, 1.0);
     std::string inertia_topic = "system_inertia";
     pnh.param("inertia_topic", inertia_topic, inertia_topic);
+    pnh.param("wait_for_inertia", wait_for_inertia_, false);
     motor_pub_ = nh.advertise<MotorCommand>("motor_command", 10);
     status_pub_ = nh.advertise<RateControllerStatus>("rate_controller/status", 10);
     const auto nodelay = ros::TransportHints().tcpNoDelay();
     odom_sub_ = nh.subscribe<nav_msgs::Odometry>(
         "mocap/odom", 20, [this](const nav_msgs::OdometryConstPtr& m) { odom_q_.push_back(*m); },
         {}, nodelay);
-    inertia_sub_ = nh.subscribe<SystemInertia>(
-        inertia_topic, 20, [this](const SystemInertiaConstPtr& m) { inertia_q_.push_back(*m); }, {},
-        nodelay);
+    // SystemInertia arrives on the same private queue as the attitude targets: with
+    // ~wait_for_inertia the one computed from the odometry in use is waited for, like the target.
+    ros::SubscribeOptions inertia_opts = ros::SubscribeOptions::create<SystemInertia>(
+        inertia_topic, 20, [this](const SystemInertiaConstPtr& m) { inertia_q_.push_back(*m); },
+        ros::VoidPtr(), &target_queue_);
+    inertia_opts.transport_hints = nodelay;
+    inertia_sub_ = nh.subscribe(inertia_opts);
     ros::SubscribeOptions opts = ros::SubscribeOptions::create<AttitudeTarget>(
         "flight/attitude_target", 20,
         [this](const AttitudeTargetConstPtr& m) { target_q_.push_back(*m); }, ros::VoidPtr(),
@@ -68,17 +73,19 @@ class RateNode {
     const ros::Time t = imu.header.stamp;
     // The first tick may use odometry stamped at it (the simulator holds tick 0 until answered).
     have_odom_ |= absorbBefore(odom_q_, t, &odom_, !have_answered_);
-    absorbBefore(inertia_q_, t, &inertia_);
     if (!have_odom_)
       return;  // nothing to fly on yet: do not answer (lockstep holds)
     // The attitude target of the latest odometry used: wait for it.
     const ros::Time expected = odom_.header.stamp;
     const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(target_timeout_s_);
-    while (ros::ok() && (!have_target_ || target_.header.stamp < expected)) {
+    while (ros::ok()) {
       have_target_ |= absorbBefore(target_q_, expected, &target_, true);
-      if (have_target_ && target_.header.stamp >= expected)
-        break;
-      if (ros::WallTime::now() > deadline)
+      have_inertia_ |=
+          absorbBefore(inertia_q_, wait_for_inertia_ ? expected : t, &inertia_, wait_for_inertia_);
+      const bool target_ok = have_target_ && target_.header.stamp >= expected;
+      const bool inertia_ok =
+          !wait_for_inertia_ || (have_inertia_ && inertia_.header.stamp >= expected);
+      if ((target_ok && inertia_ok) || ros::WallTime::now() > deadline)
         break;
       target_queue_.callAvailable(ros::WallDuration(0.0005));
     }
@@ -137,7 +144,8 @@ class RateNode {
   nav_msgs::Odometry odom_;
   SystemInertia inertia_;
   AttitudeTarget target_;
-  bool have_answered_ = false, have_target_ = false, have_odom_ = false;
+  bool have_answered_ = false, have_target_ = false, have_odom_ = false, have_inertia_ = false;
+  bool wait_for_inertia_ = false;
   ros::Time last_t_;
   ros::CallbackQueue target_queue_;
   ros::Publisher motor_pub_, status_pub_;

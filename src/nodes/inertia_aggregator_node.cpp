@@ -1,0 +1,260 @@
+// inertia_aggregator: post-grasp adaptation and the system inertia (paper Sec. III-B, III-C).
+// On every odometry sample (100 Hz) it runs the DOB external force, grasp/release detection and
+// the DOBm mass observer (Eq. 4, started from the object prior, MoI scaled by Eq. 5), then
+// publishes MassEstimate and SystemInertia (Eq. 6-8, K_k of Eq. 14) stamped with that sample's
+// time. It uses IMU, ESC and joint data stamped before the sample, so runs are repeatable.
+// The prior comes from ~prior_* parameters or the latest ObjectEstimate on object_estimate.
+#include <nav_msgs/Odometry.h>
+#include <ros/ros.h>
+#include <sensor_msgs/Imu.h>
+#include <sensor_msgs/JointState.h>
+
+#include <deque>
+#include <optional>
+
+#include "flyaware/MassEstimate.h"
+#include "flyaware/MotorSpeeds.h"
+#include "flyaware/ObjectEstimate.h"
+#include "flyaware/SystemInertia.h"
+#include "flyaware/core/inertia_model.h"
+#include "flyaware/core/post_grasp.h"
+#include "flyaware/ros/params_ros.h"
+
+namespace flyaware {
+namespace {
+
+template <typename Msg>
+void absorbBefore(std::deque<Msg>& q, const ros::Time& t, std::optional<Msg>* latest) {
+  while (!q.empty() && q.front().header.stamp < t) {
+    *latest = q.front();
+    q.pop_front();
+  }
+}
+
+class Aggregator {
+ public:
+  Aggregator(ros::NodeHandle& nh, ros::NodeHandle& pnh, const PlatformParams& platform)
+      : platform_(platform), model_(platform) {
+    ExternalForceParams fp;
+    fp.mass_kg = platform.mass_kg;
+    pnh.param("thrust_coefficient", fp.thrust_coefficient, fp.thrust_coefficient);
+    dob_ = ExternalForceObserver(fp);
+    GraspDetectorParams gp;
+    pnh.param("grasp_threshold_n", gp.grasp_threshold_n, gp.grasp_threshold_n);
+    pnh.param("release_threshold_n", gp.release_threshold_n, gp.release_threshold_n);
+    pnh.param("grasp_hold_s", gp.hold_time_s, gp.hold_time_s);
+    grasp_ = GraspDetector(gp);
+    MassObserverParams mp;
+    mp.mass_kg = platform.mass_kg;
+    pnh.param("dobm_gain", mp.gain, mp.gain);  // c of Eq. (4)
+    mass_obs_ = MassObserver(mp);
+    pnh.param("unload_on_release", unload_on_release_, true);
+    pnh.param("calibrate_thrust", calibrate_thrust_, true);
+    ThrustCalibrationParams cp;
+    cp.mass_kg = platform.mass_kg;
+    calibrator_.emplace(cp, fp.thrust_coefficient);
+    readPrior(pnh);
+    const auto nodelay = ros::TransportHints().tcpNoDelay();
+    mass_pub_ = nh.advertise<MassEstimate>("mass_estimate", 20);
+    inertia_pub_ = nh.advertise<SystemInertia>("system_inertia", 20);
+    imu_sub_ = nh.subscribe<sensor_msgs::Imu>(
+        "imu/data_raw", 50, [this](const sensor_msgs::ImuConstPtr& m) { imu_q_.push_back(*m); }, {},
+        nodelay);
+    esc_sub_ = nh.subscribe<MotorSpeeds>(
+        "esc/rotor_speeds", 50, [this](const MotorSpeedsConstPtr& m) { esc_q_.push_back(*m); }, {},
+        nodelay);
+    joint_sub_ = nh.subscribe<sensor_msgs::JointState>(
+        "joint_states", 20,
+        [this](const sensor_msgs::JointStateConstPtr& m) { joint_q_.push_back(*m); }, {}, nodelay);
+    object_sub_ = nh.subscribe("object_estimate", 2, &Aggregator::onObject, this);
+    odom_sub_ = nh.subscribe("mocap/odom", 20, &Aggregator::onOdom, this, nodelay);
+  }
+
+ private:
+  void readPrior(ros::NodeHandle& pnh) {
+    double m = 0.0;
+    if (!pnh.getParam("prior_mass_kg", m) || !(m > 0.0))
+      return;
+    std::vector<double> size{0.1, 0.1, 0.1}, p_eo;
+    pnh.param("prior_size_m", size, size);
+    std::string shape = "box";
+    pnh.param("prior_shape", shape, shape);
+    Result<ShapeClass> sc = parseShape(shape);
+    if (size.size() != 3 || !sc) {
+      ROS_FATAL(
+          "inertia_aggregator: ~prior_size_m must be [l, w, h] and ~prior_shape "
+          "box|cylinder|sphere");
+      ros::shutdown();
+      return;
+    }
+    const Eigen::Vector3d lwh(size[0], size[1], size[2]);
+    Result<ShapeFactors> f = analyticShapeFactors(*sc, lwh);
+    Result<ObjectPrior> prior =
+        f ? objectPrior(lwh, m / (f->beta * lwh.prod()), f->beta, f->alpha) : f.error();
+    if (!prior) {
+      ROS_FATAL("inertia_aggregator: bad prior: %s", prior.error().message.c_str());
+      ros::shutdown();
+      return;
+    }
+    prior_mass_ = prior->mass_kg;
+    prior_inertia_ = prior->inertia_kg_m2;
+    // The object hangs below the suction cup: its centre half its height below the cup face.
+    p_eo_ = Eigen::Vector3d(0.0, 0.0, -(0.012 + 0.5 * lwh.z()));
+    if (pnh.getParam("prior_p_eo_m", p_eo) && p_eo.size() == 3)
+      p_eo_ = Eigen::Vector3d(p_eo[0], p_eo[1], p_eo[2]);
+    have_prior_ = true;
+  }
+
+  void onObject(const ObjectEstimate& o) {
+    if (!o.found || !(o.mass_kg > 0.0))
+      return;
+    prior_mass_ = o.mass_kg;
+    for (int i = 0; i < 9; ++i)
+      prior_inertia_(i / 3, i % 3) = o.inertia_kg_m2[i];
+    p_eo_ = Eigen::Vector3d(0.0, 0.0, -(0.012 + 0.5 * o.size.z));
+    have_prior_ = true;
+  }
+
+  void onOdom(const nav_msgs::Odometry& odom) {
+    const ros::Time t = odom.header.stamp;
+    absorbBefore(imu_q_, t, &imu_);
+    absorbBefore(esc_q_, t, &esc_);
+    absorbBefore(joint_q_, t, &joints_);
+    bool inputs_valid = imu_ && esc_ && esc_->speed_rad_s.size() == 4;
+    if (inputs_valid) {
+      ThrustSample s;
+      s.time_s = t.toSec();
+      const auto& a = imu_->linear_acceleration;
+      s.specific_force_b = Eigen::Vector3d(a.x, a.y, a.z);
+      const auto& q = odom.pose.pose.orientation;
+      s.R_wb = Eigen::Quaterniond(q.w, q.x, q.y, q.z).toRotationMatrix();
+      for (int i = 0; i < 4; ++i)
+        s.rotor_speed_rad_s[i] = esc_->speed_rad_s[i];
+      const double dt = last_t_.isZero() ? 0.0 : (t - last_t_).toSec();
+      // In-situ c_T while hovering with nothing held (paper Sec. III-B); the DOB then uses it.
+      if (calibrate_thrust_ && grasp_.state() == GraspState::kFree && dt > 0.0) {
+        const auto& tw = odom.twist.twist.linear;
+        const Eigen::Vector3d v_w = s.R_wb * Eigen::Vector3d(tw.x, tw.y, tw.z);
+        const Eigen::Vector3d a_w = s.R_wb * s.specific_force_b - Eigen::Vector3d(0.0, 0.0, 9.81);
+        if (calibrator_->update(s, v_w, a_w, dt))
+          dob_.setThrustCoefficient(calibrator_->thrustCoefficient());
+      }
+      inputs_valid = dob_.update(s);
+      const GraspState before = grasp_.state();
+      const GraspState now = grasp_.update(s.time_s, dob_.force());
+      if (before != GraspState::kGrasped && now == GraspState::kGrasped) {
+        mass_obs_.reset(have_prior_ ? prior_mass_
+                                    : -dob_.force().z() / 9.81);  // Eq. (4) from the prior
+        adapt_start_ = s.time_s;
+      }
+      if (now == GraspState::kGrasped && dt > 0.0)
+        inputs_valid &= mass_obs_.update(s, dob_.thrustCoefficient(), dt);
+      if (now == GraspState::kFree && before != GraspState::kFree && unload_on_release_)
+        adapt_start_ = -1.0;
+    }
+    if (!inputs_valid)
+      ROS_WARN_THROTTLE(1.0, "inertia_aggregator: missing or invalid input; holding the estimate");
+    last_t_ = t;
+    publish(t, inputs_valid);
+  }
+
+  void publish(const ros::Time& t, bool inputs_valid) {
+    const GraspState g = grasp_.state();
+    const bool holding = g == GraspState::kGrasped || g == GraspState::kReleasing;
+    MassEstimate me;
+    me.header.stamp = t;
+    me.header.frame_id = "world";
+    me.grasp_state = holding
+                         ? MassEstimate::GRASPED
+                         : (g == GraspState::kContact ? MassEstimate::CONTACT : MassEstimate::FREE);
+    me.mass_kg = holding ? mass_obs_.mass() : 0.0;
+    me.external_force_n.x = dob_.force().x();
+    me.external_force_n.y = dob_.force().y();
+    me.external_force_n.z = dob_.force().z();
+    me.thrust_coefficient = dob_.thrustCoefficient();
+    me.converged = holding && t.toSec() - adapt_start_ > 5.0 * platform_.mass_kg / 10.0;
+    me.inputs_valid = inputs_valid;
+    mass_pub_.publish(me);
+
+    Eigen::Vector3d theta = Eigen::Vector3d::Constant(0.5);
+    if (joints_ && joints_->position.size() >= 3)
+      theta = Eigen::Vector3d(joints_->position[0], joints_->position[1], joints_->position[2]);
+    std::optional<Payload> payload;
+    if (holding && mass_obs_.mass() > 1e-3 && have_prior_) {
+      Payload p;
+      p.mass_kg = mass_obs_.mass();
+      p.inertia_kg_m2 =
+          scaleInertiaToMass(prior_inertia_, prior_mass_, p.mass_kg).value();  // Eq. (5)
+      p.p_eo_m = p_eo_;
+      payload = p;
+    }
+    Result<InertiaModel::Update> u = model_.update(theta, payload);
+    if (!u) {
+      ROS_WARN_THROTTLE(1.0, "inertia_aggregator: %s; holding the last SystemInertia",
+                        u.error().message.c_str());
+      if (have_last_) {
+        last_.header.stamp = t;
+        inertia_pub_.publish(last_);
+      }
+      return;
+    }
+    SystemInertia si;
+    si.header.stamp = t;
+    si.header.frame_id = "base_link";
+    si.stage = holding ? (me.converged ? SystemInertia::ADAPTED : SystemInertia::GRASPED)
+                       : (have_prior_ ? SystemInertia::PRESENSED : SystemInertia::UNLOADED);
+    si.mass_kg = u->system.mass_kg;
+    si.com_m.x = u->system.com_m_m.x();
+    si.com_m.y = u->system.com_m_m.y();
+    si.com_m.z = u->system.com_m_m.z();
+    for (int i = 0; i < 9; ++i) {
+      si.inertia_kg_m2[i] = u->system.inertia_kg_m2(i / 3, i % 3);
+      si.K_k[i] = u->gain.K_k(i / 3, i % 3);
+    }
+    si.K_k_diag.x = u->gain.diag.x();
+    si.K_k_diag.y = u->gain.diag.y();
+    si.K_k_diag.z = u->gain.diag.z();
+    si.clamped = u->gain.clamped;
+    si.object_mass_kg = payload ? payload->mass_kg : 0.0;
+    inertia_pub_.publish(si);
+    last_ = si;
+    have_last_ = true;
+  }
+
+  PlatformParams platform_;
+  InertiaModel model_;
+  ExternalForceObserver dob_;
+  GraspDetector grasp_;
+  MassObserver mass_obs_;
+  bool unload_on_release_ = true, calibrate_thrust_ = true, have_prior_ = false, have_last_ = false;
+  std::optional<ThrustCalibrator> calibrator_;
+  double prior_mass_ = 0.0, adapt_start_ = -1.0;
+  Eigen::Matrix3d prior_inertia_ = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d p_eo_ = Eigen::Vector3d::Zero();
+  std::deque<sensor_msgs::Imu> imu_q_;
+  std::deque<MotorSpeeds> esc_q_;
+  std::deque<sensor_msgs::JointState> joint_q_;
+  std::optional<sensor_msgs::Imu> imu_;
+  std::optional<MotorSpeeds> esc_;
+  std::optional<sensor_msgs::JointState> joints_;
+  ros::Time last_t_;
+  SystemInertia last_;
+  ros::Publisher mass_pub_, inertia_pub_;
+  ros::Subscriber imu_sub_, esc_sub_, joint_sub_, object_sub_, odom_sub_;
+};
+
+}  // namespace
+}  // namespace flyaware
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "inertia_aggregator");
+  ros::NodeHandle nh, pnh("~");
+  auto platform = flyaware::loadPlatformFromRos(pnh);
+  if (!platform) {
+    ROS_FATAL("inertia_aggregator: %s", platform.error().message.c_str());
+    return 1;
+  }
+  flyaware::Aggregator node(nh, pnh, platform->params);
+  ros::spin();
+  return 0;
+}
