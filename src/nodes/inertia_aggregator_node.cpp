@@ -8,6 +8,7 @@
 #include <ros/ros.h>
 #include <sensor_msgs/Imu.h>
 #include <sensor_msgs/JointState.h>
+#include <std_msgs/Bool.h>
 
 #include <deque>
 #include <optional>
@@ -49,7 +50,12 @@ class Aggregator {
     pnh.param("dobm_gain", mp.gain, mp.gain);  // c of Eq. (4)
     mass_obs_ = MassObserver(mp);
     pnh.param("unload_on_release", unload_on_release_, true);
-    pnh.param("calibrate_thrust", calibrate_thrust_, true);
+    // In-situ c_T calibration needs a hover with nothing held: it runs only while enabled, by
+    // ~calibrate_thrust or by the mission on ~calibrate_thrust (std_msgs/Bool) before the approach.
+    pnh.param("calibrate_thrust", calibrate_thrust_, false);
+    calibrate_sub_ = pnh.subscribe<std_msgs::Bool>(
+        "calibrate_thrust", 2,
+        [this](const std_msgs::BoolConstPtr& m) { calibrate_thrust_ = m->data; });
     ThrustCalibrationParams cp;
     cp.mass_kg = platform.mass_kg;
     calibrator_.emplace(cp, fp.thrust_coefficient);
@@ -226,7 +232,8 @@ class Aggregator {
   ExternalForceObserver dob_;
   GraspDetector grasp_;
   MassObserver mass_obs_;
-  bool unload_on_release_ = true, calibrate_thrust_ = true, have_prior_ = false, have_last_ = false;
+  bool unload_on_release_ = true, calibrate_thrust_ = false, have_prior_ = false,
+       have_last_ = false;
   std::optional<ThrustCalibrator> calibrator_;
   double prior_mass_ = 0.0, adapt_start_ = -1.0;
   Eigen::Matrix3d prior_inertia_ = Eigen::Matrix3d::Zero();
@@ -240,7 +247,7 @@ class Aggregator {
   ros::Time last_t_;
   SystemInertia last_;
   ros::Publisher mass_pub_, inertia_pub_;
-  ros::Subscriber imu_sub_, esc_sub_, joint_sub_, object_sub_, odom_sub_;
+  ros::Subscriber imu_sub_, esc_sub_, joint_sub_, object_sub_, odom_sub_, calibrate_sub_;
 };
 
 }  // namespace
