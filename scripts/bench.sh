@@ -37,3 +37,8 @@ for c in px4 l1 dob iags; do
   "$here/scripts/experiment" hover --controller "$c" > "$results/hover_$c.json"
   /usr/bin/python3 -c "import json; d=json.load(open('$results/hover_$c.json')); print('%-5s pos RMSE %.4f max %.4f m, roll RMSE %.4f max %.4f rad' % ('$c', d['pos_rmse_m'], d['pos_max_m'], d['roll_rmse_rad'], d['roll_max_rad']))"
 done
+
+echo
+echo "== post-grasp adaptation (the eight objects, prior 10 % light) =="
+"$here/scripts/experiment" adaptation > "$results/adaptation.json"
+/usr/bin/python3 -c "import json; d=json.load(open('$results/adaptation.json')); print('final |m_t| error mean %.3f %%, |J_t| error max %.2f %%, convergence max %.2f s' % (100*d['final_mass_abs_mean'], 100*d['final_inertia_abs_max'], d['convergence_s_max']))"
