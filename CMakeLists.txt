@@ -10,7 +10,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 add_compile_options(-Wall -Wextra -Wpedantic)
 
 find_package(catkin REQUIRED COMPONENTS
-  roscpp std_msgs geometry_msgs sensor_msgs nav_msgs rosgraph_msgs tf2_ros urdf message_generation)
+  roscpp std_msgs geometry_msgs sensor_msgs nav_msgs rosgraph_msgs tf2_ros urdf visualization_msgs message_generation)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json REQUIRED)
@@ -24,7 +24,8 @@ generate_messages(DEPENDENCIES std_msgs geometry_msgs sensor_msgs)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES flyaware_core flyaware_config flyaware_ros
-  CATKIN_DEPENDS roscpp std_msgs geometry_msgs sensor_msgs nav_msgs rosgraph_msgs tf2_ros message_runtime
+  CATKIN_DEPENDS roscpp std_msgs geometry_msgs sensor_msgs nav_msgs rosgraph_msgs tf2_ros visualization_msgs
+    message_runtime
   DEPENDS EIGEN3)
 
 include_directories(include)

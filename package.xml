@@ -23,6 +23,7 @@
   <depend>nav_msgs</depend>
   <depend>rosgraph_msgs</depend>
   <depend>tf2_ros</depend>
+  <depend>visualization_msgs</depend>
   <exec_depend>robot_state_publisher</exec_depend>
   <depend>eigen</depend>
   <depend>yaml-cpp</depend>

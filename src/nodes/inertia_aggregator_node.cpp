@@ -9,6 +9,7 @@
 #include <sensor_msgs/Imu.h>
 #include <sensor_msgs/JointState.h>
 #include <std_msgs/Bool.h>
+#include <visualization_msgs/Marker.h>
 
 #include <deque>
 #include <optional>
@@ -50,6 +51,7 @@ class Aggregator {
     pnh.param("dobm_gain", mp.gain, mp.gain);  // c of Eq. (4)
     mass_obs_ = MassObserver(mp);
     pnh.param("unload_on_release", unload_on_release_, true);
+    pnh.param("stale_after_s", stale_after_s_, 0.05);
     // In-situ c_T calibration needs a hover with nothing held: it runs only while enabled, by
     // ~calibrate_thrust or by the mission on ~calibrate_thrust (std_msgs/Bool) before the approach.
     pnh.param("calibrate_thrust", calibrate_thrust_, false);
@@ -63,6 +65,7 @@ class Aggregator {
     const auto nodelay = ros::TransportHints().tcpNoDelay();
     mass_pub_ = nh.advertise<MassEstimate>("mass_estimate", 20);
     inertia_pub_ = nh.advertise<SystemInertia>("system_inertia", 20);
+    marker_pub_ = nh.advertise<visualization_msgs::Marker>("system_inertia/com_marker", 5);
     imu_sub_ = nh.subscribe<sensor_msgs::Imu>(
         "imu/data_raw", 50, [this](const sensor_msgs::ImuConstPtr& m) { imu_q_.push_back(*m); }, {},
         nodelay);
@@ -126,7 +129,10 @@ class Aggregator {
     absorbBefore(imu_q_, t, &imu_);
     absorbBefore(esc_q_, t, &esc_);
     absorbBefore(joint_q_, t, &joints_);
-    bool inputs_valid = imu_ && esc_ && esc_->speed_rad_s.size() == 4;
+    // Stale inputs (older than ~stale_after_s) are refused like invalid ones: the estimate holds.
+    bool inputs_valid = imu_ && esc_ && esc_->speed_rad_s.size() == 4 &&
+                        (t - imu_->header.stamp).toSec() < stale_after_s_ &&
+                        (t - esc_->header.stamp).toSec() < stale_after_s_;
     if (inputs_valid) {
       ThrustSample s;
       s.time_s = t.toSec();
@@ -224,6 +230,22 @@ class Aggregator {
     si.object_mass_kg = payload ? payload->mass_kg : 0.0;
     inertia_pub_.publish(si);
     last_ = si;
+    if (marker_pub_.getNumSubscribers() > 0) {
+      visualization_msgs::Marker mk;  // the system CoM c_t, for rviz
+      mk.header.stamp = t;
+      mk.header.frame_id = "manipulator";
+      mk.ns = "system_com";
+      mk.type = visualization_msgs::Marker::SPHERE;
+      mk.action = visualization_msgs::Marker::ADD;
+      mk.pose.position = si.com_m;
+      mk.pose.orientation.w = 1.0;
+      mk.scale.x = mk.scale.y = mk.scale.z = 0.03;
+      mk.color.r = holding ? 1.0f : 0.2f;
+      mk.color.g = holding ? 0.3f : 0.8f;
+      mk.color.b = 0.2f;
+      mk.color.a = 0.9f;
+      marker_pub_.publish(mk);
+    }
     have_last_ = true;
   }
 
@@ -235,7 +257,7 @@ class Aggregator {
   bool unload_on_release_ = true, calibrate_thrust_ = false, have_prior_ = false,
        have_last_ = false;
   std::optional<ThrustCalibrator> calibrator_;
-  double prior_mass_ = 0.0, adapt_start_ = -1.0;
+  double prior_mass_ = 0.0, adapt_start_ = -1.0, stale_after_s_ = 0.05;
   Eigen::Matrix3d prior_inertia_ = Eigen::Matrix3d::Zero();
   Eigen::Vector3d p_eo_ = Eigen::Vector3d::Zero();
   std::deque<sensor_msgs::Imu> imu_q_;
@@ -246,7 +268,7 @@ class Aggregator {
   std::optional<sensor_msgs::JointState> joints_;
   ros::Time last_t_;
   SystemInertia last_;
-  ros::Publisher mass_pub_, inertia_pub_;
+  ros::Publisher mass_pub_, inertia_pub_, marker_pub_;
   ros::Subscriber imu_sub_, esc_sub_, joint_sub_, object_sub_, odom_sub_, calibrate_sub_;
 };
 
