@@ -55,4 +55,5 @@ echo "4. How far the arm may move the load: worst-case diag(K_k) for the paper's
 echo "   20 cm payload envelope over the joint range [0, 0.8] rad:"
 echo "   -> $("$fa" gain-bounds --theta-range 0,0.8)"
 echo
-echo "Next: the MuJoCo simulator and the grasp mission replace this walk-through (issues 3-7)."
+echo "The simulated grasp mission will replace this walk-through; the simulator already flies:"
+echo "  scripts/experiment hover --controller iags --object coffee_can   (Table II protocol, ~10 s)"
