@@ -2,12 +2,10 @@
 """Post-grasp adaptation metrics against the simulator's ground truth, the paper's convergence
 criteria (Wuest et al. 2019): the estimate enters and stays within mass 4 %, MoI 20 % (every
 principal moment) and CoM 2 mm. Contact is at t = 0 (the object is held from the start)."""
-import json
-import math
-import time
 
 import numpy as np
 import rospy
+from probe_util import finish_after
 from flyaware.msg import SystemInertia
 from rosgraph_msgs.msg import Clock
 
@@ -49,15 +47,10 @@ class Probe:
                             "com_error_m": float(np.linalg.norm(c))},
                   "convergence_s": converged_since if converged_since is not None else float("nan"),
                   "stage": int(self.est[last].stage), "samples": len(stamps)}
-        with open(self.output, "w") as f:
-            json.dump(result, f)
+        return result
 
     def run(self):
-        while not rospy.is_shutdown():
-            if self.now >= self.duration + 0.1:
-                self.finish()
-                return
-            time.sleep(0.01)
+        finish_after(lambda: self.now, self.duration, self.finish, self.output)
 
 
 if __name__ == "__main__":

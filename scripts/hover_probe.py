@@ -1,11 +1,11 @@
 #!/usr/bin/env python3
 """Table II metrics from ground truth: position RMSE / max from the hold point and roll RMSE /
 max, over [~start_s, ~end_s) of sim time. Writes one JSON object to ~output and exits."""
-import json
 import math
 import time
 
 import rospy
+from probe_util import finish_after
 from nav_msgs.msg import Odometry
 from rosgraph_msgs.msg import Clock
 
@@ -44,15 +44,10 @@ class HoverProbe:
         result = {"pos_rmse_m": rms(pos), "pos_max_m": max(pos), "roll_rmse_rad": rms(roll),
                   "roll_max_rad": max(abs(r) for r in roll), "samples": len(self.samples),
                   "rtf": (self.now - self.wall0[0]) / (time.monotonic() - self.wall0[1])}
-        with open(self.output, "w") as f:
-            json.dump(result, f)
+        return result
 
     def run(self):
-        while not rospy.is_shutdown():
-            if self.now >= self.end + 0.1:
-                self.finish()
-                return
-            time.sleep(0.01)
+        finish_after(lambda: self.now, self.end, self.finish, self.output)
 
 
 if __name__ == "__main__":

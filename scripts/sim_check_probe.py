@@ -1,12 +1,12 @@
 #!/usr/bin/env python3
 """Measures a sim-check run: real-time factor, camera and IMU rates (sim time), hover drift.
 Writes one JSON object to ~output and exits, ending the launch (required node)."""
-import json
 import math
 import struct
 import time
 
 import rospy
+from probe_util import finish_after
 from nav_msgs.msg import Odometry
 from rosgraph_msgs.msg import Clock
 
@@ -63,16 +63,10 @@ class Probe:
             "hover_drift_m": math.dist(mean, self.setpoint),
             "hover_max_error_m": max(dev),
         }
-        with open(self.output, "w") as f:
-            json.dump(result, f)
+        return result
 
     def run(self):
-        while not rospy.is_shutdown():
-            # Finish a little past the end so every sample stamped before it has arrived.
-            if self.clock_wall and self.clock_wall[-1][0] >= self.duration + 0.1:
-                self.finish()
-                return
-            time.sleep(0.01)
+        finish_after(lambda: self.clock_wall[-1][0] if self.clock_wall else 0.0, self.duration, self.finish, self.output)
 
 
 if __name__ == "__main__":

@@ -21,17 +21,10 @@
 #include "flyaware/core/inertia_model.h"
 #include "flyaware/core/post_grasp.h"
 #include "flyaware/ros/params_ros.h"
+#include "flyaware/ros/stamped_queue.h"
 
 namespace flyaware {
 namespace {
-
-template <typename Msg>
-void absorbBefore(std::deque<Msg>& q, const ros::Time& t, std::optional<Msg>* latest) {
-  while (!q.empty() && q.front().header.stamp < t) {
-    *latest = q.front();
-    q.pop_front();
-  }
-}
 
 class Aggregator {
  public:

@@ -18,22 +18,10 @@
 #include "flyaware/SystemInertia.h"
 #include "flyaware/config/control_yaml.h"
 #include "flyaware/ros/params_ros.h"
+#include "flyaware/ros/stamped_queue.h"
 
 namespace flyaware {
 namespace {
-
-// Moves the queued messages stamped before t (or at t, if inclusive) into *latest; true if any.
-template <typename Msg>
-bool absorbBefore(std::deque<Msg>& queue, const ros::Time& t, Msg* latest, bool inclusive = false) {
-  bool any = false;
-  while (!queue.empty() &&
-         (queue.front().header.stamp < t || (inclusive && queue.front().header.stamp == t))) {
-    *latest = queue.front();
-    queue.pop_front();
-    any = true;
-  }
-  return any;
-}
 
 class RateNode {
  public:

@@ -238,14 +238,8 @@ class SimNode {
     joint_pub_.publish(js);
     last_joints_ = js;
 
-    nav_msgs::Odometry odom;
-    odom.header.stamp = stamp_;
-    odom.header.frame_id = "world";
-    odom.child_frame_id = "base_link";
-    toMsg(g.position_m, odom.pose.pose.position);
-    toMsg(g.orientation, odom.pose.pose.orientation);
-    toMsg(g.orientation.inverse() * g.velocity_m_s, odom.twist.twist.linear);  // child frame
-    toMsg(g.angular_velocity_rad_s, odom.twist.twist.angular);
+    const nav_msgs::Odometry odom =
+        odometry(g.position_m, g.orientation, g.velocity_m_s, g.angular_velocity_rad_s);
     gt_odom_pub_.publish(odom);
     geometry_msgs::TransformStamped tf;
     tf.header = odom.header;
@@ -290,16 +284,24 @@ class SimNode {
     status_pub_.publish(st);
   }
 
-  void publishMocap() {
-    const MocapSample m = sim_->mocap();
+  // world -> base_link odometry at this tick; the twist in the child frame (REP-105).
+  nav_msgs::Odometry odometry(const Eigen::Vector3d& p, const Eigen::Quaterniond& q,
+                              const Eigen::Vector3d& v_world, const Eigen::Vector3d& w_body) const {
     nav_msgs::Odometry odom;
     odom.header.stamp = stamp_;
     odom.header.frame_id = "world";
     odom.child_frame_id = "base_link";
-    toMsg(m.position_m, odom.pose.pose.position);
-    toMsg(m.orientation, odom.pose.pose.orientation);
-    toMsg(m.orientation.inverse() * m.velocity_m_s, odom.twist.twist.linear);
-    toMsg(m.angular_velocity_rad_s, odom.twist.twist.angular);
+    toMsg(p, odom.pose.pose.position);
+    toMsg(q, odom.pose.pose.orientation);
+    toMsg(q.inverse() * v_world, odom.twist.twist.linear);
+    toMsg(w_body, odom.twist.twist.angular);
+    return odom;
+  }
+
+  void publishMocap() {
+    const MocapSample m = sim_->mocap();
+    const nav_msgs::Odometry odom =
+        odometry(m.position_m, m.orientation, m.velocity_m_s, m.angular_velocity_rad_s);
     mocap_pub_.publish(odom);
     last_mocap_ = odom;
   }
