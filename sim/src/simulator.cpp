@@ -389,7 +389,15 @@ Result<bool> Simulator::Impl::calibrateMassProperties() {
     m->body_inertia[3 * base + k] = I[k];
   }
   putQuat(m->body_iquat + 4 * base, Eigen::Quaterniond(axes));
-  mj_setConst(m, d);  // refresh derived quantities (subtree masses, invweight, ...)
+  // Refresh derived quantities (subtree masses, invweight, ...). mj_setConst also recomputes the
+  // model statistics, and the extent it finds (parked objects far off stage) would scale the
+  // camera's near plane (znear * extent) to ~0.9 m and clip everything nearer: keep the MJCF's.
+  const mjtNum extent = m->stat.extent;
+  const mjtNum center[3] = {m->stat.center[0], m->stat.center[1], m->stat.center[2]};
+  mj_setConst(m, d);
+  m->stat.extent = extent;
+  for (int k = 0; k < 3; ++k)
+    m->stat.center[k] = center[k];
   return true;
 }
 
