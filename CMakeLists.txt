@@ -16,6 +16,17 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(benchmark QUIET)
 find_package(mujoco REQUIRED)
+# PCL without its CMake config: that config drags in VTK (and VTK's MPI targets, which fail to
+# resolve in a CXX-only project); we need a few PCL libraries and no VTK, so find them directly.
+find_path(PCL_INCLUDE_DIR pcl/point_types.h PATH_SUFFIXES pcl-1.13 pcl-1.12 pcl-1.11 REQUIRED)
+set(PCL_LIBRARIES)
+foreach(c common io search kdtree sample_consensus segmentation)
+  find_library(PCL_${c}_LIBRARY pcl_${c} REQUIRED)
+  list(APPEND PCL_LIBRARIES ${PCL_${c}_LIBRARY})
+endforeach()
+find_path(FLANN_INCLUDE_DIR flann/flann.hpp REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(CURL REQUIRED)
 
 add_message_files(DIRECTORY msg)
 add_service_files(DIRECTORY srv)
@@ -23,7 +34,7 @@ generate_messages(DEPENDENCIES std_msgs geometry_msgs sensor_msgs)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES flyaware_core flyaware_config flyaware_ros
+  LIBRARIES flyaware_core flyaware_config flyaware_perception flyaware_ros
   CATKIN_DEPENDS roscpp std_msgs geometry_msgs sensor_msgs nav_msgs rosgraph_msgs tf2_ros visualization_msgs
     message_runtime
   DEPENDS EIGEN3)
@@ -54,18 +65,34 @@ add_library(flyaware_config
 target_compile_definitions(flyaware_config PRIVATE FLYAWARE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(flyaware_config PUBLIC flyaware_core PRIVATE yaml-cpp)
 
+# --- Pre-sensing: PCL, OpenCV and libcurl stay inside src/perception (public headers are Eigen) --
+add_library(flyaware_perception
+  src/perception/point_cloud.cpp
+  src/perception/segmentation.cpp
+  src/perception/box_fit.cpp
+  src/perception/prompt_grounding.cpp
+  src/perception/physical_prior.cpp
+  src/perception/presense.cpp
+  src/perception/cloud_io.cpp)
+target_include_directories(flyaware_perception PRIVATE src/config)
+target_include_directories(flyaware_perception SYSTEM PRIVATE ${PCL_INCLUDE_DIR} ${FLANN_INCLUDE_DIR}
+  ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(flyaware_perception PUBLIC flyaware_config
+  PRIVATE ${PCL_LIBRARIES} ${OpenCV_LIBS} CURL::libcurl nlohmann_json::nlohmann_json yaml-cpp)
+
 # --- Simulator core: ROS-free MuJoCo 2.2 (headless EGL rendering, OSMesa fallback) --------------
 add_library(flyaware_sim
   sim/src/simulator.cpp
   sim/src/offscreen_renderer.cpp
   sim/src/sim_config_yaml.cpp
   sim/src/hover_controller.cpp
-  sim/src/inprocess_flight.cpp)
+  sim/src/inprocess_flight.cpp
+  sim/src/presense_views.cpp)
 target_include_directories(flyaware_sim PUBLIC sim/include PRIVATE src/config)
 target_compile_definitions(flyaware_sim PRIVATE FLYAWARE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # No GL library is linked: the renderer opens EGL (or, failing that, OSMesa) at run time and
 # makes exactly that one visible to MuJoCo's GL loader.
-target_link_libraries(flyaware_sim PUBLIC flyaware_config PRIVATE mujoco::mujoco yaml-cpp ${CMAKE_DL_LIBS})
+target_link_libraries(flyaware_sim PUBLIC flyaware_config flyaware_perception PRIVATE mujoco::mujoco yaml-cpp ${CMAKE_DL_LIBS})
 
 # --- ROS glue shared by the nodes -------------------------------------------------------------
 add_library(flyaware_ros src/ros/params_ros.cpp)
@@ -77,6 +104,8 @@ add_executable(mujoco_sim sim/src/nodes/mujoco_sim_node.cpp)
 target_link_libraries(mujoco_sim flyaware_sim flyaware_ros ${catkin_LIBRARIES})
 add_executable(flyaware_sysid sim/tools/sysid_main.cpp)
 target_link_libraries(flyaware_sysid flyaware_sim)
+add_executable(flyaware_presense_eval sim/tools/presense_eval_main.cpp)
+target_link_libraries(flyaware_presense_eval flyaware_sim flyaware_perception nlohmann_json::nlohmann_json)
 add_executable(sim_hover_harness sim/src/nodes/sim_hover_harness_node.cpp)
 target_link_libraries(sim_hover_harness flyaware_sim flyaware_ros ${catkin_LIBRARIES})
 
@@ -87,8 +116,9 @@ foreach(node rate_controller flight_controller delta_arm inertia_aggregator)
 endforeach()
 
 # --- The `flyaware` command-line tool (no ROS master) -------------------------------------------
-add_executable(flyaware_cli src/tools/flyaware_cli.cpp src/tools/cli_args.cpp)
-target_link_libraries(flyaware_cli flyaware_config nlohmann_json::nlohmann_json)
+add_executable(flyaware_cli src/tools/flyaware_cli.cpp src/tools/cli_args.cpp src/tools/presense_cmd.cpp)
+target_compile_definitions(flyaware_cli PRIVATE FLYAWARE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(flyaware_cli flyaware_perception flyaware_config nlohmann_json::nlohmann_json)
 
 # --- Benchmarks (make bench) --------------------------------------------------------------------
 if(benchmark_FOUND)

@@ -14,6 +14,7 @@
 #include "flyaware/config/platform_yaml.h"
 #include "flyaware/core/delta_kinematics.h"
 #include "flyaware/core/inertia_model.h"
+#include "presense_cmd.h"
 
 namespace flyaware::cli {
 namespace {
@@ -31,6 +32,9 @@ constexpr const char* kUsage = R"(usage: flyaware SUBCOMMAND [--platform FILE] [
                                                         worst-case diag(K_k) over the workspace
   margins         [--control FILE] [--bounds b1,b2,b3] [--bode]
                                                         rate-loop margins and mu (Eq. 13b)
+  presense        --prompt TEXT (--color PNG --depth PNG --intrinsics fx,fy,cx,cy
+                  [--depth-scale 0.001] | --cloud PCD) [--up x,y,z] [--config FILE]
+                  [--knowledge-base FILE]               pre-sensing: 9D box, prior, Eq. (3)
 The platform is config/platform.yaml unless --platform FILE (or $FLYAWARE_PLATFORM) is given.)";
 
 json toJson(const Eigen::Vector3d& v) {
@@ -270,6 +274,8 @@ int run(int argc, char** argv) {
   json out;
   if (cmd == "object-prior") {
     out = objectPriorCmd(args);
+  } else if (cmd == "presense") {
+    out = presenseCmd(args);
   } else {
     const auto handler = [&]() -> json (*)(const Args&, const PlatformParams&) {
       if (cmd == "delta-fk")

@@ -1,0 +1,76 @@
+// Pre-sensing (paper Sec. III-A): one RGB-D frame and a prompt to the object's 9D box, its
+// physical prior and its mass and MoI (Eq. 3).
+#pragma once
+
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "flyaware/core/inertia_model.h"
+#include "flyaware/perception/box_fit.h"
+#include "flyaware/perception/physical_prior.h"
+#include "flyaware/perception/point_cloud.h"
+#include "flyaware/perception/segmentation.h"
+
+namespace flyaware::perception {
+
+/// All pre-sensing parameters (config/presensing.yaml).
+struct PresenseParams {
+  SegmentationParams segmentation;
+  BoxFitParams box;
+  std::string validate() const;
+};
+
+/// Loads config/presensing.yaml-style YAML (keys segmentation.*, box.*); optional keys keep
+/// their defaults. Errors name the key.
+Result<PresenseParams> loadPresenseParams(const std::string& path);
+
+/// One candidate the grounding weighed.
+struct CandidateSummary {
+  std::string label;
+  Eigen::Vector3d center_m = Eigen::Vector3d::Zero();  ///< camera optical frame
+  Eigen::Vector3d size_m = Eigen::Vector3d::Zero();
+  double probability = 0.0;  ///< grounding share [0, 1]
+  int points = 0;
+};
+
+/// The detected object.
+struct Detection {
+  bool found = false;
+  std::string reason;  ///< why not, when !found
+  BoxFit fit;
+  std::string label;  ///< e.g. "red cylinder"
+  std::string color_name;
+  double confidence = 0.0;  ///< grounding confidence [0, 1]
+  std::vector<std::string> alternatives;
+  std::vector<double> alternative_confidences;
+  SupportPlane plane;
+  int u_min = 0, v_min = 0, u_max = -1, v_max = -1;  ///< pixel bounds of the object
+  int candidates = 0;
+  std::vector<CandidateSummary> all;  ///< every candidate, best first
+};
+
+/// Segments, grounds the prompt and fits the box. up_camera: "up" in the camera frame if known.
+Detection detectObject(const ColorCloud& cloud, const std::string& prompt,
+                       const PresenseParams& params,
+                       const std::optional<Eigen::Vector3d>& up_camera = std::nullopt);
+
+/// PNG bytes of the detection's colour crop (organized clouds; empty otherwise).
+std::vector<std::uint8_t> cropPng(const ColorCloud& cloud, const Detection& d, int margin_px = 8);
+
+/// The pre-sensed object: detection, prior and Eq. (3).
+struct ObjectEstimateData {
+  Detection detection;
+  PhysicalPrior prior;
+  ObjectPrior mass_properties;  ///< Eq. (3) about O_O in box axes
+  double mass_stddev_kg = 0.0;  ///< from the density range (range / 4 as 1 sigma)
+  double latency_ms = 0.0;      ///< segmentation + box fit + prior
+};
+
+/// Full pre-sensing: detectObject, then the prior from `estimator`, then Eq. (3).
+ObjectEstimateData presense(const ColorCloud& cloud, const std::string& prompt,
+                            const PresenseParams& params, const PhysicalPriorEstimator& estimator,
+                            const std::optional<Eigen::Vector3d>& up_camera = std::nullopt);
+
+}  // namespace flyaware::perception

@@ -1,0 +1,52 @@
+// Grounding a text prompt ("the red can of coffee beans", "the small box on the left") to one
+// of the segmented candidates by its words: colour, shape, size and spatial words.
+#pragma once
+
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "flyaware/core/inertia_model.h"
+#include "flyaware/perception/point_cloud.h"
+
+namespace flyaware::perception {
+
+/// What a prompt asks for.
+struct PromptQuery {
+  std::vector<std::string> colors;  ///< colour names it mentions
+  std::optional<ShapeClass> shape;  ///< from box, can, cylinder, bottle, ball, ...
+  std::string size_word;            ///< "small", "large", "tallest" or ""
+  std::string spatial_word;         ///< "left", "right", "nearest", "behind" or ""
+  std::vector<std::string> words;   ///< all lower-case words
+};
+
+/// Parses the attribute words of a prompt (case-insensitive; plural-tolerant).
+PromptQuery parsePrompt(const std::string& prompt);
+
+/// What the grounding knows of one candidate.
+struct GroundingCandidate {
+  std::string color_name;
+  ShapeClass shape = ShapeClass::kBox;
+  Eigen::Vector3d size_m = Eigen::Vector3d::Zero();    ///< l, w, h
+  Eigen::Vector3d center_m = Eigen::Vector3d::Zero();  ///< camera optical frame
+  int points = 1;                                      ///< how many points support it
+};
+
+/// "red cylinder", "brown box", ...
+std::string candidateLabel(const GroundingCandidate& c);
+
+/// The grounded candidate.
+struct Grounding {
+  int best = -1;                    ///< -1: nothing matches
+  double confidence = 0.0;          ///< its share of the total match score [0, 1]
+  std::string reason;               ///< why nothing matched
+  std::vector<int> ranking;         ///< candidates by decreasing score (best first)
+  std::vector<double> probability;  ///< per candidate, summing to 1 when any matches
+};
+
+/// Scores each candidate against the query; a colour the prompt names and no candidate has means
+/// nothing matches.
+Grounding groundPrompt(const PromptQuery& query, const std::vector<GroundingCandidate>& candidates);
+
+}  // namespace flyaware::perception

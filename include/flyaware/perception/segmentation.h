@@ -1,0 +1,80 @@
+// The classical default segmentation backend of pre-sensing (paper Sec. III-A-1): support planes
+// by RANSAC (constrained by gravity when it is known), flying-pixel and depth-edge filtering,
+// clustering of what stands on a plane, and touching objects split by colour.
+#pragma once
+
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "flyaware/perception/point_cloud.h"
+
+namespace flyaware::perception {
+
+/// Tuning of the tabletop segmentation; defaults suit a D435-class sensor at 0.3 to 3 m.
+struct SegmentationParams {
+  double depth_sigma_at_1m_m = 0.0025;  ///< sensor noise sigma(z) = s z^2 [m at 1 m]
+  double min_depth_m = 0.2;             ///< nearer returns are ignored [m]
+  double max_depth_m = 4.0;             ///< farther returns are ignored [m]
+  double flying_pixel_jump = 0.03;      ///< a pixel between a nearer and a farther neighbour,
+                                        ///< both this fraction of z away, is a flying pixel [-]
+  int smoothing_radius_px = 2;          ///< edge-aware mean filter of the depth (0 = off) [px]
+  double plane_distance_m = 0.012;      ///< RANSAC inlier distance, at least [m]
+  double plane_noise_sigmas = 3.0;      ///< ... and this many sigma(z) in the refinement [-]
+  int plane_max_iterations = 300;       ///< RANSAC iterations per plane
+  int max_planes = 3;                   ///< horizontal planes extracted (table, floor, shelf)
+  double min_plane_fraction = 0.05;     ///< a plane holds at least this share of valid points [-]
+  double gravity_eps_deg = 15.0;        ///< plane normal within this of gravity, when known [deg]
+  int plane_subsample_px = 3;           ///< RANSAC on every n-th row and column [px]
+  double min_height_m = 0.008;          ///< objects start this far above their plane, at least [m]
+  double height_noise_sigmas = 2.5;     ///< ... and this many (smoothed) height sigmas [-]
+  double cluster_tolerance_m = 0.02;    ///< neighbour distance within one object [m]
+  int min_cluster_points = 40;          ///< smaller clusters are noise [points]
+  double max_object_extent_m = 0.6;     ///< larger clusters are furniture, not objects [m]
+  double support_gap_m = 0.04;  ///< an object's lowest points are this close to its plane [m]
+  bool split_by_color = true;   ///< split a cluster of two distinct colours [-]
+  double color_split_min_share = 0.2;  ///< each colour holds at least this share [-]
+  /// Empty when valid, else the offending key.
+  std::string validate() const;
+};
+
+/// A support plane n.p + d = 0 in the camera frame, n pointing up (against gravity, or towards
+/// the camera when gravity is unknown).
+struct SupportPlane {
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
+  double offset = 0.0;  ///< d [m]
+  int inliers = 0;      ///< points of the full cloud on it
+  /// Signed height of p above the plane [m].
+  double height(const Eigen::Vector3d& p) const { return normal.dot(p) + offset; }
+};
+
+/// One object candidate.
+struct Segment {
+  std::vector<int> indices;  ///< into the cloud
+  int plane = -1;            ///< index of its support plane
+  HsvColor color;            ///< robust mean colour
+  std::string color_name;
+  Eigen::Vector3d centroid_m = Eigen::Vector3d::Zero();
+  int u_min = 0, v_min = 0, u_max = -1, v_max = -1;  ///< pixel bounds (organized clouds)
+};
+
+/// The segmentation of one frame. No segments means nothing was found; `reason` says why.
+struct Segmentation {
+  std::vector<SupportPlane> planes;
+  std::vector<Segment> segments;
+  std::string reason;
+  /// The depth after filtering and smoothing (organized clouds; same layout; NaN = dropped).
+  std::vector<float> filtered_depth_m;
+};
+
+/// Segments the objects standing on the planes of a cloud. up_camera: the unit "up" direction
+/// (against gravity) in the camera frame when known.
+Segmentation segmentTabletop(const ColorCloud& cloud, const SegmentationParams& params,
+                             const std::optional<Eigen::Vector3d>& up_camera = std::nullopt);
+
+/// The robust colour of a set of points: circular-mean hue of the saturated points, median
+/// saturation and value.
+HsvColor robustColor(const ColorCloud& cloud, const std::vector<int>& indices);
+
+}  // namespace flyaware::perception

@@ -1,0 +1,190 @@
+// flyaware_presense_eval: pre-sensing against exact ground truth on simulator renders of the
+// object set (the evaluation): each object on the table, seen from 0.5 to 3 m at several
+// yaw angles, with sensor noise. Size accuracy per view is the mean over l, w, h of
+// 1 - |estimate - truth| / truth (0 when not found); mass uses the offline knowledge base.
+// Prints one JSON object. Usage:
+//   flyaware_presense_eval [--objects a,b] [--distances 0.5,1] [--yaws 0,30] [--seed N]
+//                          [--save-dir DIR]
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <iostream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "flyaware/perception/cloud_io.h"
+#include "flyaware/perception/presense.h"
+#include "flyaware/sim/presense_views.h"
+#include "flyaware/sim/sim_config_yaml.h"
+
+using nlohmann::json;
+using namespace flyaware;
+
+namespace {
+
+std::vector<std::string> split(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream ss(s);
+  for (std::string t; std::getline(ss, t, ',');)
+    if (!t.empty())
+      out.push_back(t);
+  return out;
+}
+
+double median(std::vector<double> v) {
+  if (v.empty())
+    return NAN;
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+double mean(const std::vector<double>& v) {
+  double s = 0.0;
+  for (double x : v)
+    s += x;
+  return v.empty() ? NAN : s / v.size();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string> objects = {"solid_plastic_box", "tissue_box", "mouse_box",
+                                      "cardboard_box",     "coffee_can", "candy_can",
+                                      "extinguisher_box",  "coke_can"};
+  std::vector<double> distances = {0.5, 1.0, 1.5, 2.0, 2.5, 3.0};
+  std::vector<double> yaws_deg = {0.0, 30.0, 60.0};
+  std::uint64_t seed = 1;
+  std::string save_dir;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    const std::string k = argv[i], v = argv[i + 1];
+    if (k == "--objects") {
+      objects = split(v);
+    } else if (k == "--distances") {
+      distances.clear();
+      for (const std::string& t : split(v))
+        distances.push_back(std::stod(t));
+    } else if (k == "--yaws") {
+      yaws_deg.clear();
+      for (const std::string& t : split(v))
+        yaws_deg.push_back(std::stod(t));
+    } else if (k == "--seed") {
+      seed = std::stoull(v);
+    } else if (k == "--save-dir") {
+      save_dir = v;
+    } else {
+      std::fprintf(stderr, "error: unknown option %s\n", k.c_str());
+      return 2;
+    }
+  }
+  const std::string root = sim::packageRoot();
+  Result<perception::PresenseParams> params =
+      perception::loadPresenseParams(root + "/config/presensing.yaml");
+  Result<perception::KnowledgeBase> kb =
+      perception::KnowledgeBase::load(root + "/config/knowledge_base.yaml");
+  if (!params || !kb) {
+    std::fprintf(stderr, "error: %s\n", (!params ? params.error() : kb.error()).message.c_str());
+    return 2;
+  }
+  const perception::PhysicalPriorEstimator estimator(std::move(kb).value(), nullptr);
+  json views = json::array();
+  std::vector<double> acc_all, mass_err, latency;
+  std::map<std::string, std::vector<double>> acc_obj, mass_obj;
+  std::map<double, std::vector<double>> acc_dist;
+  int shape_ok = 0, found = 0, n = 0;
+  std::uint64_t view_seed = seed;
+  for (const std::string& obj : objects) {
+    for (double d : distances) {
+      for (double yaw : yaws_deg) {
+        sim::ViewSpec spec;
+        spec.object = obj;
+        spec.distance_m = d;
+        spec.object_yaw_rad = yaw * M_PI / 180.0;
+        spec.seed = view_seed++;
+        Result<sim::RenderedView> v = sim::renderObjectView(spec);
+        if (!v) {
+          std::fprintf(stderr, "error: %s\n", v.error().message.c_str());
+          return 1;
+        }
+        if (!save_dir.empty()) {
+          std::ostringstream base;
+          base << save_dir << "/" << obj << "_" << d << "m_" << yaw << "deg";
+          perception::saveRgbdPng(v->cloud, base.str() + "_color.png", base.str() + "_depth.png");
+        }
+        const perception::ObjectEstimateData r =
+            perception::presense(v->cloud, v->description, *params, estimator, v->up_optical);
+        Eigen::Vector3d truth = v->truth.size_m;
+        if (truth.x() < truth.y())
+          std::swap(truth.x(), truth.y());
+        const double true_mass = v->truth.mass_kg;
+        double acc = 0.0, m_err = NAN, c_err = NAN;
+        json rec = {{"object", obj},
+                    {"distance_m", d},
+                    {"yaw_deg", yaw},
+                    {"found", r.detection.found},
+                    {"truth_size", {truth.x(), truth.y(), truth.z()}}};
+        if (r.detection.found) {
+          const Eigen::Vector3d est = r.detection.fit.box.size_m;
+          for (int k = 0; k < 3; ++k)
+            acc += std::max(0.0, 1.0 - std::fabs(est[k] - truth[k]) / truth[k]) / 3.0;
+          m_err = (r.mass_properties.mass_kg - true_mass) / true_mass;
+          const Eigen::Vector3d c_world = v->T_world_optical * r.detection.fit.box.center_m;
+          c_err = (c_world - v->center_world_m).norm();
+          const bool shape =
+              std::string(flyaware::shapeName(r.detection.fit.shape)) == v->truth.shape;
+          shape_ok += shape ? 1 : 0;
+          ++found;
+          rec["size"] = {est.x(), est.y(), est.z()};
+          rec["shape"] = flyaware::shapeName(r.detection.fit.shape);
+          rec["shape_correct"] = shape;
+          rec["label"] = r.detection.label;
+          rec["confidence"] = r.detection.confidence;
+          rec["mass_kg"] = r.mass_properties.mass_kg;
+          rec["mass_error"] = m_err;
+          rec["center_error_m"] = c_err;
+          rec["rectangularity"] = r.detection.fit.scores.rectangularity;
+          mass_err.push_back(std::fabs(m_err));
+          mass_obj[obj].push_back(std::fabs(m_err));
+        } else {
+          rec["reason"] = r.detection.reason;
+        }
+        rec["size_accuracy"] = acc;
+        rec["latency_ms"] = r.latency_ms;
+        acc_all.push_back(acc);
+        acc_obj[obj].push_back(acc);
+        acc_dist[d].push_back(acc);
+        latency.push_back(r.latency_ms);
+        views.push_back(rec);
+        ++n;
+      }
+    }
+  }
+  json per_obj = json::object(), per_dist = json::object();
+  std::vector<double> obj_means;
+  for (const auto& [o, a] : acc_obj) {
+    per_obj[o] = {{"size_accuracy", mean(a)}, {"mass_error_median", median(mass_obj[o])}};
+    obj_means.push_back(mean(a));
+  }
+  for (const auto& [dd, a] : acc_dist) {
+    std::ostringstream k;
+    k << dd;
+    per_dist[k.str()] = mean(a);
+  }
+  json out = {{"views", n},
+              {"found_rate", static_cast<double>(found) / std::max(1, n)},
+              {"size_accuracy", mean(obj_means)},
+              {"shape_accuracy", found ? static_cast<double>(shape_ok) / found : 0.0},
+              {"mass_error_median", median(mass_err)},
+              {"latency_ms_median", median(latency)},
+              {"seed", seed},
+              {"per_object", per_obj},
+              {"per_distance", per_dist},
+              {"paper_size_accuracy", 0.906},
+              {"detail", views}};
+  std::cout << out.dump() << std::endl;
+  return 0;
+}

@@ -1,0 +1,322 @@
+// Gravity-aligned 9D box fit and shape classification (paper Sec. III-A-2).
+#include "flyaware/perception/box_fit.h"
+
+#include <pcl/ModelCoefficients.h>
+#include <pcl/PointIndices.h>
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+#include <pcl/sample_consensus/method_types.h>
+#include <pcl/sample_consensus/model_types.h>
+#include <pcl/segmentation/sac_segmentation.h>
+
+#include <algorithm>
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+
+namespace flyaware::perception {
+
+std::string BoxFitParams::validate() const {
+  if (!(extent_percentile >= 0.0 && extent_percentile < 20.0))
+    return "extent_percentile must be in [0, 20)";
+  if (!(top_min_fraction > 0.0 && top_min_fraction < 1.0))
+    return "top_min_fraction must be in (0, 1)";
+  if (!(top_eps_deg > 0.0 && top_eps_deg < 45.0))
+    return "top_eps_deg must be in (0, 45)";
+  if (!(shape_distance_m > 0.0) || !(shape_noise_sigmas > 0.0))
+    return "shape_distance_m and shape_noise_sigmas must be positive";
+  if (!(cylinder_max_rectangularity > 0.5 && cylinder_max_rectangularity < 1.0))
+    return "cylinder_max_rectangularity must be in (0.5, 1)";
+  if (!(sphere_min_fraction > 0.0 && sphere_min_fraction <= 1.0))
+    return "sphere_min_fraction must be in (0, 1]";
+  if (max_shape_points < 50)
+    return "max_shape_points must be >= 50";
+  return {};
+}
+
+namespace {
+
+double percentile(std::vector<double> v, double pct) {
+  if (v.empty())
+    return 0.0;
+  const std::size_t k =
+      std::min(v.size() - 1,
+               static_cast<std::size_t>(pct / 100.0 * static_cast<double>(v.size() - 1) + 0.5));
+  std::nth_element(v.begin(), v.begin() + k, v.end());
+  return v[k];
+}
+
+struct Rect2 {
+  double angle = 0.0;  // of the first axis [rad]
+  Eigen::Vector2d center = Eigen::Vector2d::Zero();
+  Eigen::Vector2d extent = Eigen::Vector2d::Zero();
+};
+
+// Robust extents of the points along the axes at `angle`.
+Rect2 robustRect(const std::vector<Eigen::Vector2d>& pts, double angle, double pct) {
+  const Eigen::Vector2d a(std::cos(angle), std::sin(angle)), b(-a.y(), a.x());
+  std::vector<double> pa(pts.size()), pb(pts.size());
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    pa[i] = a.dot(pts[i]);
+    pb[i] = b.dot(pts[i]);
+  }
+  const double a0 = percentile(pa, pct), a1 = percentile(pa, 100.0 - pct);
+  const double b0 = percentile(pb, pct), b1 = percentile(pb, 100.0 - pct);
+  Rect2 r;
+  r.angle = angle;
+  r.extent = Eigen::Vector2d(a1 - a0, b1 - b0);
+  r.center = 0.5 * (a0 + a1) * a + 0.5 * (b0 + b1) * b;
+  return r;
+}
+
+// The minimum-area rectangle with robust extents: coarse search over [0, 90) deg, then fine.
+Rect2 minAreaRobustRect(const std::vector<Eigen::Vector2d>& pts, double pct) {
+  Rect2 best;
+  double best_area = std::numeric_limits<double>::infinity();
+  auto consider = [&](double ang) {
+    const Rect2 r = robustRect(pts, ang, pct);
+    if (r.extent.prod() < best_area) {
+      best_area = r.extent.prod();
+      best = r;
+    }
+  };
+  for (int k = 0; k < 45; ++k)
+    consider(k * M_PI / 90.0);
+  const double a0 = best.angle;
+  for (int k = -8; k <= 8; ++k)
+    consider(a0 + k * M_PI / 720.0);
+  return best;
+}
+
+template <typename T>
+std::vector<T> subsample(const std::vector<T>& v, int max_n) {
+  if (static_cast<int>(v.size()) <= max_n)
+    return v;
+  std::vector<T> out;
+  const double step = static_cast<double>(v.size()) / max_n;
+  for (int k = 0; k < max_n; ++k)
+    out.push_back(v[static_cast<std::size_t>(k * step)]);
+  return out;
+}
+
+// Inlier share of a sample-consensus fit of `model` to 2D/3D points.
+double consensusFraction(const pcl::PointCloud<pcl::PointXYZ>::Ptr& cloud, int model,
+                         double threshold, double r_min, double r_max, pcl::ModelCoefficients* coef,
+                         pcl::PointIndices* inliers) {
+  if (cloud->size() < 10)
+    return 0.0;
+  pcl::SACSegmentation<pcl::PointXYZ> seg;
+  seg.setModelType(model);
+  seg.setMethodType(pcl::SAC_RANSAC);
+  seg.setDistanceThreshold(threshold);
+  seg.setMaxIterations(300);
+  seg.setOptimizeCoefficients(true);
+  if (r_max > 0.0)
+    seg.setRadiusLimits(r_min, r_max);
+  seg.setInputCloud(cloud);
+  seg.segment(*inliers, *coef);
+  return static_cast<double>(inliers->indices.size()) / static_cast<double>(cloud->size());
+}
+
+}  // namespace
+
+Result<BoxFit> fitBox(const ColorCloud& cloud, const Segmentation& seg, int index,
+                      const BoxFitParams& p, const SegmentationParams& sp) {
+  if (const std::string e = p.validate(); !e.empty())
+    return makeError(ErrorCode::kInvalidArgument, "bad box-fit parameters: " + e);
+  if (index < 0 || index >= static_cast<int>(seg.segments.size()))
+    return makeError(ErrorCode::kInvalidArgument, "no such segment");
+  const Segment& s = seg.segments[index];
+  const SupportPlane& pl = seg.planes.at(s.plane);
+  const Eigen::Vector3d n = pl.normal;
+  // Plane basis: e1, e2 span the plane, n is up.
+  Eigen::Vector3d e1 = n.unitOrthogonal();
+  Eigen::Vector3d e2 = n.cross(e1);
+  const Eigen::Vector3d origin = -pl.offset * n;  // foot of the camera on the plane
+  const bool smoothed = !seg.filtered_depth_m.empty();
+  auto point = [&](int i) -> Eigen::Vector3d {
+    const Eigen::Vector3d raw = cloud.xyz[i].cast<double>();
+    if (!smoothed)
+      return raw;
+    return raw * (seg.filtered_depth_m[i] / raw.z());
+  };
+  const int N = static_cast<int>(s.indices.size());
+  std::vector<Eigen::Vector3d> pts(N);
+  std::vector<double> h(N);
+  double z_sum = 0.0;
+  for (int k = 0; k < N; ++k) {
+    pts[k] = point(s.indices[k]);
+    h[k] = pl.height(pts[k]);
+    z_sum += pts[k].z();
+  }
+  const double z_med = z_sum / N;
+  const double sigma = sp.depth_sigma_at_1m_m * z_med * z_med *
+                       (smoothed ? 1.0 / (2 * std::max(1, sp.smoothing_radius_px) + 1) : 1.0);
+  const double thr = std::max(p.shape_distance_m, p.shape_noise_sigmas * sigma);
+
+  // Top face: the consensus height of a plane parallel to the support (1D: the densest window).
+  std::vector<double> hs(h);
+  std::sort(hs.begin(), hs.end());
+  int best_count = 0;
+  double top_h = 0.0;
+  for (int a = 0, b = 0; a < N; ++a) {
+    while (b < N && hs[b] - hs[a] <= 2.0 * thr)
+      ++b;
+    if (b - a >= best_count) {  // ties: the higher window (the top, not a lower ledge)
+      best_count = b - a;
+      top_h = 0.5 * (hs[a] + hs[b - 1]);
+    }
+  }
+  std::vector<int> top;
+  double mean_top = 0.0;
+  for (int k = 0; k < N; ++k)
+    if (std::fabs(h[k] - top_h) <= thr) {
+      top.push_back(k);
+      mean_top += h[k];
+    }
+  const double height_hi = percentile(h, 100.0 - p.extent_percentile);
+  BoxFit fit;
+  fit.points = N;
+  fit.top_face = static_cast<double>(top.size()) >= p.top_min_fraction * N && !top.empty() &&
+                 mean_top / top.size() > 0.5 * height_hi && mean_top / top.size() > sp.min_height_m;
+  double height = height_hi;
+  std::vector<Eigen::Vector2d> foot;
+  if (fit.top_face) {
+    height = mean_top / static_cast<double>(top.size());
+    const PinholeIntrinsics& K = cloud.intrinsics;
+    const bool rays = cloud.organized() && K.fx > 0.0;
+    foot.reserve(top.size() * (rays ? 4 : 1));
+    for (int k : top) {
+      if (rays) {
+        // Pixel corners cast onto the top plane: sharp silhouette, no depth noise.
+        const int i = s.indices[k], u = i % cloud.width, v = i / cloud.width;
+        for (int c = 0; c < 4; ++c) {
+          const double uu = u + ((c & 1) ? 0.5 : -0.5), vv = v + ((c & 2) ? 0.5 : -0.5);
+          const Eigen::Vector3d ray((uu - K.cx) / K.fx, (vv - K.cy) / K.fy, 1.0);
+          const double den = n.dot(ray);
+          if (std::fabs(den) < 1e-6)
+            continue;
+          const Eigen::Vector3d q = ray * ((height - pl.offset) / den);
+          foot.emplace_back(e1.dot(q - origin), e2.dot(q - origin));
+        }
+      } else {
+        const Eigen::Vector3d q = pts[k] - (h[k] - height) * n;
+        foot.emplace_back(e1.dot(q - origin), e2.dot(q - origin));
+      }
+    }
+  } else {
+    for (int k = 0; k < N; ++k)
+      foot.emplace_back(e1.dot(pts[k] - origin), e2.dot(pts[k] - origin));
+  }
+  if (foot.size() < 3)
+    return makeError(ErrorCode::kInvalidArgument, "too few points for a footprint");
+  const std::vector<Eigen::Vector2d> foot_s = subsample(foot, 4 * p.max_shape_points);
+  Rect2 rect = minAreaRobustRect(foot_s, p.extent_percentile);
+
+  // Rectangularity of the top silhouette.
+  if (fit.top_face) {
+    const Eigen::Vector2d a(std::cos(rect.angle), std::sin(rect.angle)), b(-a.y(), a.x());
+    std::vector<cv::Point2f> inside;
+    for (const Eigen::Vector2d& q : foot_s) {
+      const Eigen::Vector2d d = q - rect.center;
+      if (std::fabs(a.dot(d)) <= 0.5 * rect.extent.x() &&
+          std::fabs(b.dot(d)) <= 0.5 * rect.extent.y())
+        inside.emplace_back(static_cast<float>(d.x()), static_cast<float>(d.y()));
+    }
+    if (inside.size() >= 3 && rect.extent.prod() > 0.0) {
+      std::vector<cv::Point2f> hull;
+      cv::convexHull(inside, hull);
+      fit.scores.rectangularity = cv::contourArea(hull) / rect.extent.prod();
+    }
+  }
+
+  // Sample-consensus fits on the sides (a circle or lines in the footprint) and a sphere.
+  pcl::PointCloud<pcl::PointXYZ>::Ptr side(new pcl::PointCloud<pcl::PointXYZ>);
+  pcl::PointCloud<pcl::PointXYZ>::Ptr all(new pcl::PointCloud<pcl::PointXYZ>);
+  {
+    std::vector<char> is_top(N, 0);
+    if (fit.top_face)
+      for (int k : top)
+        is_top[k] = 1;
+    std::vector<int> side_k, all_k;
+    for (int k = 0; k < N; ++k) {
+      all_k.push_back(k);
+      if (!is_top[k] && h[k] > 0.15 * height && h[k] < 0.85 * height)
+        side_k.push_back(k);
+    }
+    for (int k : subsample(side_k, p.max_shape_points)) {
+      const Eigen::Vector3d d = pts[k] - origin;
+      side->push_back(
+          pcl::PointXYZ(static_cast<float>(e1.dot(d)), static_cast<float>(e2.dot(d)), 0.0f));
+    }
+    for (int k : subsample(all_k, p.max_shape_points))
+      all->push_back(pcl::PointXYZ(static_cast<float>(pts[k].x()), static_cast<float>(pts[k].y()),
+                                   static_cast<float>(pts[k].z())));
+  }
+  const double max_r = 0.75 * std::max(rect.extent.x(), rect.extent.y()) + 0.01;
+  pcl::ModelCoefficients circle, sphere, line;
+  pcl::PointIndices inl;
+  if (side->size() >= 30) {
+    fit.scores.cylinder =
+        consensusFraction(side, pcl::SACMODEL_CIRCLE2D, thr, 0.005, max_r, &circle, &inl);
+    const double f1 = consensusFraction(side, pcl::SACMODEL_LINE, thr, 0, 0, &line, &inl);
+    pcl::PointCloud<pcl::PointXYZ>::Ptr rest(new pcl::PointCloud<pcl::PointXYZ>);
+    std::vector<char> used(side->size(), 0);
+    for (int i : inl.indices)
+      used[i] = 1;
+    for (std::size_t i = 0; i < side->size(); ++i)
+      if (!used[i])
+        rest->push_back((*side)[i]);
+    const double f2 = consensusFraction(rest, pcl::SACMODEL_LINE, thr, 0, 0, &line, &inl) *
+                      rest->size() / static_cast<double>(side->size());
+    fit.scores.box = f1 + f2;
+  }
+  fit.scores.sphere = consensusFraction(all, pcl::SACMODEL_SPHERE, thr, 0.01, max_r, &sphere, &inl);
+  const bool circle_ok = circle.values.size() == 3 && fit.scores.cylinder > 0.5 &&
+                         fit.scores.cylinder > fit.scores.box + 0.1;
+  const bool sphere_ok = sphere.values.size() == 4 && fit.scores.sphere >= p.sphere_min_fraction &&
+                         std::fabs(2.0 * sphere.values[3] - height_hi) < 0.25 * height_hi;
+  if (fit.top_face) {
+    fit.shape = fit.scores.rectangularity < p.cylinder_max_rectangularity ? ShapeClass::kCylinder
+                                                                          : ShapeClass::kBox;
+  } else if (sphere_ok && fit.scores.sphere > fit.scores.cylinder) {
+    fit.shape = ShapeClass::kSphere;
+  } else {
+    fit.shape = circle_ok ? ShapeClass::kCylinder : ShapeClass::kBox;
+  }
+
+  Eigen::Vector2d c2 = rect.center;
+  Eigen::Vector2d ext = rect.extent;
+  double angle = rect.angle;
+  if (ext.y() > ext.x()) {  // l >= w: x along the long side
+    std::swap(ext.x(), ext.y());
+    angle += M_PI / 2.0;
+  }
+  if (circle.values.size() == 3)
+    fit.cylinder_radius_m = circle.values[2];
+  if (fit.shape == ShapeClass::kCylinder) {
+    double d = 0.5 * (ext.x() + ext.y());
+    if (!fit.top_face && circle_ok) {  // open or hidden top: the side's circle
+      d = 2.0 * circle.values[2];
+      c2 = Eigen::Vector2d(circle.values[0], circle.values[1]);
+    }
+    ext = Eigen::Vector2d(d, d);
+  } else if (fit.shape == ShapeClass::kSphere) {
+    const double d = 2.0 * sphere.values[3];
+    ext = Eigen::Vector2d(d, d);
+    height = d;
+  }
+  Eigen::Vector3d x_axis = std::cos(angle) * e1 + std::sin(angle) * e2;
+  // Point the box x axis away from the camera's left-right ambiguity: positive towards +x cam.
+  if (x_axis.x() < 0.0)
+    x_axis = -x_axis;
+  fit.box.rotation.col(0) = x_axis;
+  fit.box.rotation.col(2) = n;
+  fit.box.rotation.col(1) = n.cross(x_axis);
+  fit.box.size_m = Eigen::Vector3d(ext.x(), ext.y(), height);
+  fit.box.center_m = origin + c2.x() * e1 + c2.y() * e2 + 0.5 * height * n;
+  if (!fit.box.size_m.allFinite() || (fit.box.size_m.array() <= 0.0).any())
+    return makeError(ErrorCode::kInvalidArgument, "degenerate box (flat or empty cluster)");
+  return fit;
+}
+
+}  // namespace flyaware::perception

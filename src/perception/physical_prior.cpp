@@ -1,0 +1,464 @@
+// Physical-prior backends (paper Sec. III-A-3): the offline knowledge base and the VLM client.
+#include "flyaware/perception/physical_prior.h"
+
+#include <curl/curl.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "yaml_fields.h"
+
+namespace flyaware::perception {
+
+using nlohmann::json;
+
+std::string checkPhysicalBounds(const PhysicalPrior& p) {
+  if (!(std::isfinite(p.density_kg_m3) && p.density_kg_m3 >= 10.0 && p.density_kg_m3 <= 22000.0))
+    return "density_kg_m3 " + std::to_string(p.density_kg_m3) + " outside [10, 22000]";
+  if (!(std::isfinite(p.beta) && p.beta > 0.0 && p.beta <= 1.0))
+    return "beta " + std::to_string(p.beta) + " outside (0, 1]";
+  for (int k = 0; k < 3; ++k)
+    if (!(std::isfinite(p.alpha[k]) && p.alpha[k] > 0.0 && p.alpha[k] <= 2.0))
+      return "alpha[" + std::to_string(k) + "] " + std::to_string(p.alpha[k]) + " outside (0, 2]";
+  return {};
+}
+
+namespace {
+
+std::string singularWord(const std::string& w) {
+  if (w.size() > 4 && w.compare(w.size() - 3, 3, "ies") == 0)
+    return w.substr(0, w.size() - 3) + "y";
+  if (w.size() > 3 && w.back() == 's' && w[w.size() - 2] != 's')
+    return w.substr(0, w.size() - 1);
+  return w;
+}
+
+std::vector<std::string> words(const std::string& text) {
+  std::string t;
+  for (char ch : text)
+    t.push_back(std::isalnum(static_cast<unsigned char>(ch))
+                    ? static_cast<char>(std::tolower(static_cast<unsigned char>(ch)))
+                    : ' ');
+  std::istringstream ss(t);
+  std::vector<std::string> out;
+  for (std::string w; ss >> w;)
+    out.push_back(singularWord(w));
+  return out;
+}
+
+bool containsPhrase(const std::vector<std::string>& text, const std::vector<std::string>& phrase) {
+  if (phrase.empty() || phrase.size() > text.size())
+    return false;
+  for (std::size_t i = 0; i + phrase.size() <= text.size(); ++i)
+    if (std::equal(phrase.begin(), phrase.end(), text.begin() + static_cast<long>(i)))
+      return true;
+  return false;
+}
+
+Result<std::pair<double, double>> readRange(const YAML::Node& node, const std::string& where) {
+  if (!node || !node.IsSequence() || node.size() != 2)
+    return makeError(ErrorCode::kInvalidArgument, where + ": density_kg_m3 must be [min, max]");
+  double lo = 0.0, hi = 0.0;
+  try {
+    lo = node[0].as<double>();
+    hi = node[1].as<double>();
+  } catch (const YAML::Exception&) {
+    return makeError(ErrorCode::kInvalidArgument, where + ": density_kg_m3 must hold numbers");
+  }
+  if (!(std::isfinite(lo) && std::isfinite(hi) && lo >= 10.0 && hi <= 22000.0 && lo <= hi))
+    return makeError(ErrorCode::kInvalidArgument,
+                     where + ": density_kg_m3 must satisfy 10 <= min <= max <= 22000");
+  return std::make_pair(lo, hi);
+}
+
+}  // namespace
+
+Result<KnowledgeBase> KnowledgeBase::load(const std::string& path) {
+  Result<std::string> text = readTextFile(path, "knowledge base");
+  if (!text)
+    return text.error();
+  return parse(*text, path);
+}
+
+Result<KnowledgeBase> KnowledgeBase::parse(const std::string& text, const std::string& origin) {
+  Result<YAML::Node> root = parseYamlMapping(text, origin);
+  if (!root)
+    return root.error();
+  KnowledgeBase kb;
+  const YAML::Node& r = *root;
+  try {
+    if (!r["version"] || r["version"].as<int>() != 1)
+      return makeError(ErrorCode::kInvalidArgument, origin + ": version: must be 1");
+    kb.version_ = 1;
+    const YAML::Node def = r["default"];
+    if (!def || !def.IsMap())
+      return makeError(ErrorCode::kInvalidArgument, origin + ": default: required mapping");
+    Result<std::pair<double, double>> dr = readRange(def["density_kg_m3"], origin + ": default");
+    if (!dr)
+      return dr.error();
+    kb.fallback_.name = "default";
+    kb.fallback_.density_min_kg_m3 = dr->first;
+    kb.fallback_.density_max_kg_m3 = dr->second;
+    kb.fallback_.source = def["source"] ? def["source"].as<std::string>() : "";
+    const YAML::Node entries = r["entries"];
+    if (!entries || !entries.IsSequence() || entries.size() == 0)
+      return makeError(ErrorCode::kInvalidArgument, origin + ": entries: required non-empty list");
+    for (std::size_t k = 0; k < entries.size(); ++k) {
+      const YAML::Node e = entries[k];
+      const std::string where = origin + ": entries[" + std::to_string(k) + "]";
+      Entry en;
+      if (!e["name"])
+        return makeError(ErrorCode::kInvalidArgument, where + ": name: required");
+      en.name = e["name"].as<std::string>();
+      if (!e["keywords"] || !e["keywords"].IsSequence() || e["keywords"].size() == 0)
+        return makeError(ErrorCode::kInvalidArgument,
+                         where + " (" + en.name + "): keywords: required non-empty list");
+      for (const YAML::Node& w : e["keywords"])
+        en.keywords.push_back(w.as<std::string>());
+      en.priority = e["priority"] ? e["priority"].as<int>() : 1;
+      Result<std::pair<double, double>> range =
+          readRange(e["density_kg_m3"], where + " (" + en.name + ")");
+      if (!range)
+        return range.error();
+      en.density_min_kg_m3 = range->first;
+      en.density_max_kg_m3 = range->second;
+      if (!e["source"] || e["source"].as<std::string>().empty())
+        return makeError(ErrorCode::kInvalidArgument,
+                         where + " (" + en.name + "): source: every entry needs its source note");
+      en.source = e["source"].as<std::string>();
+      kb.entries_.push_back(std::move(en));
+    }
+  } catch (const YAML::Exception& ex) {
+    return makeError(ErrorCode::kInvalidArgument, origin + ": " + ex.what());
+  }
+  return kb;
+}
+
+Result<PhysicalPrior> KnowledgeBase::query(const PriorQuery& q) const {
+  Result<ShapeFactors> f = analyticShapeFactors(q.shape, q.size_m);
+  if (!f)
+    return f.error();
+  const std::vector<std::string> text = words(q.description);
+  int best_priority = -1;
+  std::vector<const Entry*> hits;
+  for (const Entry& e : entries_) {
+    const bool hit = std::any_of(e.keywords.begin(), e.keywords.end(), [&](const std::string& k) {
+      return containsPhrase(text, words(k));
+    });
+    if (!hit)
+      continue;
+    if (e.priority > best_priority) {
+      best_priority = e.priority;
+      hits.clear();
+    }
+    if (e.priority == best_priority)
+      hits.push_back(&e);
+  }
+  PhysicalPrior p;
+  p.beta = f->beta;
+  p.alpha = f->alpha;
+  p.backend = "knowledge_base";
+  if (hits.empty()) {
+    p.density_min_kg_m3 = fallback_.density_min_kg_m3;
+    p.density_max_kg_m3 = fallback_.density_max_kg_m3;
+    p.confidence = 0.2f;
+    p.rationale =
+        "no knowledge-base word in the description; default range (" + fallback_.source + ")";
+  } else {
+    double lo = hits.front()->density_min_kg_m3, hi = hits.front()->density_max_kg_m3;
+    double hull_lo = lo, hull_hi = hi;
+    std::string names;
+    for (const Entry* e : hits) {
+      lo = std::max(lo, e->density_min_kg_m3);
+      hi = std::min(hi, e->density_max_kg_m3);
+      hull_lo = std::min(hull_lo, e->density_min_kg_m3);
+      hull_hi = std::max(hull_hi, e->density_max_kg_m3);
+      names += (names.empty() ? "" : " + ") + e->name;
+    }
+    if (lo > hi) {  // disjoint: the hull, less confidently
+      lo = hull_lo;
+      hi = hull_hi;
+    }
+    p.density_min_kg_m3 = lo;
+    p.density_max_kg_m3 = hi;
+    // Confidence: high for a narrow range of a contents entry, lower for shells and hulls.
+    const double spread = std::log(hi / lo);
+    p.confidence = std::clamp(0.9 - 0.35 * spread - 0.1 * (3 - best_priority), 0.2, 0.95);
+    p.rationale = names + ": " + hits.front()->source;
+  }
+  p.density_kg_m3 = std::sqrt(p.density_min_kg_m3 * p.density_max_kg_m3);
+  return p;
+}
+
+std::string VlmParams::validate() const {
+  if (base_url.rfind("http://", 0) != 0 && base_url.rfind("https://", 0) != 0)
+    return "base_url must start with http:// or https://";
+  if (model.empty())
+    return "model must not be empty";
+  if (api_key_env.empty() && api_key_file.empty())
+    return "api_key_env or api_key_file must name where the key is";
+  if (prompt_template_file.empty())
+    return "prompt_template_file is required";
+  if (!(std::isfinite(timeout_s) && timeout_s > 0.0 && timeout_s <= 120.0))
+    return "timeout_s must be in (0, 120]";
+  if (retries < 0 || retries > 5)
+    return "retries must be in [0, 5]";
+  return {};
+}
+
+Result<PhysicalPrior> parseVlmResponse(const std::string& body) {
+  json reply;
+  try {
+    reply = json::parse(body);
+  } catch (const json::exception&) {
+    return makeError(ErrorCode::kInvalidArgument, "VLM response is not JSON");
+  }
+  if (reply.contains("error"))
+    return makeError(ErrorCode::kInvalidArgument,
+                     "VLM API error: " + reply["error"].value("message", std::string("?")));
+  if (!reply.contains("choices") || !reply["choices"].is_array() || reply["choices"].empty() ||
+      !reply["choices"][0].contains("message") ||
+      !reply["choices"][0]["message"].contains("content") ||
+      !reply["choices"][0]["message"]["content"].is_string())
+    return makeError(ErrorCode::kInvalidArgument, "VLM response has no choices[0].message.content");
+  std::string content = reply["choices"][0]["message"]["content"].get<std::string>();
+  // Tolerate a Markdown code fence around the object, nothing else.
+  if (content.rfind("```", 0) == 0) {
+    const std::size_t a = content.find('\n'), b = content.rfind("```");
+    if (a != std::string::npos && b != std::string::npos && b > a)
+      content = content.substr(a + 1, b - a - 1);
+  }
+  json ans;
+  try {
+    ans = json::parse(content);
+  } catch (const json::exception&) {
+    return makeError(ErrorCode::kInvalidArgument, "VLM answer is not a JSON object");
+  }
+  if (!ans.is_object())
+    return makeError(ErrorCode::kInvalidArgument, "VLM answer is not a JSON object");
+  static const char* const kKeys[] = {"beta", "alpha", "density_kg_m3", "rationale"};
+  for (const char* k : kKeys)
+    if (!ans.contains(k))
+      return makeError(ErrorCode::kInvalidArgument, std::string("VLM answer lacks key ") + k);
+  for (auto it = ans.begin(); it != ans.end(); ++it)
+    if (std::find_if(std::begin(kKeys), std::end(kKeys),
+                     [&](const char* k) { return it.key() == k; }) == std::end(kKeys))
+      return makeError(ErrorCode::kInvalidArgument, "VLM answer has unexpected key " + it.key());
+  if (!ans["beta"].is_number() || !ans["density_kg_m3"].is_number() ||
+      !ans["rationale"].is_string() || !ans["alpha"].is_array() || ans["alpha"].size() != 3)
+    return makeError(ErrorCode::kInvalidArgument,
+                     "VLM answer has wrong types (beta, density_kg_m3 numbers, alpha [3], "
+                     "rationale string)");
+  PhysicalPrior p;
+  p.beta = ans["beta"].get<double>();
+  p.density_kg_m3 = ans["density_kg_m3"].get<double>();
+  for (int k = 0; k < 3; ++k) {
+    if (!ans["alpha"][k].is_number())
+      return makeError(ErrorCode::kInvalidArgument, "VLM answer: alpha must hold 3 numbers");
+    p.alpha[k] = ans["alpha"][k].get<double>();
+  }
+  p.rationale = ans["rationale"].get<std::string>();
+  if (const std::string e = checkPhysicalBounds(p); !e.empty())
+    return makeError(ErrorCode::kInvalidArgument, "VLM answer physically implausible: " + e);
+  p.density_min_kg_m3 = 0.8 * p.density_kg_m3;  // the VLM gives no range: +-20 %
+  p.density_max_kg_m3 = 1.2 * p.density_kg_m3;
+  p.confidence = 0.7f;
+  p.backend = "vlm";
+  return p;
+}
+
+std::string renderPromptTemplate(const std::string& tmpl, const PriorQuery& q) {
+  auto fmt = [](double v) {
+    std::ostringstream s;
+    s.precision(3);
+    s << std::fixed << v;
+    return s.str();
+  };
+  const std::pair<std::string, std::string> subs[] = {{"{description}", q.description},
+                                                      {"{shape}", shapeName(q.shape)},
+                                                      {"{l}", fmt(q.size_m.x())},
+                                                      {"{w}", fmt(q.size_m.y())},
+                                                      {"{h}", fmt(q.size_m.z())}};
+  std::string out;
+  std::istringstream in(tmpl);
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind('#', 0) != 0)
+      out += line + "\n";
+  for (const auto& [key, value] : subs)
+    for (std::size_t pos = 0; (pos = out.find(key, pos)) != std::string::npos; pos += value.size())
+      out.replace(pos, key.size(), value);
+  return out;
+}
+
+std::string base64Encode(const std::vector<std::uint8_t>& d) {
+  static const char* const t = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  out.reserve((d.size() + 2) / 3 * 4);
+  for (std::size_t i = 0; i < d.size(); i += 3) {
+    const std::uint32_t v = (static_cast<std::uint32_t>(d[i]) << 16) |
+                            (i + 1 < d.size() ? static_cast<std::uint32_t>(d[i + 1]) << 8 : 0) |
+                            (i + 2 < d.size() ? d[i + 2] : 0);
+    out.push_back(t[(v >> 18) & 63]);
+    out.push_back(t[(v >> 12) & 63]);
+    out.push_back(i + 1 < d.size() ? t[(v >> 6) & 63] : '=');
+    out.push_back(i + 2 < d.size() ? t[v & 63] : '=');
+  }
+  return out;
+}
+
+struct VlmClient::Impl {
+  VlmParams params;
+  std::string system_text, user_template;
+  std::string api_key;  // never logged
+  mutable int attempts = 0;
+};
+
+VlmClient::VlmClient(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+VlmClient::~VlmClient() = default;
+VlmClient::VlmClient(VlmClient&&) noexcept = default;
+VlmClient& VlmClient::operator=(VlmClient&&) noexcept = default;
+int VlmClient::attempts() const {
+  return impl_->attempts;
+}
+
+Result<VlmClient> VlmClient::create(const VlmParams& params) {
+  if (const std::string e = params.validate(); !e.empty())
+    return makeError(ErrorCode::kInvalidArgument, "vlm: " + e);
+  auto impl = std::make_unique<Impl>();
+  impl->params = params;
+  Result<std::string> tmpl = readTextFile(params.prompt_template_file, "vlm prompt template");
+  if (!tmpl)
+    return tmpl.error();
+  const std::size_t sep = tmpl->find("\n---\n");
+  if (sep == std::string::npos)
+    return makeError(ErrorCode::kInvalidArgument,
+                     "vlm prompt template " + params.prompt_template_file +
+                         ": needs a line '---' between the system and the user message");
+  impl->system_text = tmpl->substr(0, sep + 1);
+  impl->user_template = tmpl->substr(sep + 5);
+  if (!params.api_key_file.empty()) {
+    std::ifstream f(params.api_key_file);
+    if (!f || !std::getline(f, impl->api_key) || impl->api_key.empty())
+      return makeError(ErrorCode::kInvalidArgument,
+                       "vlm: api_key_file " + params.api_key_file + " is unreadable or empty");
+  } else {
+    const char* k = std::getenv(params.api_key_env.c_str());
+    if (!k || !*k)
+      return makeError(
+          ErrorCode::kInvalidArgument,
+          "vlm: environment variable " + params.api_key_env + " (api_key_env) is unset");
+    impl->api_key = k;
+  }
+  static std::once_flag curl_once;
+  std::call_once(curl_once, [] { curl_global_init(CURL_GLOBAL_DEFAULT); });
+  return VlmClient(std::move(impl));
+}
+
+namespace {
+
+std::size_t appendBody(char* data, std::size_t size, std::size_t n, void* user) {
+  static_cast<std::string*>(user)->append(data, size * n);
+  return size * n;
+}
+
+}  // namespace
+
+Result<PhysicalPrior> VlmClient::query(const PriorQuery& q) const {
+  const Impl& s = *impl_;
+  json user_content = json::array();
+  user_content.push_back({{"type", "text"}, {"text", renderPromptTemplate(s.user_template, q)}});
+  if (!q.crop_png.empty())
+    user_content.push_back(
+        {{"type", "image_url"},
+         {"image_url", {{"url", "data:image/png;base64," + base64Encode(q.crop_png)}}}});
+  const json request = {
+      {"model", s.params.model},
+      {"temperature", 0},
+      {"response_format", {{"type", "json_object"}}},
+      {"messages",
+       json::array({{{"role", "system"}, {"content", renderPromptTemplate(s.system_text, q)}},
+                    {{"role", "user"}, {"content", user_content}}})}};
+  const std::string payload = request.dump();
+  std::string url = s.params.base_url;
+  if (!url.empty() && url.back() == '/')
+    url.pop_back();
+  url += "/chat/completions";
+  Error last = makeError(ErrorCode::kInvalidArgument, "vlm: no attempt made");
+  for (int attempt = 0; attempt <= s.params.retries; ++attempt) {
+    ++s.attempts;
+    CURL* curl = curl_easy_init();
+    if (!curl)
+      return makeError(ErrorCode::kInvalidArgument, "vlm: curl_easy_init failed");
+    std::string body;
+    curl_slist* headers = nullptr;
+    headers = curl_slist_append(headers, "Content-Type: application/json");
+    headers = curl_slist_append(headers, ("Authorization: Bearer " + s.api_key).c_str());
+    curl_easy_setopt(curl, CURLOPT_URL, url.c_str());
+    curl_easy_setopt(curl, CURLOPT_HTTPHEADER, headers);
+    curl_easy_setopt(curl, CURLOPT_POSTFIELDS, payload.c_str());
+    curl_easy_setopt(curl, CURLOPT_POSTFIELDSIZE, static_cast<long>(payload.size()));
+    curl_easy_setopt(curl, CURLOPT_TIMEOUT_MS, static_cast<long>(s.params.timeout_s * 1000.0));
+    curl_easy_setopt(curl, CURLOPT_CONNECTTIMEOUT_MS,
+                     static_cast<long>(std::min(5.0, s.params.timeout_s) * 1000.0));
+    curl_easy_setopt(curl, CURLOPT_NOSIGNAL, 1L);
+    curl_easy_setopt(curl, CURLOPT_WRITEFUNCTION, appendBody);
+    curl_easy_setopt(curl, CURLOPT_WRITEDATA, &body);
+    const CURLcode rc = curl_easy_perform(curl);
+    long status = 0;
+    curl_easy_getinfo(curl, CURLINFO_RESPONSE_CODE, &status);
+    curl_slist_free_all(headers);
+    curl_easy_cleanup(curl);
+    if (rc != CURLE_OK) {
+      last = makeError(ErrorCode::kInvalidArgument,
+                       std::string("vlm: request failed: ") + curl_easy_strerror(rc));
+      continue;
+    }
+    if (status != 200) {
+      last = makeError(ErrorCode::kInvalidArgument, "vlm: HTTP status " + std::to_string(status));
+      if (status >= 400 && status < 500 && status != 429)
+        break;  // a client error will not improve on retry
+      continue;
+    }
+    Result<PhysicalPrior> p = parseVlmResponse(body);
+    if (p)
+      return p;
+    last = p.error();  // malformed or absurd: ask again, then fall back
+  }
+  return last;
+}
+
+PhysicalPriorEstimator::PhysicalPriorEstimator(KnowledgeBase kb, std::unique_ptr<VlmClient> vlm)
+    : kb_(std::move(kb)), vlm_(std::move(vlm)) {}
+
+PhysicalPrior PhysicalPriorEstimator::estimate(const PriorQuery& q, std::string* error) const {
+  std::string why;
+  if (vlm_) {
+    Result<PhysicalPrior> p = vlm_->query(q);
+    if (p)
+      return *p;
+    why = p.error().message;
+  }
+  Result<PhysicalPrior> kb = kb_.query(q);
+  if (!kb) {
+    if (error)
+      *error = kb.error().message;
+    PhysicalPrior none;
+    none.backend = "none";
+    none.rationale = kb.error().message;
+    return none;
+  }
+  PhysicalPrior p = *kb;
+  if (!why.empty())
+    p.rationale = "VLM failed (" + why + "); knowledge base: " + p.rationale;
+  if (error)
+    *error = why;
+  return p;
+}
+
+}  // namespace flyaware::perception

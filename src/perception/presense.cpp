@@ -1,0 +1,193 @@
+#include "flyaware/perception/presense.h"
+
+#include <chrono>
+#include <cmath>
+#include <opencv2/imgcodecs.hpp>
+
+#include "flyaware/perception/prompt_grounding.h"
+#include "yaml_fields.h"
+
+namespace flyaware::perception {
+
+std::string PresenseParams::validate() const {
+  if (std::string e = segmentation.validate(); !e.empty())
+    return "segmentation." + e;
+  if (std::string e = box.validate(); !e.empty())
+    return "box." + e;
+  return {};
+}
+
+Result<PresenseParams> loadPresenseParams(const std::string& path) {
+  Result<std::string> text = readTextFile(path, "presensing config");
+  if (!text)
+    return text.error();
+  Result<YAML::Node> root = parseYamlMapping(*text, path);
+  if (!root)
+    return root.error();
+  YamlFields f(*root, path);
+  PresenseParams p;
+  SegmentationParams& s = p.segmentation;
+  double v = 0.0;
+  auto integer = [&](const std::string& key, int* out) {
+    v = *out;
+    if (f.number(key, false, &v)) {
+      if (v != std::floor(v))
+        f.fail(key, "must be an integer");
+      *out = static_cast<int>(v);
+    }
+  };
+  bool split = s.split_by_color;
+  f.number("segmentation.depth_sigma_at_1m_m", false, &s.depth_sigma_at_1m_m);
+  f.number("segmentation.min_depth_m", false, &s.min_depth_m);
+  f.number("segmentation.max_depth_m", false, &s.max_depth_m);
+  f.number("segmentation.flying_pixel_jump", false, &s.flying_pixel_jump);
+  integer("segmentation.smoothing_radius_px", &s.smoothing_radius_px);
+  f.number("segmentation.plane_distance_m", false, &s.plane_distance_m);
+  f.number("segmentation.plane_noise_sigmas", false, &s.plane_noise_sigmas);
+  integer("segmentation.plane_max_iterations", &s.plane_max_iterations);
+  integer("segmentation.max_planes", &s.max_planes);
+  f.number("segmentation.min_plane_fraction", false, &s.min_plane_fraction);
+  f.number("segmentation.gravity_eps_deg", false, &s.gravity_eps_deg);
+  integer("segmentation.plane_subsample_px", &s.plane_subsample_px);
+  f.number("segmentation.min_height_m", false, &s.min_height_m);
+  f.number("segmentation.height_noise_sigmas", false, &s.height_noise_sigmas);
+  f.number("segmentation.cluster_tolerance_m", false, &s.cluster_tolerance_m);
+  integer("segmentation.min_cluster_points", &s.min_cluster_points);
+  f.number("segmentation.max_object_extent_m", false, &s.max_object_extent_m);
+  f.number("segmentation.support_gap_m", false, &s.support_gap_m);
+  f.boolean("segmentation.split_by_color", false, &split);
+  s.split_by_color = split;
+  f.number("segmentation.color_split_min_share", false, &s.color_split_min_share);
+  BoxFitParams& b = p.box;
+  f.number("box.extent_percentile", false, &b.extent_percentile);
+  f.number("box.top_min_fraction", false, &b.top_min_fraction);
+  f.number("box.top_eps_deg", false, &b.top_eps_deg);
+  f.number("box.shape_distance_m", false, &b.shape_distance_m);
+  f.number("box.shape_noise_sigmas", false, &b.shape_noise_sigmas);
+  f.number("box.cylinder_max_rectangularity", false, &b.cylinder_max_rectangularity);
+  f.number("box.sphere_min_fraction", false, &b.sphere_min_fraction);
+  integer("box.max_shape_points", &b.max_shape_points);
+  if (!f.ok())
+    return makeError(ErrorCode::kInvalidArgument, f.error());
+  if (const std::string e = p.validate(); !e.empty())
+    return makeError(ErrorCode::kInvalidArgument, path + ": " + e);
+  return p;
+}
+
+Detection detectObject(const ColorCloud& cloud, const std::string& prompt,
+                       const PresenseParams& params, const std::optional<Eigen::Vector3d>& up) {
+  Detection d;
+  if (const std::string e = params.validate(); !e.empty()) {
+    d.reason = "bad parameters: " + e;
+    return d;
+  }
+  const Segmentation seg = segmentTabletop(cloud, params.segmentation, up);
+  if (seg.segments.empty()) {
+    d.reason = seg.reason;
+    return d;
+  }
+  // Fit every candidate: grounding needs their shapes and sizes.
+  std::vector<BoxFit> fits;
+  std::vector<GroundingCandidate> cands;
+  std::vector<int> seg_index;
+  for (int k = 0; k < static_cast<int>(seg.segments.size()); ++k) {
+    Result<BoxFit> fit = fitBox(cloud, seg, k, params.box, params.segmentation);
+    if (!fit)
+      continue;
+    GroundingCandidate c;
+    c.color_name = seg.segments[k].color_name;
+    c.shape = fit->shape;
+    c.size_m = fit->box.size_m;
+    c.center_m = fit->box.center_m;
+    c.points = fit->points;
+    cands.push_back(c);
+    fits.push_back(*fit);
+    seg_index.push_back(k);
+  }
+  d.candidates = static_cast<int>(cands.size());
+  if (cands.empty()) {
+    d.reason = "no candidate gave a valid box";
+    return d;
+  }
+  const Grounding g = groundPrompt(parsePrompt(prompt), cands);
+  for (int i : g.ranking) {
+    CandidateSummary c;
+    c.label = candidateLabel(cands[i]);
+    c.center_m = cands[i].center_m;
+    c.size_m = cands[i].size_m;
+    c.probability = g.probability.empty() ? 0.0 : g.probability[i];
+    c.points = fits[i].points;
+    d.all.push_back(c);
+  }
+  if (g.best < 0) {
+    d.reason = g.reason;
+    return d;
+  }
+  const Segment& s = seg.segments[seg_index[g.best]];
+  d.found = true;
+  d.fit = fits[g.best];
+  d.label = candidateLabel(cands[g.best]);
+  d.color_name = s.color_name;
+  d.confidence = g.confidence;
+  d.plane = seg.planes[s.plane];
+  d.u_min = s.u_min;
+  d.v_min = s.v_min;
+  d.u_max = s.u_max;
+  d.v_max = s.v_max;
+  for (std::size_t r = 1; r < g.ranking.size(); ++r) {
+    const int i = g.ranking[r];
+    if (g.probability[i] < 0.1 * g.confidence)
+      break;
+    d.alternatives.push_back(candidateLabel(cands[i]));
+    d.alternative_confidences.push_back(g.probability[i]);
+  }
+  return d;
+}
+
+std::vector<std::uint8_t> cropPng(const ColorCloud& cloud, const Detection& d, int margin) {
+  if (!cloud.organized() || !d.found || d.u_max < d.u_min)
+    return {};
+  const int u0 = std::max(0, d.u_min - margin), v0 = std::max(0, d.v_min - margin);
+  const int u1 = std::min(cloud.width - 1, d.u_max + margin);
+  const int v1 = std::min(cloud.height - 1, d.v_max + margin);
+  cv::Mat bgr(v1 - v0 + 1, u1 - u0 + 1, CV_8UC3);
+  for (int v = v0; v <= v1; ++v)
+    for (int u = u0; u <= u1; ++u) {
+      const auto& c = cloud.rgb[static_cast<std::size_t>(v) * cloud.width + u];
+      bgr.at<cv::Vec3b>(v - v0, u - u0) = cv::Vec3b(c[2], c[1], c[0]);
+    }
+  std::vector<std::uint8_t> png;
+  cv::imencode(".png", bgr, png);
+  return png;
+}
+
+ObjectEstimateData presense(const ColorCloud& cloud, const std::string& prompt,
+                            const PresenseParams& params, const PhysicalPriorEstimator& estimator,
+                            const std::optional<Eigen::Vector3d>& up) {
+  const auto t0 = std::chrono::steady_clock::now();
+  ObjectEstimateData out;
+  out.detection = detectObject(cloud, prompt, params, up);
+  if (out.detection.found) {
+    PriorQuery q;
+    q.description = prompt;
+    q.shape = out.detection.fit.shape;
+    q.size_m = out.detection.fit.box.size_m;
+    q.crop_png = cropPng(cloud, out.detection);
+    out.prior = estimator.estimate(q);
+    Result<ObjectPrior> eq3 = objectPrior(q.size_m, out.prior.density_kg_m3, out.prior.beta,
+                                          out.prior.alpha);  // Eq. (3)
+    if (!eq3) {
+      out.detection.found = false;
+      out.detection.reason = "Eq. (3) refused the prior: " + eq3.error().message;
+    } else {
+      out.mass_properties = *eq3;
+      out.mass_stddev_kg = 0.25 * (out.prior.density_max_kg_m3 - out.prior.density_min_kg_m3) *
+                           out.mass_properties.volume_m3;
+    }
+  }
+  out.latency_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  return out;
+}
+
+}  // namespace flyaware::perception

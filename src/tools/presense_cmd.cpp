@@ -1,0 +1,122 @@
+#include "presense_cmd.h"
+
+#include <cmath>
+
+#include "flyaware/perception/cloud_io.h"
+#include "flyaware/perception/presense.h"
+
+#ifndef FLYAWARE_SOURCE_DIR
+#define FLYAWARE_SOURCE_DIR "."
+#endif
+
+namespace flyaware::cli {
+
+using nlohmann::json;
+using namespace flyaware::perception;
+
+namespace {
+
+json vec(const Eigen::Vector3d& v) {
+  return json::array({v.x(), v.y(), v.z()});
+}
+
+json mat(const Eigen::Matrix3d& m) {
+  json rows = json::array();
+  for (int i = 0; i < 3; ++i)
+    rows.push_back(json::array({m(i, 0), m(i, 1), m(i, 2)}));
+  return rows;
+}
+
+template <typename T>
+T need(Result<T> r) {
+  if (!r)
+    throw InputError(r.error().message);
+  return std::move(r).value();
+}
+
+}  // namespace
+
+json presenseCmd(const Args& args) {
+  args.allowOnly({"color", "depth", "intrinsics", "depth-scale", "cloud", "prompt", "up", "config",
+                  "knowledge-base"});
+  const std::string prompt = args.text("prompt");
+  ColorCloud cloud;
+  if (args.has("cloud")) {
+    if (args.has("color") || args.has("depth"))
+      throw InputError("give either --cloud or --color/--depth, not both");
+    cloud = need(loadPcd(args.text("cloud")));
+  } else {
+    if (!args.has("color") || !args.has("depth") || !args.has("intrinsics"))
+      throw InputError(
+          "presense needs --color PNG --depth PNG --intrinsics fx,fy,cx,cy (or --cloud PCD)");
+    const std::vector<double> k = args.numbers("intrinsics", 4);
+    const double scale = args.has("depth-scale") ? args.number("depth-scale") : 0.001;
+    cloud = need(loadRgbdPng(args.text("color"), args.text("depth"),
+                             PinholeIntrinsics{k[0], k[1], k[2], k[3]}, scale));
+  }
+  const std::string root = FLYAWARE_SOURCE_DIR;
+  const PresenseParams params = need(loadPresenseParams(
+      args.has("config") ? args.text("config") : root + "/config/presensing.yaml"));
+  KnowledgeBase kb =
+      need(KnowledgeBase::load(args.has("knowledge-base") ? args.text("knowledge-base")
+                                                          : root + "/config/knowledge_base.yaml"));
+  const PhysicalPriorEstimator estimator(std::move(kb), nullptr);
+  std::optional<Eigen::Vector3d> up;
+  if (args.has("up")) {
+    up = args.vector3("up");
+    if (up->norm() < 1e-9)
+      throw InputError("--up must be a non-zero direction");
+  }
+  const ObjectEstimateData r = presense(cloud, prompt, params, estimator, up);
+  const Detection& d = r.detection;
+  json out;
+  out["found"] = d.found;
+  out["prompt"] = prompt;
+  out["latency_ms"] = r.latency_ms;
+  out["candidates"] = d.candidates;
+  out["all_candidates"] = json::array();
+  for (const CandidateSummary& c : d.all)
+    out["all_candidates"].push_back({{"label", c.label},
+                                     {"center", vec(c.center_m)},
+                                     {"size", vec(c.size_m)},
+                                     {"probability", c.probability},
+                                     {"points", c.points}});
+  if (!d.found) {
+    out["reason"] = d.reason;
+    return out;
+  }
+  const OrientedBox& b = d.fit.box;
+  out["box"] = {{"center", vec(b.center_m)},
+                {"size", vec(b.size_m)},
+                {"rotation", mat(b.rotation)},
+                {"frame", "camera_optical"}};
+  out["shape"] = shapeName(d.fit.shape);
+  out["shape_scores"] = {{"box", d.fit.scores.box},
+                         {"cylinder", d.fit.scores.cylinder},
+                         {"sphere", d.fit.scores.sphere},
+                         {"rectangularity", d.fit.scores.rectangularity}};
+  out["cylinder_radius"] = d.fit.cylinder_radius_m;
+  out["top_face"] = d.fit.top_face;
+  out["label"] = d.label;
+  out["confidence"] = d.confidence;
+  out["alternatives"] = json::array();
+  for (std::size_t k = 0; k < d.alternatives.size(); ++k)
+    out["alternatives"].push_back(
+        {{"label", d.alternatives[k]}, {"confidence", d.alternative_confidences[k]}});
+  out["support_plane"] = {{"normal", vec(d.plane.normal)}, {"offset", d.plane.offset}};
+  out["prior"] = {
+      {"density", r.prior.density_kg_m3},
+      {"density_range", json::array({r.prior.density_min_kg_m3, r.prior.density_max_kg_m3})},
+      {"beta", r.prior.beta},
+      {"alpha", vec(r.prior.alpha)},
+      {"confidence", r.prior.confidence},
+      {"rationale", r.prior.rationale},
+      {"source", r.prior.backend}};
+  out["volume"] = r.mass_properties.volume_m3;
+  out["mass"] = r.mass_properties.mass_kg;
+  out["mass_stddev"] = r.mass_stddev_kg;
+  out["inertia"] = mat(r.mass_properties.inertia_kg_m2);
+  return out;
+}
+
+}  // namespace flyaware::cli
