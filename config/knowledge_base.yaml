@@ -75,7 +75,7 @@ entries:
     density_kg_m3: [60, 150]
     source: corrugated box with inserts, 600 g/m^2 board over its surface plus card fill
   - name: iron_solid
-    keywords: [iron disc, iron plate, steel plate, iron disk, weight]
+    keywords: [iron disc, iron plate, steel plate, iron disk, iron block, steel block, solid iron, solid steel, weight]
     priority: 2
     density_kg_m3: [7000, 7900]
     source: cast iron 7000-7300, steel 7850 kg/m^3

@@ -185,7 +185,13 @@ Result<BoxFit> fitBox(const ColorCloud& cloud, const Segmentation& seg, int inde
     const PinholeIntrinsics& K = cloud.intrinsics;
     const bool rays = cloud.organized() && K.fx > 0.0;
     foot.reserve(top.size() * (rays ? 4 : 1));
+    // A side-face point just below the top edge casts onto the top plane in front of the edge
+    // (by its depth below the top over the ray's slope): the silhouette uses a band only as wide
+    // as the noise, not the shape-fit tolerance.
+    const double sil_thr = std::max(0.4 * p.shape_distance_m, p.shape_noise_sigmas * sigma);
     for (int k : top) {
+      if (std::fabs(h[k] - height) > sil_thr)
+        continue;
       if (rays) {
         // Pixel corners cast onto the top plane: sharp silhouette, no depth noise.
         const int i = s.indices[k], u = i % cloud.width, v = i / cloud.width;

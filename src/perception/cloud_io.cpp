@@ -5,9 +5,13 @@
 #include <pcl/point_types.h>
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <opencv2/imgcodecs.hpp>
+#include <sstream>
+#include <vector>
 
 namespace flyaware::perception {
 
@@ -72,9 +76,76 @@ Result<PinholeIntrinsics> estimateIntrinsics(const ColorCloud& c) {
   return k;
 }
 
+namespace {
+
+// The PCD v0.7 header: FIELDS with x y z, positive WIDTH and POINTS, a known DATA kind, and (for
+// uncompressed binary) enough bytes for the points. Returns what is wrong, or "".
+std::string checkPcdHeader(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  std::map<std::string, std::vector<std::string>> h;
+  std::string line;
+  std::size_t header_bytes = 0;
+  while (std::getline(f, line)) {
+    header_bytes += line.size() + 1;
+    if (line.empty() || line[0] == '#')
+      continue;
+    std::istringstream ss(line);
+    std::string key;
+    ss >> key;
+    std::vector<std::string> vals;
+    for (std::string v; ss >> v;)
+      vals.push_back(v);
+    h[key] = vals;
+    if (key == "DATA")
+      break;
+    if (header_bytes > 4096 || h.size() > 16)
+      return "no PCD header";
+  }
+  for (const char* k : {"FIELDS", "SIZE", "TYPE", "WIDTH", "POINTS", "DATA"})
+    if (!h.count(k) || h[k].empty())
+      return std::string("header lacks ") + k;
+  const std::vector<std::string>& fields = h["FIELDS"];
+  for (const char* k : {"x", "y", "z"})
+    if (std::find(fields.begin(), fields.end(), k) == fields.end())
+      return "no x y z fields";
+  if (h["SIZE"].size() != fields.size() || h["TYPE"].size() != fields.size())
+    return "SIZE and TYPE do not match FIELDS";
+  long width = 0, points = 0;
+  try {
+    width = std::stol(h["WIDTH"][0]);
+    points = std::stol(h["POINTS"][0]);
+  } catch (const std::exception&) {
+    return "WIDTH and POINTS must be integers";
+  }
+  if (width <= 0 || points <= 0)
+    return "no points";
+  const std::string data = h["DATA"][0];
+  if (data != "ascii" && data != "binary" && data != "binary_compressed")
+    return "unknown DATA " + data;
+  if (data == "binary") {
+    std::size_t point_bytes = 0;
+    for (std::size_t k = 0; k < fields.size(); ++k) {
+      const std::size_t count =
+          h.count("COUNT") && h["COUNT"].size() == fields.size() ? std::stoul(h["COUNT"][k]) : 1;
+      point_bytes += std::stoul(h["SIZE"][k]) * count;
+    }
+    f.seekg(0, std::ios::end);
+    const std::size_t total = static_cast<std::size_t>(f.tellg());
+    if (total < header_bytes + point_bytes * static_cast<std::size_t>(points))
+      return "truncated: " + std::to_string(total) + " bytes";
+  }
+  return {};
+}
+
+}  // namespace
+
 Result<ColorCloud> loadPcd(const std::string& path) {
   if (!std::ifstream(path))
     return makeError(ErrorCode::kInvalidArgument, "cannot read " + path);
+  // PCL's reader dereferences a header it could not parse (it crashes on a file that is not a
+  // PCD at all), so check the header first.
+  if (const std::string e = checkPcdHeader(path); !e.empty())
+    return makeError(ErrorCode::kInvalidArgument, path + ": not a valid PCD file: " + e);
   pcl::PCLPointCloud2 blob;
   pcl::PCDReader reader;
   if (reader.read(path, blob) < 0)

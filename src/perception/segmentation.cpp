@@ -441,18 +441,25 @@ Segmentation segmentTabletop(const ColorCloud& cloud, const SegmentationParams& 
       if (!(q.allFinite() && q.norm() >= p.min_depth_m && q.norm() <= p.max_depth_m))
         q = Eigen::Vector3f::Constant(kNaN);
   }
-  std::size_t valid = 0;
+  std::size_t valid = 0, raw_valid = 0;
   for (const Eigen::Vector3f& q : pts)
     valid += q.allFinite() ? 1 : 0;
+  for (const Eigen::Vector3f& q : cloud.xyz)
+    raw_valid += q.allFinite() && q.z() > 0.0f ? 1 : 0;
   const std::size_t total = std::max<std::size_t>(1, cloud.xyz.size());
-  if (valid < 200) {
-    out.reason = "empty depth: " + std::to_string(valid) + " valid points in range";
+  if (raw_valid < 200) {
+    out.reason = "empty depth: " + std::to_string(raw_valid) + " valid points";
     return out;
   }
-  if (cloud.organized() && valid < total / 20) {
+  if (cloud.organized() && (valid < total / 20 || valid < 200)) {
+    // Isolated returns do not survive the flying-pixel filter: holes, not an empty image.
     out.reason =
-        "depth image is mostly holes: " + std::to_string(100.0 * valid / total).substr(0, 4) +
-        " % valid";
+        "depth image is mostly holes: " + std::to_string(100.0 * raw_valid / total).substr(0, 4) +
+        " % valid, " + std::to_string(valid) + " points left after filtering";
+    return out;
+  }
+  if (valid < 200) {
+    out.reason = "empty depth: " + std::to_string(valid) + " valid points in range";
     return out;
   }
   std::optional<Eigen::Vector3d> up_n;

@@ -9,6 +9,13 @@ import unittest
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 CLI = os.path.join(ROOT, "scripts", "flyaware")
+BUILD_LIB = os.path.join(os.environ.get("FLYAWARE_BUILD_DIR", os.path.join(ROOT, "build")), "devel", "lib", "flyaware")
+# The simulator camera (config/sim.yaml) and world up in its optical frame for a level vehicle.
+SIM_K = "616.1,616.1,319.5,239.5"
+SIM_UP = "0,-0.766,-0.643"
+MUG = next((p for p in (os.path.join(ROOT, "..", "shared", "data", "pcl", "table_scene_mug_stereo_textured.pcd"),
+                        "/work/shared/data/pcl/table_scene_mug_stereo_textured.pcd") if os.path.exists(p)),
+           "/nonexistent/mug.pcd")
 
 
 def run(*args):
@@ -133,6 +140,60 @@ class CliContractTest(unittest.TestCase):
         self.assertBadInput("margins", "--bounds", "0.5,1,1")
         self.assertBadInput("margins", "--control", "/nonexistent/control.yaml")
         self.assertBadInput("delta-fk", "--bogus", "1")
+
+    # --- presense (INTERFACES.md): a PNG pair rendered by the simulator, and a real PCD ---
+    def _render(self, obj="coffee_can", distance="1.0"):
+        d = tempfile.mkdtemp()
+        tool = os.path.join(BUILD_LIB, "flyaware_presense_eval")
+        p = subprocess.run([tool, "--objects", obj, "--distances", distance, "--yaws", "0",
+                            "--save-dir", d], capture_output=True, text=True, timeout=120)
+        self.assertEqual(p.returncode, 0, p.stderr)
+        truth = json.loads(p.stdout)["detail"][0]["truth_size"]
+        prefix = os.path.join(d, "%s_%sm_0deg" % (obj, distance.rstrip("0").rstrip(".")))
+        return prefix + "_color.png", prefix + "_depth.png", truth
+
+    def test_presense_from_png(self):
+        color, depth, truth = self._render()
+        out = ok("presense", "--color", color, "--depth", depth, "--intrinsics", SIM_K,
+                 "--up", SIM_UP, "--prompt", "the red can of coffee beans")
+        self.assertTrue(out["found"], out.get("reason"))
+        self.assertEqual(out["box"]["frame"], "camera_optical")
+        for est, tru in zip(out["box"]["size"], truth):
+            self.assertLess(abs(est - tru) / tru, 0.1)
+        R = out["box"]["rotation"]
+        for i in range(3):
+            self.assertAlmostEqual(sum(R[i][k] * R[i][k] for k in range(3)), 1.0, places=6)
+        self.assertEqual(out["prior"]["source"], "knowledge_base")
+        for key in ("density", "beta", "alpha"):
+            self.assertIn(key, out["prior"])
+        self.assertGreater(out["mass"], 0.219 * 0.75)
+        self.assertLess(out["mass"], 0.219 * 1.25)
+        self.assertEqual([len(r) for r in out["inertia"]], [3, 3, 3])
+        self.assertGreater(out["latency_ms"], 0.0)
+        # Nothing matching the prompt: found false with a reason, no box.
+        miss = ok("presense", "--color", color, "--depth", depth, "--intrinsics", SIM_K,
+                  "--up", SIM_UP, "--prompt", "the green ball")
+        self.assertFalse(miss["found"])
+        self.assertTrue(miss["reason"])
+        self.assertNotIn("box", miss)
+
+    @unittest.skipUnless(os.path.exists(MUG), "PCL test data not found")
+    def test_presense_from_pcd(self):
+        out = ok("presense", "--cloud", MUG, "--prompt", "the mug")
+        self.assertTrue(out["found"], out.get("reason"))
+        self.assertEqual(out["shape"], "cylinder")
+        self.assertLess(abs(out["cylinder_radius"] - 0.0396), 0.003)
+
+    def test_presense_bad_input(self):
+        self.assertBadInput("presense", "--cloud", "/nonexistent/x.pcd", "--prompt", "the mug")
+        self.assertBadInput("presense", "--cloud", write("not a pcd", ".pcd"), "--prompt", "the mug")
+        self.assertBadInput("presense", "--prompt", "the mug")
+        self.assertBadInput("presense", "--color", "/nonexistent/c.png", "--depth", "/nonexistent/d.png",
+                            "--intrinsics", SIM_K, "--prompt", "x")
+        self.assertBadInput("presense", "--color", "a.png", "--depth", "b.png", "--intrinsics", "1,2,3",
+                            "--prompt", "x")
+        self.assertBadInput("presense", "--color", "a.png", "--depth", "b.png", "--intrinsics", SIM_K,
+                            "--depth-scale", "nan", "--prompt", "x")
 
 
 if __name__ == "__main__":
