@@ -66,7 +66,7 @@ target_compile_definitions(flyaware_config PRIVATE FLYAWARE_SOURCE_DIR="${PROJEC
 target_link_libraries(flyaware_config PUBLIC flyaware_core PRIVATE yaml-cpp)
 
 # --- Pre-sensing: PCL, OpenCV and libcurl stay inside src/perception (public headers are Eigen) --
-add_library(flyaware_perception
+add_library(flyaware_perception src/perception/http_post.cpp src/perception/mask_client.cpp
   src/perception/point_cloud.cpp
   src/perception/segmentation.cpp
   src/perception/box_fit.cpp
@@ -115,15 +115,40 @@ foreach(node rate_controller flight_controller delta_arm inertia_aggregator)
   target_link_libraries(${node} flyaware_ros ${catkin_LIBRARIES})
 endforeach()
 
+# --- Pre-sensing nodes (paper Sec. III-A) ----------------------------------------------------------
+foreach(node presensing physical_prior_server)
+  add_executable(${node} src/nodes/${node}_node.cpp)
+  target_link_libraries(${node} flyaware_perception flyaware_ros ${catkin_LIBRARIES})
+  target_compile_definitions(${node} PRIVATE FLYAWARE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_dependencies(${node} ${PROJECT_NAME}_generate_messages_cpp)
+endforeach()
+
 # --- The `flyaware` command-line tool (no ROS master) -------------------------------------------
 add_executable(flyaware_cli src/tools/flyaware_cli.cpp src/tools/cli_args.cpp src/tools/presense_cmd.cpp)
 target_compile_definitions(flyaware_cli PRIVATE FLYAWARE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(flyaware_cli flyaware_perception flyaware_config nlohmann_json::nlohmann_json)
 
+# Real sensor clouds (../shared/data, see its README): PCL's own test scans.
+if(NOT FLYAWARE_SHARED_DATA_DIR)
+  foreach(dir "${PROJECT_SOURCE_DIR}/../shared/data" "/work/shared/data")
+    if(EXISTS "${dir}/pcl/table_scene_mug_stereo_textured.pcd" AND NOT FLYAWARE_SHARED_DATA_DIR)
+      get_filename_component(FLYAWARE_SHARED_DATA_DIR "${dir}" ABSOLUTE)
+    endif()
+  endforeach()
+endif()
+if(NOT FLYAWARE_SHARED_DATA_DIR)
+  message(WARNING "FLYAWARE_SHARED_DATA_DIR not found: the real-cloud tests will fail")
+  set(FLYAWARE_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data")
+endif()
+
 # --- Benchmarks (make bench) --------------------------------------------------------------------
 if(benchmark_FOUND)
   add_executable(flyaware_core_bench bench/core_bench.cpp)
   target_link_libraries(flyaware_core_bench flyaware_core benchmark::benchmark)
+  add_executable(flyaware_perception_bench bench/perception_bench.cpp)
+  target_link_libraries(flyaware_perception_bench flyaware_sim flyaware_perception benchmark::benchmark)
+  target_compile_definitions(flyaware_perception_bench PRIVATE FLYAWARE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    FLYAWARE_SHARED_DATA_DIR="${FLYAWARE_SHARED_DATA_DIR}")
 endif()
 add_executable(flyaware_sim_bench bench/sim_bench.cpp)
 target_link_libraries(flyaware_sim_bench flyaware_sim)
@@ -139,19 +164,7 @@ if(CATKIN_ENABLE_TESTING)
     target_compile_definitions(test_${name} PRIVATE
       FLYAWARE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   endforeach()
-  # Real sensor clouds (../shared/data, see its README): PCL's own test scans.
-  if(NOT FLYAWARE_SHARED_DATA_DIR)
-    foreach(dir "${PROJECT_SOURCE_DIR}/../shared/data" "/work/shared/data")
-      if(EXISTS "${dir}/pcl/table_scene_mug_stereo_textured.pcd" AND NOT FLYAWARE_SHARED_DATA_DIR)
-        get_filename_component(FLYAWARE_SHARED_DATA_DIR "${dir}" ABSOLUTE)
-      endif()
-    endforeach()
-  endif()
-  if(NOT FLYAWARE_SHARED_DATA_DIR)
-    message(WARNING "FLYAWARE_SHARED_DATA_DIR not found: the real-cloud tests will fail")
-    set(FLYAWARE_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data")
-  endif()
-  foreach(name segmentation prompt_grounding physical_prior)
+  foreach(name segmentation prompt_grounding physical_prior mask_client)
     catkin_add_gtest(test_${name} test/perception/test_${name}.cpp)
     target_link_libraries(test_${name} flyaware_perception nlohmann_json::nlohmann_json gtest_main)
     target_compile_definitions(test_${name} PRIVATE FLYAWARE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -159,6 +172,7 @@ if(CATKIN_ENABLE_TESTING)
   endforeach()
   find_package(Threads REQUIRED)
   target_link_libraries(test_physical_prior Threads::Threads)
+  target_link_libraries(test_mask_client Threads::Threads)
   catkin_add_gtest(test_presense_render sim/test/test_presense_render.cpp)
   target_link_libraries(test_presense_render flyaware_sim flyaware_perception gtest_main)
   target_compile_definitions(test_presense_render PRIVATE FLYAWARE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -186,6 +200,10 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest_gtest(test_sim_lockstep test/ros/sim_lockstep.test test/ros/test_sim_lockstep.cpp)
   target_link_libraries(test_sim_lockstep ${catkin_LIBRARIES})
   add_dependencies(test_sim_lockstep ${PROJECT_NAME}_generate_messages_cpp mujoco_sim)
+  add_rostest_gtest(test_presensing test/ros/presensing.test test/ros/test_presensing.cpp)
+  target_link_libraries(test_presensing ${catkin_LIBRARIES})
+  add_dependencies(test_presensing ${PROJECT_NAME}_generate_messages_cpp mujoco_sim rate_controller
+    flight_controller delta_arm inertia_aggregator presensing physical_prior_server)
   catkin_add_nosetests(test/cli/test_cli.py DEPENDENCIES flyaware_cli flyaware_presense_eval)
   catkin_add_nosetests(test/cli/test_render_fallback.py DEPENDENCIES test_simulator)
 endif()

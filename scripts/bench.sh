@@ -42,3 +42,16 @@ echo
 echo "== post-grasp adaptation (the eight objects, prior 10 % light) =="
 "$here/scripts/experiment" adaptation > "$results/adaptation.json"
 /usr/bin/python3 -c "import json; d=json.load(open('$results/adaptation.json')); print('final |m_t| error mean %.3f %%, |J_t| error max %.2f %%, convergence max %.2f s' % (100*d['final_mass_abs_mean'], 100*d['final_inertia_abs_max'], d['convergence_s_max']))"
+
+echo
+echo "== pre-sensing latency: segmentation + box fit per 640x480 frame (Google Benchmark, medians of 10) =="
+"$build/devel/lib/flyaware/flyaware_perception_bench" \
+  --benchmark_repetitions=10 --benchmark_report_aggregates_only=true \
+  --benchmark_out="$results/perception_bench.json" --benchmark_out_format=json > /dev/null
+/usr/bin/python3 "$here/scripts/summarize_core_bench.py" "$results/perception_bench.json" \
+  | tee "$results/perception_bench.md"
+
+echo
+echo "== pre-sensing accuracy on simulator renders (8 objects x 0.5-3 m x 3 yaws, noise on) =="
+"$build/devel/lib/flyaware/flyaware_presense_eval" --seed 1 > "$results/presense_eval.json"
+/usr/bin/python3 -c "import json; d=json.load(open('$results/presense_eval.json')); print('size accuracy %.1f %% (paper 90.6 %%), shape %.1f %%, found %.1f %%, mass |error| median %.1f %%, latency median %.0f ms' % (100*d['size_accuracy'], 100*d['shape_accuracy'], 100*d['found_rate'], 100*d['mass_error_median'], d['latency_ms_median']))"

@@ -1,8 +1,6 @@
 // Physical-prior backends (paper Sec. III-A-3): the offline knowledge base and the VLM client.
 #include "flyaware/perception/physical_prior.h"
 
-#include <curl/curl.h>
-
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -12,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "http_post.h"
 #include "yaml_fields.h"
 
 namespace flyaware::perception {
@@ -355,19 +354,8 @@ Result<VlmClient> VlmClient::create(const VlmParams& params) {
           "vlm: environment variable " + params.api_key_env + " (api_key_env) is unset");
     impl->api_key = k;
   }
-  static std::once_flag curl_once;
-  std::call_once(curl_once, [] { curl_global_init(CURL_GLOBAL_DEFAULT); });
   return VlmClient(std::move(impl));
 }
-
-namespace {
-
-std::size_t appendBody(char* data, std::size_t size, std::size_t n, void* user) {
-  static_cast<std::string*>(user)->append(data, size * n);
-  return size * n;
-}
-
-}  // namespace
 
 Result<PhysicalPrior> VlmClient::query(const PriorQuery& q) const {
   const Impl& s = *impl_;
@@ -392,33 +380,14 @@ Result<PhysicalPrior> VlmClient::query(const PriorQuery& q) const {
   Error last = makeError(ErrorCode::kInvalidArgument, "vlm: no attempt made");
   for (int attempt = 0; attempt <= s.params.retries; ++attempt) {
     ++s.attempts;
-    CURL* curl = curl_easy_init();
-    if (!curl)
-      return makeError(ErrorCode::kInvalidArgument, "vlm: curl_easy_init failed");
-    std::string body;
-    curl_slist* headers = nullptr;
-    headers = curl_slist_append(headers, "Content-Type: application/json");
-    headers = curl_slist_append(headers, ("Authorization: Bearer " + s.api_key).c_str());
-    curl_easy_setopt(curl, CURLOPT_URL, url.c_str());
-    curl_easy_setopt(curl, CURLOPT_HTTPHEADER, headers);
-    curl_easy_setopt(curl, CURLOPT_POSTFIELDS, payload.c_str());
-    curl_easy_setopt(curl, CURLOPT_POSTFIELDSIZE, static_cast<long>(payload.size()));
-    curl_easy_setopt(curl, CURLOPT_TIMEOUT_MS, static_cast<long>(s.params.timeout_s * 1000.0));
-    curl_easy_setopt(curl, CURLOPT_CONNECTTIMEOUT_MS,
-                     static_cast<long>(std::min(5.0, s.params.timeout_s) * 1000.0));
-    curl_easy_setopt(curl, CURLOPT_NOSIGNAL, 1L);
-    curl_easy_setopt(curl, CURLOPT_WRITEFUNCTION, appendBody);
-    curl_easy_setopt(curl, CURLOPT_WRITEDATA, &body);
-    const CURLcode rc = curl_easy_perform(curl);
-    long status = 0;
-    curl_easy_getinfo(curl, CURLINFO_RESPONSE_CODE, &status);
-    curl_slist_free_all(headers);
-    curl_easy_cleanup(curl);
-    if (rc != CURLE_OK) {
-      last = makeError(ErrorCode::kInvalidArgument,
-                       std::string("vlm: request failed: ") + curl_easy_strerror(rc));
+    const HttpReply r =
+        httpPostJson(url, payload, {"Authorization: Bearer " + s.api_key}, s.params.timeout_s);
+    if (!r.transport_error.empty()) {
+      last = makeError(ErrorCode::kInvalidArgument, "vlm: request failed: " + r.transport_error);
       continue;
     }
+    const long status = r.status;
+    const std::string& body = r.body;
     if (status != 200) {
       last = makeError(ErrorCode::kInvalidArgument, "vlm: HTTP status " + std::to_string(status));
       if (status >= 400 && status < 500 && status != 429)

@@ -1,7 +1,9 @@
 #include "flyaware/perception/presense.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <numeric>
 #include <opencv2/imgcodecs.hpp>
 
 #include "flyaware/perception/prompt_grounding.h"
@@ -74,14 +76,25 @@ Result<PresenseParams> loadPresenseParams(const std::string& path) {
   return p;
 }
 
-Detection detectObject(const ColorCloud& cloud, const std::string& prompt,
-                       const PresenseParams& params, const std::optional<Eigen::Vector3d>& up) {
+namespace {
+
+Detection detectImpl(const ColorCloud& cloud, const std::string& prompt,
+                     const PresenseParams& params, const std::optional<Eigen::Vector3d>& up,
+                     const std::vector<ObjectMask>* masks) {
   Detection d;
   if (const std::string e = params.validate(); !e.empty()) {
     d.reason = "bad parameters: " + e;
     return d;
   }
-  const Segmentation seg = segmentTabletop(cloud, params.segmentation, up);
+  Segmentation seg;
+  if (masks) {
+    std::vector<std::vector<std::uint8_t>> m;
+    for (const ObjectMask& om : *masks)
+      m.push_back(om.mask);
+    seg = segmentWithMasks(cloud, params.segmentation, up, m);
+  } else {
+    seg = segmentTabletop(cloud, params.segmentation, up);
+  }
   if (seg.segments.empty()) {
     d.reason = seg.reason;
     return d;
@@ -109,7 +122,28 @@ Detection detectObject(const ColorCloud& cloud, const std::string& prompt,
     d.reason = "no candidate gave a valid box";
     return d;
   }
-  const Grounding g = groundPrompt(parsePrompt(prompt), cands);
+  Grounding g;
+  if (masks) {
+    // The mask server grounded the prompt: its scores rank the candidates.
+    std::vector<double> score;
+    for (int k : seg_index)
+      score.push_back((*masks)[seg.segments[k].source_mask].score);
+    const double total = std::accumulate(score.begin(), score.end(), 0.0);
+    g.ranking.resize(score.size());
+    std::iota(g.ranking.begin(), g.ranking.end(), 0);
+    std::stable_sort(g.ranking.begin(), g.ranking.end(),
+                     [&](int a, int b) { return score[a] > score[b]; });
+    if (total > 0.0) {
+      for (double x : score)
+        g.probability.push_back(x / total);
+      g.best = g.ranking.front();
+      g.confidence = score[g.best];
+    } else {
+      g.reason = "the mask server scored every mask 0";
+    }
+  } else {
+    g = groundPrompt(parsePrompt(prompt), cands);
+  }
   for (int i : g.ranking) {
     CandidateSummary c;
     c.label = candidateLabel(cands[i]);
@@ -141,44 +175,92 @@ Detection detectObject(const ColorCloud& cloud, const std::string& prompt,
     d.alternatives.push_back(candidateLabel(cands[i]));
     d.alternative_confidences.push_back(g.probability[i]);
   }
+  if (masks) {
+    const ObjectMask& om = (*masks)[s.source_mask];
+    if (!om.label.empty())
+      d.label = om.label + " (" + d.label + ")";
+  }
   return d;
 }
 
-std::vector<std::uint8_t> cropPng(const ColorCloud& cloud, const Detection& d, int margin) {
+}  // namespace
+
+Detection detectObject(const ColorCloud& cloud, const std::string& prompt,
+                       const PresenseParams& params, const std::optional<Eigen::Vector3d>& up) {
+  return detectImpl(cloud, prompt, params, up, nullptr);
+}
+
+Detection detectObjectWithMasks(const ColorCloud& cloud, const std::string& prompt,
+                                const PresenseParams& params,
+                                const std::optional<Eigen::Vector3d>& up,
+                                const std::vector<ObjectMask>& masks) {
+  if (masks.empty()) {
+    Detection d;
+    d.reason = "the mask server found nothing for the prompt";
+    return d;
+  }
+  return detectImpl(cloud, prompt, params, up, &masks);
+}
+
+RgbImage cropRgb(const ColorCloud& cloud, const Detection& d, int margin) {
+  RgbImage out;
   if (!cloud.organized() || !d.found || d.u_max < d.u_min)
-    return {};
+    return out;
   const int u0 = std::max(0, d.u_min - margin), v0 = std::max(0, d.v_min - margin);
   const int u1 = std::min(cloud.width - 1, d.u_max + margin);
   const int v1 = std::min(cloud.height - 1, d.v_max + margin);
-  cv::Mat bgr(v1 - v0 + 1, u1 - u0 + 1, CV_8UC3);
+  out.width = u1 - u0 + 1;
+  out.height = v1 - v0 + 1;
+  out.rgb.reserve(3 * out.width * out.height);
   for (int v = v0; v <= v1; ++v)
     for (int u = u0; u <= u1; ++u) {
       const auto& c = cloud.rgb[static_cast<std::size_t>(v) * cloud.width + u];
-      bgr.at<cv::Vec3b>(v - v0, u - u0) = cv::Vec3b(c[2], c[1], c[0]);
+      out.rgb.insert(out.rgb.end(), c.begin(), c.end());
+    }
+  return out;
+}
+
+std::vector<std::uint8_t> encodePng(const RgbImage& img) {
+  if (img.width <= 0 || img.height <= 0 ||
+      img.rgb.size() != 3 * static_cast<std::size_t>(img.width) * img.height)
+    return {};
+  cv::Mat bgr(img.height, img.width, CV_8UC3);
+  for (int v = 0; v < img.height; ++v)
+    for (int u = 0; u < img.width; ++u) {
+      const std::uint8_t* c = &img.rgb[3 * (static_cast<std::size_t>(v) * img.width + u)];
+      bgr.at<cv::Vec3b>(v, u) = cv::Vec3b(c[2], c[1], c[0]);
     }
   std::vector<std::uint8_t> png;
   cv::imencode(".png", bgr, png);
   return png;
 }
 
+std::vector<std::uint8_t> cropPng(const ColorCloud& cloud, const Detection& d, int margin) {
+  return encodePng(cropRgb(cloud, d, margin));
+}
+
 ObjectEstimateData presense(const ColorCloud& cloud, const std::string& prompt,
-                            const PresenseParams& params, const PhysicalPriorEstimator& estimator,
-                            const std::optional<Eigen::Vector3d>& up) {
+                            const PresenseParams& params, const PriorSource& prior,
+                            const std::optional<Eigen::Vector3d>& up,
+                            const std::vector<ObjectMask>* masks) {
   const auto t0 = std::chrono::steady_clock::now();
   ObjectEstimateData out;
-  out.detection = detectObject(cloud, prompt, params, up);
+  out.detection = masks ? detectObjectWithMasks(cloud, prompt, params, up, *masks)
+                        : detectObject(cloud, prompt, params, up);
   if (out.detection.found) {
     PriorQuery q;
     q.description = prompt;
     q.shape = out.detection.fit.shape;
     q.size_m = out.detection.fit.box.size_m;
-    q.crop_png = cropPng(cloud, out.detection);
-    out.prior = estimator.estimate(q);
+    q.crop = cropRgb(cloud, out.detection);
+    q.crop_png = encodePng(q.crop);
+    out.prior = prior(q);
     Result<ObjectPrior> eq3 = objectPrior(q.size_m, out.prior.density_kg_m3, out.prior.beta,
                                           out.prior.alpha);  // Eq. (3)
     if (!eq3) {
       out.detection.found = false;
-      out.detection.reason = "Eq. (3) refused the prior: " + eq3.error().message;
+      out.detection.reason =
+          "Eq. (3) refused the prior (" + out.prior.rationale + "): " + eq3.error().message;
     } else {
       out.mass_properties = *eq3;
       out.mass_stddev_kg = 0.25 * (out.prior.density_max_kg_m3 - out.prior.density_min_kg_m3) *
@@ -188,6 +270,13 @@ ObjectEstimateData presense(const ColorCloud& cloud, const std::string& prompt,
   out.latency_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   return out;
+}
+
+ObjectEstimateData presense(const ColorCloud& cloud, const std::string& prompt,
+                            const PresenseParams& params, const PhysicalPriorEstimator& estimator,
+                            const std::optional<Eigen::Vector3d>& up) {
+  return presense(
+      cloud, prompt, params, [&](const PriorQuery& q) { return estimator.estimate(q); }, up);
 }
 
 }  // namespace flyaware::perception

@@ -415,8 +415,11 @@ std::vector<int> colorSplit(const ColorCloud& cloud, const std::vector<int>& idx
 
 }  // namespace
 
-Segmentation segmentTabletop(const ColorCloud& cloud, const SegmentationParams& p,
-                             const std::optional<Eigen::Vector3d>& up) {
+namespace {
+
+Segmentation segmentImpl(const ColorCloud& cloud, const SegmentationParams& p,
+                         const std::optional<Eigen::Vector3d>& up,
+                         const std::vector<std::vector<std::uint8_t>>* masks) {
   Segmentation out;
   if (const std::string e = p.validate(); !e.empty()) {
     out.reason = "bad segmentation parameters: " + e;
@@ -491,11 +494,30 @@ Segmentation segmentTabletop(const ColorCloud& cloud, const SegmentationParams& 
     if (!on_plane && above)
       label[i] = 0;
   }
-  // Euclidean clusters in 3D (not image connectivity): they bridge the holes a real stereo
-  // sensor leaves inside an object.
-  std::vector<std::vector<int>> comps = euclideanComponents(pts, label, p);
+  std::vector<std::vector<int>> comps;
+  std::vector<int> comp_mask;
+  if (masks) {
+    // External masks: each mask's candidates, its largest 3D cluster.
+    for (std::size_t m = 0; m < masks->size(); ++m) {
+      std::vector<int> in_mask(pts.size(), -1);
+      for (std::size_t i = 0; i < pts.size(); ++i)
+        if (label[i] == 0 && (*masks)[m][i] != 0)
+          in_mask[i] = 0;
+      std::vector<std::vector<int>> parts = euclideanComponents(pts, in_mask, p);
+      std::vector<int> biggest;
+      for (std::vector<int>& part : parts)
+        if (part.size() > biggest.size())
+          biggest = std::move(part);
+      comps.push_back(std::move(biggest));
+      comp_mask.push_back(static_cast<int>(m));
+    }
+  } else {
+    // Euclidean clusters in 3D (not image connectivity): they bridge the holes a real stereo
+    // sensor leaves inside an object.
+    comps = euclideanComponents(pts, label, p);
+  }
   // Split two-coloured clusters.
-  if (p.split_by_color) {
+  if (p.split_by_color && !masks) {
     std::vector<std::vector<int>> split;
     for (std::vector<int>& c : comps) {
       const std::vector<int> lab = colorSplit(cloud, c, p);
@@ -543,7 +565,8 @@ Segmentation segmentTabletop(const ColorCloud& cloud, const SegmentationParams& 
     comps = std::move(split);
   }
   int too_small = 0, too_large = 0, unsupported = 0;
-  for (std::vector<int>& c : comps) {
+  for (std::size_t ci = 0; ci < comps.size(); ++ci) {
+    std::vector<int>& c = comps[ci];
     if (static_cast<int>(c.size()) < p.min_cluster_points) {
       ++too_small;
       continue;
@@ -626,6 +649,7 @@ Segmentation segmentTabletop(const ColorCloud& cloud, const SegmentationParams& 
       }
     }
     s.indices = std::move(c);
+    s.source_mask = masks ? comp_mask[ci] : -1;
     out.segments.push_back(std::move(s));
   }
   if (out.segments.empty())
@@ -633,6 +657,34 @@ Segmentation segmentTabletop(const ColorCloud& cloud, const SegmentationParams& 
                  " clusters: " + std::to_string(too_small) + " too small, " +
                  std::to_string(too_large) + " too large, " + std::to_string(unsupported) +
                  " not standing on a plane)";
+  return out;
+}
+
+}  // namespace
+
+Segmentation segmentTabletop(const ColorCloud& cloud, const SegmentationParams& p,
+                             const std::optional<Eigen::Vector3d>& up) {
+  return segmentImpl(cloud, p, up, nullptr);
+}
+
+Segmentation segmentWithMasks(const ColorCloud& cloud, const SegmentationParams& p,
+                              const std::optional<Eigen::Vector3d>& up,
+                              const std::vector<std::vector<std::uint8_t>>& masks) {
+  if (!cloud.organized()) {
+    Segmentation out;
+    out.reason = "masks need an organized cloud";
+    return out;
+  }
+  for (const std::vector<std::uint8_t>& m : masks)
+    if (m.size() != cloud.xyz.size()) {
+      Segmentation out;
+      out.reason = "a mask's size differs from the image's";
+      return out;
+    }
+  Segmentation out = segmentImpl(cloud, p, up, &masks);
+  if (out.segments.empty() && out.reason.find("no object") == 0)
+    out.reason = "no mask covers an object standing on the support plane (" +
+                 std::to_string(masks.size()) + " masks)";
   return out;
 }
 

@@ -275,8 +275,9 @@ TEST(CloudIoTest, PngRoundTripKeepsTheDepthToAMillimetre) {
   ASSERT_EQ(back->size(), cloud.size());
   for (std::size_t i = 0; i < cloud.size(); i += 97) {
     ASSERT_EQ(std::isfinite(cloud.xyz[i].z()), std::isfinite(back->xyz[i].z()));
-    if (std::isfinite(cloud.xyz[i].z()))
+    if (std::isfinite(cloud.xyz[i].z())) {
       EXPECT_NEAR(cloud.xyz[i].z(), back->xyz[i].z(), 0.0006);
+    }
     EXPECT_EQ(cloud.rgb[i], back->rgb[i]);
   }
 }

@@ -11,6 +11,7 @@
 
 #include "flyaware/core/inertia_model.h"
 #include "flyaware/core/result.h"
+#include "flyaware/perception/point_cloud.h"
 
 namespace flyaware::perception {
 
@@ -35,7 +36,8 @@ struct PriorQuery {
   std::string description;                           ///< the prompt / description
   ShapeClass shape = ShapeClass::kBox;               ///< from the box fit
   Eigen::Vector3d size_m = Eigen::Vector3d::Zero();  ///< l, w, h
-  std::vector<std::uint8_t> crop_png;                ///< colour crop (may be empty)
+  std::vector<std::uint8_t> crop_png;                ///< colour crop as PNG (may be empty)
+  RgbImage crop;                                     ///< the same crop, raw (may be empty)
 };
 
 /// The offline knowledge base: words of the description to a density range, shape to beta and

@@ -49,6 +49,12 @@ Result<ColorCloud> cloudFromRgbdMeters(int width, int height, const std::vector<
                                        const PinholeIntrinsics& intrinsics);
 
 /// Colour of a point set in HSV: hue [deg, 0..360), saturation and value [0, 1].
+/// An 8-bit RGB image, row-major.
+struct RgbImage {
+  int width = 0, height = 0;
+  std::vector<std::uint8_t> rgb;
+};
+
 struct HsvColor {
   double hue_deg = 0.0;
   double saturation = 0.0;

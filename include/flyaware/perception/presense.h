@@ -3,12 +3,14 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "flyaware/core/inertia_model.h"
 #include "flyaware/perception/box_fit.h"
+#include "flyaware/perception/mask_client.h"
 #include "flyaware/perception/physical_prior.h"
 #include "flyaware/perception/point_cloud.h"
 #include "flyaware/perception/segmentation.h"
@@ -56,6 +58,17 @@ Detection detectObject(const ColorCloud& cloud, const std::string& prompt,
                        const PresenseParams& params,
                        const std::optional<Eigen::Vector3d>& up_camera = std::nullopt);
 
+/// Detection with an external segmentation backend's masks (best first by their score): the
+/// support plane and box fit as detectObject, the mask server's scores in place of grounding.
+Detection detectObjectWithMasks(const ColorCloud& cloud, const std::string& prompt,
+                                const PresenseParams& params,
+                                const std::optional<Eigen::Vector3d>& up_camera,
+                                const std::vector<ObjectMask>& masks);
+
+/// The detection's colour crop with a margin (organized clouds; empty otherwise).
+RgbImage cropRgb(const ColorCloud& cloud, const Detection& d, int margin_px = 8);
+/// PNG bytes of an RGB image (empty for an empty or malformed image).
+std::vector<std::uint8_t> encodePng(const RgbImage& image);
 /// PNG bytes of the detection's colour crop (organized clouds; empty otherwise).
 std::vector<std::uint8_t> cropPng(const ColorCloud& cloud, const Detection& d, int margin_px = 8);
 
@@ -67,6 +80,16 @@ struct ObjectEstimateData {
   double mass_stddev_kg = 0.0;  ///< from the density range (range / 4 as 1 sigma)
   double latency_ms = 0.0;      ///< segmentation + box fit + prior
 };
+
+/// Where the physical prior comes from: a local estimator or a service.
+using PriorSource = std::function<PhysicalPrior(const PriorQuery&)>;
+
+/// Full pre-sensing: detectObject (or detectObjectWithMasks when `masks` is given), then the
+/// prior from `prior`, then Eq. (3).
+ObjectEstimateData presense(const ColorCloud& cloud, const std::string& prompt,
+                            const PresenseParams& params, const PriorSource& prior,
+                            const std::optional<Eigen::Vector3d>& up_camera = std::nullopt,
+                            const std::vector<ObjectMask>* masks = nullptr);
 
 /// Full pre-sensing: detectObject, then the prior from `estimator`, then Eq. (3).
 ObjectEstimateData presense(const ColorCloud& cloud, const std::string& prompt,

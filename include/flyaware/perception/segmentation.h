@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -57,6 +58,7 @@ struct Segment {
   std::string color_name;
   Eigen::Vector3d centroid_m = Eigen::Vector3d::Zero();
   int u_min = 0, v_min = 0, u_max = -1, v_max = -1;  ///< pixel bounds (organized clouds)
+  int source_mask = -1;  ///< the external mask it came from (-1: classical clustering)
 };
 
 /// The segmentation of one frame. No segments means nothing was found; `reason` says why.
@@ -72,6 +74,14 @@ struct Segmentation {
 /// (against gravity) in the camera frame when known.
 Segmentation segmentTabletop(const ColorCloud& cloud, const SegmentationParams& params,
                              const std::optional<Eigen::Vector3d>& up_camera = std::nullopt);
+
+/// The same with the objects given by image masks (an external segmentation backend, e.g. a
+/// Grounded-SAM server): the support planes as above, then each mask's points off and above
+/// them (its largest 3D cluster, dropping mask bleed) is one segment, with `source_mask` set.
+/// Masks are width x height of an organized cloud, non-zero = object.
+Segmentation segmentWithMasks(const ColorCloud& cloud, const SegmentationParams& params,
+                              const std::optional<Eigen::Vector3d>& up_camera,
+                              const std::vector<std::vector<std::uint8_t>>& masks);
 
 /// The robust colour of a set of points: circular-mean hue of the saturated points, median
 /// saturation and value.

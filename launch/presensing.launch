@@ -1,0 +1,34 @@
+<launch>
+  <!-- Pre-sensing (paper Sec. III-A): the presensing node on the realsense2_camera topics and the
+       physical-prior service. backend:=vlm uses an OpenAI-compatible API at base_url with the key
+       from the environment variable api_key_env (or the file api_key_file); it falls back to the
+       knowledge base. prompt:= pre-senses once on the first RGB-D frame. -->
+  <arg name="backend" default="knowledge_base"/>          <!-- knowledge_base | vlm -->
+  <arg name="base_url" default="https://api.openai.com/v1"/>
+  <arg name="model" default="gpt-4o-mini"/>
+  <arg name="api_key_env" default="OPENAI_API_KEY"/>
+  <arg name="api_key_file" default=""/>
+  <arg name="timeout_s" default="8.0"/>
+  <arg name="retries" default="1"/>
+  <arg name="prompt" default=""/>
+  <arg name="mask_server_url" default=""/>                 <!-- a Grounded-SAM-style server (mask_client.h); "" = classical -->
+  <arg name="config_file" default="$(find flyaware)/config/presensing.yaml"/>
+  <arg name="knowledge_base_file" default="$(find flyaware)/config/knowledge_base.yaml"/>
+
+  <node name="physical_prior_server" pkg="flyaware" type="physical_prior_server" output="screen" required="true">
+    <param name="backend" value="$(arg backend)"/>
+    <param name="knowledge_base_file" value="$(arg knowledge_base_file)"/>
+    <param name="base_url" value="$(arg base_url)"/>
+    <param name="model" value="$(arg model)"/>
+    <param name="api_key_env" value="$(arg api_key_env)"/>
+    <param name="api_key_file" value="$(arg api_key_file)"/>
+    <param name="timeout_s" value="$(arg timeout_s)"/>
+    <param name="retries" value="$(arg retries)"/>
+  </node>
+  <node name="presensing" pkg="flyaware" type="presensing" output="screen" required="true">
+    <param name="config_file" value="$(arg config_file)"/>
+    <param name="knowledge_base_file" value="$(arg knowledge_base_file)"/>
+    <param name="prompt" value="$(arg prompt)"/>
+    <param name="mask_server_url" value="$(arg mask_server_url)"/>
+  </node>
+</launch>

@@ -1,0 +1,403 @@
+// presensing: stage 1 of the paper (Sec. III-A) on the vehicle. It keeps the latest RGB-D pair
+// from the realsense2_camera topics and, on the ~presense service (or a std_msgs/String on
+// ~prompt, or ~prompt at start-up), segments the object the prompt names, fits its
+// gravity-aligned 9D box (gravity from tf world -> camera frame), asks the
+// estimate_physical_prior service for its prior (the local knowledge base when the service is
+// absent or fails), and computes its mass and MoI by Eq. (3). It publishes ObjectEstimate on
+// object_estimate (latched), a MarkerArray (box, label, CoM) on object_markers, and the tf frame
+// `object` (under world when tf knows the camera, else under the camera frame). With
+// ~mask_server_url set, a Grounded-SAM-style server segments instead (classical fallback).
+#include <geometry_msgs/TransformStamped.h>
+#include <ros/ros.h>
+#include <sensor_msgs/CameraInfo.h>
+#include <sensor_msgs/Image.h>
+#include <std_msgs/String.h>
+#include <tf2_ros/static_transform_broadcaster.h>
+#include <tf2_ros/transform_listener.h>
+#include <visualization_msgs/MarkerArray.h>
+
+#include <Eigen/Geometry>
+#include <cstring>
+#include <optional>
+#include <stdexcept>
+
+#include "flyaware/EstimatePhysicalPrior.h"
+#include "flyaware/ObjectEstimate.h"
+#include "flyaware/Presense.h"
+#include "flyaware/perception/mask_client.h"
+#include "flyaware/perception/physical_prior.h"
+#include "flyaware/perception/presense.h"
+
+namespace flyaware {
+namespace {
+
+using perception::ColorCloud;
+using perception::ObjectEstimateData;
+using perception::PhysicalPrior;
+using perception::PriorQuery;
+
+Eigen::Isometry3d toEigen(const geometry_msgs::Transform& t) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.translation() = Eigen::Vector3d(t.translation.x, t.translation.y, t.translation.z);
+  T.linear() =
+      Eigen::Quaterniond(t.rotation.w, t.rotation.x, t.rotation.y, t.rotation.z).toRotationMatrix();
+  return T;
+}
+
+geometry_msgs::Pose toPose(const Eigen::Isometry3d& T) {
+  geometry_msgs::Pose p;
+  p.position.x = T.translation().x();
+  p.position.y = T.translation().y();
+  p.position.z = T.translation().z();
+  const Eigen::Quaterniond q(T.linear());
+  p.orientation.w = q.w();
+  p.orientation.x = q.x();
+  p.orientation.y = q.y();
+  p.orientation.z = q.z();
+  return p;
+}
+
+class PresensingNode {
+ public:
+  PresensingNode(ros::NodeHandle& nh, ros::NodeHandle& pnh, perception::PresenseParams params,
+                 perception::PhysicalPriorEstimator local)
+      : nh_(nh), params_(std::move(params)), local_(std::move(local)), tf_listener_(tf_buffer_) {
+    pnh.param("world_frame", world_frame_, world_frame_);
+    pnh.param("prior_service", prior_service_, prior_service_);
+    pnh.param("depth_scale", depth_scale_, depth_scale_);
+    pnh.param("max_pair_skew_s", max_pair_skew_s_, max_pair_skew_s_);
+    pnh.param("tf_timeout_s", tf_timeout_s_, tf_timeout_s_);
+    pnh.param("prompt", auto_prompt_, auto_prompt_);
+    std::string mask_url;
+    pnh.param("mask_server_url", mask_url, mask_url);
+    if (!mask_url.empty()) {
+      perception::MaskServerParams mp;
+      mp.base_url = mask_url;
+      pnh.param("mask_server_timeout_s", mp.timeout_s, mp.timeout_s);
+      Result<perception::MaskClient> c = perception::MaskClient::create(mp);
+      if (!c)
+        throw std::invalid_argument("parameter '" + pnh.resolveName("mask_server_url") +
+                                    "': " + c.error().message);
+      masks_.emplace(std::move(c).value());
+      ROS_INFO("presensing: segmentation by the mask server at %s (classical fallback)",
+               mask_url.c_str());
+    }
+    estimate_pub_ = nh.advertise<ObjectEstimate>("object_estimate", 2, true);
+    marker_pub_ = nh.advertise<visualization_msgs::MarkerArray>("object_markers", 2, true);
+    color_sub_ = nh.subscribe("camera/color/image_raw", 2, &PresensingNode::onColor, this);
+    depth_sub_ =
+        nh.subscribe("camera/aligned_depth_to_color/image_raw", 2, &PresensingNode::onDepth, this);
+    info_sub_ = nh.subscribe("camera/color/camera_info", 2, &PresensingNode::onInfo, this);
+    prompt_sub_ = pnh.subscribe<std_msgs::String>(
+        "prompt", 2, [this](const std_msgs::StringConstPtr& m) { publish(run(m->data)); });
+    service_ = pnh.advertiseService("presense", &PresensingNode::onService, this);
+  }
+
+ private:
+  void onColor(const sensor_msgs::ImageConstPtr& m) {
+    color_ = m;
+    maybeAuto();
+  }
+  void onDepth(const sensor_msgs::ImageConstPtr& m) {
+    depth_ = m;
+    maybeAuto();
+  }
+  void onInfo(const sensor_msgs::CameraInfoConstPtr& m) { info_ = m; }
+
+  void maybeAuto() {
+    if (auto_prompt_.empty() || auto_done_ || !pairReady())
+      return;
+    auto_done_ = true;
+    publish(run(auto_prompt_));
+  }
+
+  bool pairReady() const {
+    return color_ && depth_ && info_ &&
+           std::fabs((color_->header.stamp - depth_->header.stamp).toSec()) <= max_pair_skew_s_;
+  }
+
+  bool onService(Presense::Request& req, Presense::Response& res) {
+    res.estimate = run(req.prompt);
+    publish(res.estimate);
+    return true;
+  }
+
+  // The latest pair as a cloud, or a reason.
+  Result<ColorCloud> cloud() const {
+    if (!color_ || !depth_ || !info_)
+      return makeError(ErrorCode::kInvalidArgument,
+                       std::string("no RGB-D frame yet (") + (color_ ? "" : " color") +
+                           (depth_ ? "" : " depth") + (info_ ? "" : " camera_info") + " missing)");
+    if (!pairReady())
+      return makeError(ErrorCode::kInvalidArgument, "colour and depth stamps differ by more than " +
+                                                        std::to_string(max_pair_skew_s_) + " s");
+    const sensor_msgs::Image& c = *color_;
+    const sensor_msgs::Image& d = *depth_;
+    if (c.width != d.width || c.height != d.height)
+      return makeError(ErrorCode::kInvalidArgument, "colour and depth sizes differ");
+    if (c.encoding != "rgb8" && c.encoding != "bgr8")
+      return makeError(ErrorCode::kInvalidArgument,
+                       "colour encoding " + c.encoding + " (need rgb8 or bgr8)");
+    const std::size_t n = static_cast<std::size_t>(c.width) * c.height;
+    if (c.step != 3 * c.width || c.data.size() != 3 * n)
+      return makeError(ErrorCode::kInvalidArgument, "malformed colour image");
+    std::vector<std::uint8_t> rgb(c.data.begin(), c.data.end());
+    if (c.encoding == "bgr8")
+      for (std::size_t i = 0; i < n; ++i)
+        std::swap(rgb[3 * i], rgb[3 * i + 2]);
+    const perception::PinholeIntrinsics k{info_->K[0], info_->K[4], info_->K[2], info_->K[5]};
+    if (d.encoding == "16UC1" || d.encoding == "mono16") {
+      if (d.step != 2 * d.width || d.data.size() != 2 * n || d.is_bigendian)
+        return makeError(ErrorCode::kInvalidArgument, "malformed 16UC1 depth image");
+      std::vector<std::uint16_t> depth(n);
+      std::memcpy(depth.data(), d.data.data(), 2 * n);
+      return perception::cloudFromRgbd(c.width, c.height, rgb, depth, depth_scale_, k);
+    }
+    if (d.encoding == "32FC1") {
+      if (d.step != 4 * d.width || d.data.size() != 4 * n || d.is_bigendian)
+        return makeError(ErrorCode::kInvalidArgument, "malformed 32FC1 depth image");
+      std::vector<float> depth(n);
+      std::memcpy(depth.data(), d.data.data(), 4 * n);
+      return perception::cloudFromRgbdMeters(c.width, c.height, rgb, depth, k);
+    }
+    return makeError(ErrorCode::kInvalidArgument,
+                     "depth encoding " + d.encoding + " (need 16UC1 or 32FC1)");
+  }
+
+  // T_world_camera at the frame's stamp (or the latest), when tf has it.
+  std::optional<Eigen::Isometry3d> worldFromCamera(const std_msgs::Header& h) const {
+    for (const ros::Time t : {h.stamp, ros::Time(0)}) {
+      try {
+        return toEigen(tf_buffer_
+                           .lookupTransform(world_frame_, h.frame_id, t,
+                                            ros::Duration(t.isZero() ? 0.0 : tf_timeout_s_))
+                           .transform);
+      } catch (const tf2::TransformException&) {
+      }
+    }
+    return std::nullopt;
+  }
+
+  PhysicalPrior prior(const PriorQuery& q) {
+    if (ros::service::exists(prior_service_, false)) {
+      EstimatePhysicalPrior srv;
+      srv.request.description = q.description;
+      srv.request.size_m.x = q.size_m.x();
+      srv.request.size_m.y = q.size_m.y();
+      srv.request.size_m.z = q.size_m.z();
+      srv.request.shape_hint = shapeName(q.shape);
+      if (q.crop.width > 0) {
+        srv.request.crop.width = q.crop.width;
+        srv.request.crop.height = q.crop.height;
+        srv.request.crop.encoding = "rgb8";
+        srv.request.crop.step = 3 * q.crop.width;
+        srv.request.crop.data = q.crop.rgb;
+      }
+      if (ros::service::call(prior_service_, srv) && srv.response.success) {
+        PhysicalPrior p;
+        p.beta = srv.response.beta;
+        p.alpha =
+            Eigen::Vector3d(srv.response.alpha[0], srv.response.alpha[1], srv.response.alpha[2]);
+        p.density_kg_m3 = srv.response.density_kg_m3;
+        p.density_min_kg_m3 = srv.response.density_min_kg_m3;
+        p.density_max_kg_m3 = srv.response.density_max_kg_m3;
+        p.confidence = srv.response.confidence;
+        p.rationale = srv.response.rationale;
+        p.backend = srv.response.backend;
+        if (const std::string e = perception::checkPhysicalBounds(p); e.empty())
+          return p;
+        ROS_WARN(
+            "presensing: %s answered an implausible prior (%s); using the local "
+            "knowledge base",
+            prior_service_.c_str(), perception::checkPhysicalBounds(p).c_str());
+      } else {
+        ROS_WARN("presensing: %s failed (%s); using the local knowledge base",
+                 prior_service_.c_str(), srv.response.message.c_str());
+      }
+    }
+    return local_.estimate(q);
+  }
+
+  ObjectEstimate run(const std::string& prompt) {
+    ObjectEstimate out;
+    out.prompt = prompt;
+    out.header.stamp = ros::Time::now();
+    Result<ColorCloud> c = cloud();
+    if (!c) {
+      out.found = false;
+      out.reason = c.error().message;
+      return out;
+    }
+    out.header = color_->header;
+    const std::optional<Eigen::Isometry3d> T_wc = worldFromCamera(color_->header);
+    std::optional<Eigen::Vector3d> up;
+    if (T_wc)
+      up = T_wc->linear().transpose() * Eigen::Vector3d::UnitZ();
+    else
+      ROS_WARN_THROTTLE(5.0, "presensing: no tf %s -> %s; fitting without gravity",
+                        world_frame_.c_str(), color_->header.frame_id.c_str());
+    std::optional<std::vector<perception::ObjectMask>> masks;
+    if (masks_) {
+      perception::RgbImage img{c->width, c->height, {}};
+      img.rgb.reserve(3 * c->size());
+      for (const auto& px : c->rgb)
+        img.rgb.insert(img.rgb.end(), px.begin(), px.end());
+      Result<std::vector<perception::ObjectMask>> m = masks_->segment(img, prompt);
+      if (m)
+        masks = std::move(m).value();
+      else
+        ROS_WARN("presensing: %s; falling back to the classical segmentation",
+                 m.error().message.c_str());
+    }
+    const ObjectEstimateData r = perception::presense(
+        *c, prompt, params_, [this](const PriorQuery& q) { return prior(q); }, up,
+        masks ? &*masks : nullptr);
+    const perception::Detection& d = r.detection;
+    out.found = d.found;
+    out.reason = d.reason;
+    if (!d.found)
+      return out;
+    out.label = d.label;
+    out.confidence = static_cast<float>(d.confidence);
+    Eigen::Isometry3d T_co = Eigen::Isometry3d::Identity();
+    T_co.linear() = d.fit.box.rotation;
+    T_co.translation() = d.fit.box.center_m;
+    out.pose = toPose(T_co);
+    out.size.x = d.fit.box.size_m.x();
+    out.size.y = d.fit.box.size_m.y();
+    out.size.z = d.fit.box.size_m.z();
+    out.shape = shapeName(d.fit.shape);
+    out.density_kg_m3 = r.prior.density_kg_m3;
+    out.beta = r.prior.beta;
+    for (int k = 0; k < 3; ++k)
+      out.alpha[k] = r.prior.alpha[k];
+    out.prior_source = r.prior.backend;
+    out.mass_kg = r.mass_properties.mass_kg;
+    out.mass_stddev_kg = r.mass_stddev_kg;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j)
+        out.inertia_kg_m2[3 * i + j] = r.mass_properties.inertia_kg_m2(i, j);
+    out.alternatives = d.alternatives;
+    for (double a : d.alternative_confidences)
+      out.alternative_confidences.push_back(static_cast<float>(a));
+    ROS_INFO("presensing: '%s' -> %s (%.2f), %s %.3f x %.3f x %.3f m, %.3f kg (%s), %.0f ms",
+             prompt.c_str(), d.label.c_str(), d.confidence, out.shape.c_str(), out.size.x,
+             out.size.y, out.size.z, out.mass_kg, out.prior_source.c_str(), r.latency_ms);
+    broadcastObject(out, T_wc ? std::optional<Eigen::Isometry3d>(*T_wc * T_co) : std::nullopt);
+    return out;
+  }
+
+  void broadcastObject(const ObjectEstimate& e, const std::optional<Eigen::Isometry3d>& T_wo) {
+    geometry_msgs::TransformStamped t;
+    t.header.stamp = e.header.stamp;
+    t.header.frame_id = T_wo ? world_frame_ : e.header.frame_id;
+    t.child_frame_id = "object";
+    const geometry_msgs::Pose p = T_wo ? toPose(*T_wo) : e.pose;
+    t.transform.translation.x = p.position.x;
+    t.transform.translation.y = p.position.y;
+    t.transform.translation.z = p.position.z;
+    t.transform.rotation = p.orientation;
+    static_tf_.sendTransform(t);
+  }
+
+  void publish(const ObjectEstimate& e) {
+    estimate_pub_.publish(e);
+    visualization_msgs::MarkerArray arr;
+    visualization_msgs::Marker clear;
+    clear.action = visualization_msgs::Marker::DELETEALL;
+    arr.markers.push_back(clear);
+    if (e.found) {
+      visualization_msgs::Marker box;
+      box.header = e.header;
+      box.ns = "object_box";
+      box.type = e.shape == "cylinder" ? visualization_msgs::Marker::CYLINDER
+                 : e.shape == "sphere" ? visualization_msgs::Marker::SPHERE
+                                       : visualization_msgs::Marker::CUBE;
+      box.pose = e.pose;
+      box.scale = e.size;
+      box.color.r = 0.1f;
+      box.color.g = 0.8f;
+      box.color.b = 0.3f;
+      box.color.a = 0.5f;
+      arr.markers.push_back(box);
+      visualization_msgs::Marker com = box;
+      com.ns = "object_com";
+      com.type = visualization_msgs::Marker::SPHERE;
+      com.scale.x = com.scale.y = com.scale.z = 0.02;
+      com.color.r = 1.0f;
+      com.color.g = 0.2f;
+      com.color.b = 0.2f;
+      com.color.a = 1.0f;
+      arr.markers.push_back(com);
+      visualization_msgs::Marker label = box;
+      label.ns = "object_label";
+      label.type = visualization_msgs::Marker::TEXT_VIEW_FACING;
+      label.pose.position.y -= 0.5 * e.size.z + 0.05;  // above it (optical y is down)
+      label.scale.x = label.scale.y = 0.0;
+      label.scale.z = 0.04;
+      label.color.r = label.color.g = label.color.b = label.color.a = 1.0f;
+      char text[160];
+      std::snprintf(text, sizeof(text), "%s %.0f g (%s)", e.label.c_str(), 1000.0 * e.mass_kg,
+                    e.prior_source.c_str());
+      label.text = text;
+      arr.markers.push_back(label);
+    }
+    marker_pub_.publish(arr);
+  }
+
+  ros::NodeHandle nh_;
+  perception::PresenseParams params_;
+  perception::PhysicalPriorEstimator local_;
+  std::string world_frame_ = "world";
+  std::string prior_service_ = "estimate_physical_prior";
+  std::string auto_prompt_;
+  bool auto_done_ = false;
+  double depth_scale_ = 0.001;
+  double max_pair_skew_s_ = 0.02;
+  double tf_timeout_s_ = 0.2;
+  sensor_msgs::ImageConstPtr color_, depth_;
+  sensor_msgs::CameraInfoConstPtr info_;
+  std::optional<perception::MaskClient> masks_;
+  tf2_ros::Buffer tf_buffer_;
+  tf2_ros::TransformListener tf_listener_;
+  tf2_ros::StaticTransformBroadcaster static_tf_;
+  ros::Publisher estimate_pub_, marker_pub_;
+  ros::Subscriber color_sub_, depth_sub_, info_sub_, prompt_sub_;
+  ros::ServiceServer service_;
+};
+
+}  // namespace
+}  // namespace flyaware
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "presensing");
+  ros::NodeHandle nh, pnh("~");
+  const std::string root = FLYAWARE_SOURCE_DIR;
+  std::string config = root + "/config/presensing.yaml";
+  std::string kb_file = root + "/config/knowledge_base.yaml";
+  pnh.param("config_file", config, config);
+  pnh.param("knowledge_base_file", kb_file, kb_file);
+  auto params = flyaware::perception::loadPresenseParams(config);
+  if (!params) {
+    ROS_FATAL("presensing: parameter '%s': %s", pnh.resolveName("config_file").c_str(),
+              params.error().message.c_str());
+    return 1;
+  }
+  auto kb = flyaware::perception::KnowledgeBase::load(kb_file);
+  if (!kb) {
+    ROS_FATAL("presensing: parameter '%s': %s", pnh.resolveName("knowledge_base_file").c_str(),
+              kb.error().message.c_str());
+    return 1;
+  }
+  double depth_scale = 0.001;
+  if (pnh.getParam("depth_scale", depth_scale) && !(depth_scale > 0.0 && depth_scale < 1.0)) {
+    ROS_FATAL("presensing: parameter '%s' must be in (0, 1) m per count",
+              pnh.resolveName("depth_scale").c_str());
+    return 1;
+  }
+  flyaware::PresensingNode node(
+      nh, pnh, std::move(params).value(),
+      flyaware::perception::PhysicalPriorEstimator(std::move(kb).value(), nullptr));
+  ros::spin();
+  return 0;
+}
