@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "flyaware/perception/prompt_grounding.h"
 #include "http_post.h"
 #include "yaml_fields.h"
 
@@ -30,24 +31,10 @@ std::string checkPhysicalBounds(const PhysicalPrior& p) {
 
 namespace {
 
-std::string singularWord(const std::string& w) {
-  if (w.size() > 4 && w.compare(w.size() - 3, 3, "ies") == 0)
-    return w.substr(0, w.size() - 3) + "y";
-  if (w.size() > 3 && w.back() == 's' && w[w.size() - 2] != 's')
-    return w.substr(0, w.size() - 1);
-  return w;
-}
-
 std::vector<std::string> words(const std::string& text) {
-  std::string t;
-  for (char ch : text)
-    t.push_back(std::isalnum(static_cast<unsigned char>(ch))
-                    ? static_cast<char>(std::tolower(static_cast<unsigned char>(ch)))
-                    : ' ');
-  std::istringstream ss(t);
-  std::vector<std::string> out;
-  for (std::string w; ss >> w;)
-    out.push_back(singularWord(w));
+  std::vector<std::string> out = lowerWords(text);
+  for (std::string& w : out)
+    w = singularWord(w);
   return out;
 }
 

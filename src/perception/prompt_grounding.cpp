@@ -10,9 +10,7 @@
 
 namespace flyaware::perception {
 
-namespace {
-
-std::string singular(const std::string& w) {
+std::string singularWord(const std::string& w) {
   if (w.size() > 4 && w.compare(w.size() - 3, 3, "ies") == 0)
     return w.substr(0, w.size() - 3) + "y";
   if (w.size() > 4 &&
@@ -22,6 +20,21 @@ std::string singular(const std::string& w) {
     return w.substr(0, w.size() - 1);
   return w;
 }
+
+std::vector<std::string> lowerWords(const std::string& text) {
+  std::string t;
+  for (char ch : text)
+    t.push_back(std::isalnum(static_cast<unsigned char>(ch))
+                    ? static_cast<char>(std::tolower(static_cast<unsigned char>(ch)))
+                    : ' ');
+  std::istringstream ss(t);
+  std::vector<std::string> out;
+  for (std::string w; ss >> w;)
+    out.push_back(w);
+  return out;
+}
+
+namespace {
 
 const std::map<std::string, std::string>& colorWords() {
   static const std::map<std::string, std::string> m = {
@@ -79,16 +92,9 @@ double colorAffinity(const std::string& asked, const std::string& seen) {
 
 PromptQuery parsePrompt(const std::string& prompt) {
   PromptQuery q;
-  std::string t;
-  for (char ch : prompt)
-    t.push_back(std::isalnum(static_cast<unsigned char>(ch))
-                    ? static_cast<char>(std::tolower(static_cast<unsigned char>(ch)))
-                    : ' ');
-  std::istringstream ss(t);
-  for (std::string w; ss >> w;)
-    q.words.push_back(w);
+  q.words = lowerWords(prompt);
   for (std::size_t k = 0; k < q.words.size(); ++k) {
-    const std::string w = q.words[k], s = singular(w);
+    const std::string w = q.words[k], s = singularWord(w);
     const std::string next = k + 1 < q.words.size() ? q.words[k + 1] : "";
     if (auto it = colorWords().find(w); it != colorWords().end()) {
       // "dark" alone is black; "dark red" is red.

@@ -159,11 +159,11 @@ Eigen::Vector3d mean_of(const std::vector<Eigen::Vector3f>& pts, const std::vect
 SupportPlane refinePlane(const std::vector<Eigen::Vector3f>& pts, const SupportPlane& seed,
                          const SegmentationParams& p) {
   SupportPlane plane = seed;
+  std::vector<std::pair<Eigen::Vector3d, double>> in;  // inlier, weight
   for (int pass = 0; pass < 2; ++pass) {
-    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-    Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+    in.clear();
     double wsum = 0.0;
-    int n = 0;
+    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
     for (const Eigen::Vector3f& pf : pts) {
       if (!pf.allFinite())
         continue;
@@ -173,24 +173,17 @@ SupportPlane refinePlane(const std::vector<Eigen::Vector3f>& pts, const SupportP
       if (std::fabs(plane.height(q)) > tol)
         continue;
       const double w = 1.0 / (sig * sig + 1e-6);
+      in.emplace_back(q, w);
       mean += w * q;
       wsum += w;
-      ++n;
     }
+    const int n = static_cast<int>(in.size());
     if (n < 3)
       return plane;
     mean /= wsum;
-    for (const Eigen::Vector3f& pf : pts) {
-      if (!pf.allFinite())
-        continue;
-      const Eigen::Vector3d q = pf.cast<double>();
-      const double sig = std::max(1e-4, static_cast<double>(depthSigma(p, pf.z())));
-      const double tol = std::max(p.plane_distance_m, p.plane_noise_sigmas * sig);
-      if (std::fabs(plane.height(q)) > tol)
-        continue;
-      const double w = 1.0 / (sig * sig + 1e-6);
+    Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+    for (const auto& [q, w] : in)
       cov += w * (q - mean) * (q - mean).transpose();
-    }
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cov);
     Eigen::Vector3d nrm = es.eigenvectors().col(0);
     if (nrm.dot(plane.normal) < 0.0)

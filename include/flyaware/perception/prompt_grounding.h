@@ -24,6 +24,11 @@ struct PromptQuery {
 /// Parses the attribute words of a prompt (case-insensitive; plural-tolerant).
 PromptQuery parsePrompt(const std::string& prompt);
 
+/// The lower-case alphanumeric words of a text.
+std::vector<std::string> lowerWords(const std::string& text);
+/// "boxes" -> "box", "candies" -> "candy", "beans" -> "bean".
+std::string singularWord(const std::string& word);
+
 /// What the grounding knows of one candidate.
 struct GroundingCandidate {
   std::string color_name;
