@@ -110,7 +110,7 @@ add_executable(sim_hover_harness sim/src/nodes/sim_hover_harness_node.cpp)
 target_link_libraries(sim_hover_harness flyaware_sim flyaware_ros ${catkin_LIBRARIES})
 
 # --- Onboard nodes -------------------------------------------------------------------------------------
-foreach(node rate_controller flight_controller delta_arm inertia_aggregator)
+foreach(node rate_controller flight_controller delta_arm inertia_aggregator mission)
   add_executable(${node} src/nodes/${node}_node.cpp)
   target_link_libraries(${node} flyaware_ros ${catkin_LIBRARIES})
 endforeach()

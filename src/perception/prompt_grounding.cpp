@@ -14,7 +14,7 @@ std::string singularWord(const std::string& w) {
   if (w.size() > 4 && w.compare(w.size() - 3, 3, "ies") == 0)
     return w.substr(0, w.size() - 3) + "y";
   if (w.size() > 4 &&
-      (w.compare(w.size() - 4, 4, "xes") == 0 || w.compare(w.size() - 4, 4, "shes") == 0))
+      (w.compare(w.size() - 3, 3, "xes") == 0 || w.compare(w.size() - 4, 4, "shes") == 0))
     return w.substr(0, w.size() - 2);
   if (w.size() > 3 && w.back() == 's' && w[w.size() - 2] != 's')
     return w.substr(0, w.size() - 1);

@@ -61,9 +61,9 @@ TEST(ParsePromptTest, ColourShapeSizeAndSpatialWords) {
   EXPECT_EQ(*q.shape, ShapeClass::kCylinder);
   EXPECT_EQ(q.size_word, "small");
   EXPECT_EQ(q.spatial_word, "left");
-  EXPECT_EQ(*parsePrompt("two boxes").shape, ShapeClass::kBox);  // plural
-  EXPECT_EQ(*parsePrompt("a bottle").shape, ShapeClass::kCylinder);
-  EXPECT_EQ(*parsePrompt("the ball").shape, ShapeClass::kSphere);
+  EXPECT_EQ(parsePrompt("two boxes").shape, std::optional<ShapeClass>(ShapeClass::kBox));  // plural
+  EXPECT_EQ(parsePrompt("a bottle").shape, std::optional<ShapeClass>(ShapeClass::kCylinder));
+  EXPECT_EQ(parsePrompt("the ball").shape, std::optional<ShapeClass>(ShapeClass::kSphere));
   EXPECT_EQ(parsePrompt("the tallest one").size_word, "tallest");
   EXPECT_EQ(parsePrompt("the one in front").spatial_word, "nearest");
   EXPECT_EQ(parsePrompt("the box behind").spatial_word, "behind");

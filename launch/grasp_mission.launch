@@ -1,0 +1,54 @@
+<launch>
+  <!-- The main job: the simulator, everything onboard, pre-sensing and the grasp mission
+       (take off, pre-sense from the prompt, grasp, lift, transport, place, land). -->
+  <arg name="object" default="coffee_can"/>
+  <arg name="prompt" default="the red can of coffee beans"/>
+  <arg name="mode" default="iags"/>
+  <arg name="seed" default="1"/>
+  <arg name="transport" default="true"/>
+  <arg name="land" default="true"/>
+  <arg name="hover_s" default="3.0"/>
+  <arg name="transport_speed" default="4.0"/>
+  <arg name="presense_position" default="[1.97, 0.0, 1.61]"/>
+  <arg name="place_position" default="[8.0, 0.0, 0.75]"/>
+  <arg name="initial_position" default="[0.0, 0.0, 1.0]"/>
+  <arg name="rviz" default="false"/>
+  <arg name="backend" default="knowledge_base"/>
+  <arg name="output" default=""/>                       <!-- a JSON path: run the metrics probe -->
+  <arg name="object_height" default="0.12"/>
+  <arg name="timeout" default="120.0"/>
+
+  <include file="$(find flyaware)/launch/sim.launch">
+    <arg name="scene" value="scene_table.xml"/>
+    <arg name="object" value="$(arg object)"/>
+    <arg name="seed" value="$(arg seed)"/>
+    <arg name="camera" value="true"/>
+    <arg name="lockstep_servo" value="true"/>
+    <arg name="initial_position" value="$(arg initial_position)"/>
+    <arg name="initial_rotor_speed" value="1460.0"/>
+    <arg name="rviz" value="$(arg rviz)"/>
+  </include>
+  <include file="$(find flyaware)/launch/onboard.launch">
+    <arg name="mode" value="$(arg mode)"/>
+    <arg name="hold_position" value="$(arg initial_position)"/>
+  </include>
+  <include file="$(find flyaware)/launch/presensing.launch">
+    <arg name="backend" value="$(arg backend)"/>
+  </include>
+  <node name="mission" pkg="flyaware" type="mission" output="screen" required="true">
+    <param name="prompt" value="$(arg prompt)"/>
+    <rosparam param="presense_position" subst_value="true">$(arg presense_position)</rosparam>
+    <rosparam param="place_position" subst_value="true">$(arg place_position)</rosparam>
+    <param name="takeoff_height_m" value="0.3"/>
+    <param name="transport" value="$(arg transport)"/>
+    <param name="land" value="$(arg land)"/>
+    <param name="hover_s" value="$(arg hover_s)"/>
+    <param name="transport_speed_m_s" value="$(arg transport_speed)"/>
+  </node>
+  <node if="$(eval output != '')" name="mission_probe" pkg="flyaware" type="mission_probe.py" output="screen" required="true">
+    <param name="output" value="$(arg output)"/>
+    <param name="timeout_s" value="$(arg timeout)"/>
+    <param name="object_height_m" value="$(arg object_height)"/>
+    <rosparam param="place_position" subst_value="true">$(arg place_position)</rosparam>
+  </node>
+</launch>

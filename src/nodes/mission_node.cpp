@@ -1,0 +1,316 @@
+// mission: the grasp mission's state machine (issue #7; the paper's Task 1 and Table III runs):
+// take off, fly to the pre-sensing pose, pre-sense from ~prompt (presensing/presense), approach
+// above the object, descend with the suction on until the inertia aggregator confirms the grasp
+// (its DOB, not the simulator), lift, hover (~hover_s), transport to ~place_position, place,
+// release, retreat and land. Every phase has a timeout; any failure aborts to a hover where the
+// vehicle is, with the reason on mission/status. References are minimum-jerk segments published
+// on flight/setpoint at ~rate_hz of sim time.
+#include <geometry_msgs/TransformStamped.h>
+#include <nav_msgs/Odometry.h>
+#include <ros/ros.h>
+#include <std_msgs/Bool.h>
+#include <tf2_ros/transform_listener.h>
+
+#include <Eigen/Geometry>
+#include <map>
+#include <optional>
+
+#include "flyaware/MassEstimate.h"
+#include "flyaware/MissionStatus.h"
+#include "flyaware/ObjectEstimate.h"
+#include "flyaware/Presense.h"
+#include "flyaware/TrajectorySetpoint.h"
+#include "flyaware/core/min_jerk.h"
+
+namespace flyaware {
+namespace {
+
+Eigen::Vector3d vec(const std::vector<double>& v, const Eigen::Vector3d& fallback) {
+  return v.size() == 3 ? Eigen::Vector3d(v[0], v[1], v[2]) : fallback;
+}
+
+class Mission {
+ public:
+  Mission(ros::NodeHandle& nh, ros::NodeHandle& pnh) : tf_listener_(tf_) {
+    pnh.param("prompt", prompt_, prompt_);
+    std::vector<double> v;
+    pnh.getParam("presense_position", v);
+    presense_p_ = vec(v, presense_p_);
+    v.clear();
+    pnh.getParam("place_position", v);
+    place_p_ = vec(v, place_p_);
+    pnh.param("takeoff_height_m", takeoff_h_, takeoff_h_);
+    pnh.param("cruise_speed_m_s", cruise_v_, cruise_v_);
+    pnh.param("transport_speed_m_s", transport_v_, transport_v_);
+    pnh.param("max_accel_m_s2", a_max_, a_max_);
+    pnh.param("approach_clearance_m", clearance_, clearance_);
+    pnh.param("descend_speed_m_s", descend_v_, descend_v_);
+    pnh.param("press_depth_m", press_, press_);
+    pnh.param("lift_height_m", lift_h_, lift_h_);
+    pnh.param("lift_speed_m_s", lift_v_, lift_v_);
+    pnh.param("hover_s", hover_s_, hover_s_);
+    pnh.param("transport", transport_, transport_);
+    pnh.param("land", land_, land_);
+    pnh.param("settle_s", settle_s_, settle_s_);
+    pnh.param("phase_timeout_s", phase_timeout_s_, phase_timeout_s_);
+    double rate = 50.0;
+    pnh.param("rate_hz", rate, rate);
+    if (!(rate > 0.0 && cruise_v_ > 0.0 && transport_v_ > 0.0 && a_max_ > 0.0 && descend_v_ > 0.0 &&
+          phase_timeout_s_ > 0.0 && hover_s_ >= 0.0)) {
+      ROS_FATAL("mission: rate_hz, speeds, max_accel_m_s2 and phase_timeout_s must be positive");
+      ros::shutdown();
+      return;
+    }
+    if (prompt_.empty()) {
+      ROS_FATAL("mission: parameter '%s' (the object to pick up) is required",
+                pnh.resolveName("prompt").c_str());
+      ros::shutdown();
+      return;
+    }
+    setpoint_pub_ = nh.advertise<TrajectorySetpoint>("flight/setpoint", 10);
+    suction_pub_ = nh.advertise<std_msgs::Bool>("gripper/suction", 2, true);
+    status_pub_ = nh.advertise<MissionStatus>("mission/status", 10, true);
+    calib_pub_ = nh.advertise<std_msgs::Bool>("inertia_aggregator/calibrate_thrust", 2, true);
+    odom_sub_ = nh.subscribe("mocap/odom", 20, &Mission::onOdom, this);
+    mass_sub_ = nh.subscribe<MassEstimate>(
+        "mass_estimate", 20,
+        [this](const MassEstimateConstPtr& m) { grasp_state_ = m->grasp_state; });
+    timer_ = nh.createTimer(ros::Duration(1.0 / rate), &Mission::tick, this);
+  }
+
+ private:
+  void onOdom(const nav_msgs::Odometry& m) {
+    p_ = Eigen::Vector3d(m.pose.pose.position.x, m.pose.pose.position.y, m.pose.pose.position.z);
+    have_odom_ = true;
+  }
+
+  double now() const { return ros::Time::now().toSec(); }
+  double inPhase() const { return now() - phase_start_; }
+
+  void enter(const std::string& phase, const std::string& note = "") {
+    phase_ = phase;
+    phase_start_ = now();
+    if (!note.empty())
+      note_ = note;
+    ROS_INFO("mission: %s%s%s (t = %.2f s)", phase.c_str(), note.empty() ? "" : ": ", note.c_str(),
+             now());
+    publishStatus();
+  }
+
+  // A segment from the current reference to `to`.
+  void moveTo(const Eigen::Vector3d& to, double v_max) {
+    seg_ = MinJerkSegment(ref_.p, to, v_max, a_max_);
+    seg_start_ = now();
+  }
+  bool segmentDone() const { return now() - seg_start_ >= seg_.duration(); }
+  bool arrived(double tol = 0.05) const { return segmentDone() && (p_ - seg_.end()).norm() < tol; }
+
+  void abort(const std::string& why) {
+    failed_ = true;
+    seg_ = MinJerkSegment(p_, p_, 1.0, 1.0);  // hover where it is
+    seg_start_ = now();
+    enter("abort", why);
+    ROS_ERROR("mission: aborted to hover: %s", why.c_str());
+  }
+
+  void suction(bool on) {
+    std_msgs::Bool b;
+    b.data = on;
+    suction_pub_.publish(b);
+  }
+
+  // End effector minus vehicle position in world (arm held still during the mission).
+  std::optional<Eigen::Vector3d> eeOffset() const {
+    try {
+      const auto ee = tf_.lookupTransform("world", "end_effector", ros::Time(0));
+      const auto b = tf_.lookupTransform("world", "base_link", ros::Time(0));
+      return Eigen::Vector3d(ee.transform.translation.x - b.transform.translation.x,
+                             ee.transform.translation.y - b.transform.translation.y,
+                             ee.transform.translation.z - b.transform.translation.z);
+    } catch (const tf2::TransformException&) {
+      return std::nullopt;
+    }
+  }
+
+  void presense() {
+    Presense srv;
+    srv.request.prompt = prompt_;
+    if (!ros::service::call("presensing/presense", srv)) {
+      abort("presensing/presense service unavailable");
+      return;
+    }
+    const ObjectEstimate& e = srv.response.estimate;
+    if (!e.found) {
+      abort("pre-sensing found nothing: " + e.reason);
+      return;
+    }
+    label_ = e.label;
+    object_mass_ = e.mass_kg;
+    try {
+      const auto t = tf_.lookupTransform("world", "object", ros::Time(0), ros::Duration(1.0));
+      object_top_ = Eigen::Vector3d(t.transform.translation.x, t.transform.translation.y,
+                                    t.transform.translation.z + 0.5 * e.size.z);
+      object_h_ = e.size.z;
+    } catch (const tf2::TransformException& ex) {
+      abort(std::string("no tf world -> object: ") + ex.what());
+      return;
+    }
+    const std::optional<Eigen::Vector3d> off = eeOffset();
+    if (!off) {
+      abort("no tf world -> end_effector");
+      return;
+    }
+    ee_offset_ = *off;
+    // The suction face sits 12 mm below O_E: the vehicle target puts it `clearance` above the top.
+    const Eigen::Vector3d above =
+        object_top_ - ee_offset_ + Eigen::Vector3d(0, 0, 0.012 + clearance_);
+    moveTo(above, cruise_v_);
+    enter("approach", label_ + ", " + std::to_string(object_mass_).substr(0, 5) + " kg");
+  }
+
+  void tick(const ros::TimerEvent&) {
+    if (!have_odom_ || ros::Time::now().isZero())
+      return;
+    if (phase_ == "idle") {
+      ref_.p = p_;
+      home_ = p_;
+      seg_ = MinJerkSegment(p_, p_ + Eigen::Vector3d(0, 0, takeoff_h_), cruise_v_, a_max_);
+      seg_start_ = now();
+      enter("takeoff");
+    }
+    const double T = inPhase();
+    if (phase_ != "done" && phase_ != "abort" && T > phase_timeout_s_ + seg_.duration()) {
+      abort(phase_ + " timed out after " + std::to_string(T).substr(0, 5) + " s");
+    } else if (phase_ == "takeoff" && arrived(0.1)) {
+      moveTo(presense_p_, cruise_v_);
+      // In-situ c_T calibration (paper Sec. III-B) while the vehicle hovers with nothing held;
+      // the calibrator itself keeps to the hover windows.
+      std_msgs::Bool on;
+      on.data = true;
+      calib_pub_.publish(on);
+      enter("goto_presense");
+    } else if (phase_ == "goto_presense" && arrived(0.05) &&
+               now() - seg_start_ > seg_.duration() + settle_s_) {
+      enter("presense");
+      // The c_T calibration of the unloaded hover ran on the way; freeze it before the grasp.
+      std_msgs::Bool off;
+      off.data = false;
+      calib_pub_.publish(off);
+      presense();
+    } else if (phase_ == "approach" && arrived(0.03) &&
+               now() - seg_start_ > seg_.duration() + 1.0) {
+      suction(true);
+      const Eigen::Vector3d down = object_top_ - ee_offset_ + Eigen::Vector3d(0, 0, 0.012 - press_);
+      seg_ = MinJerkSegment(ref_.p, down, descend_v_, 0.5);
+      seg_start_ = now();
+      enter("descend");
+    } else if (phase_ == "descend" && segmentDone()) {
+      // Pressed onto the top with the suction on: lift slowly; the load shows once the object
+      // leaves the table, and the aggregator's DOB confirms the grasp.
+      moveTo(ref_.p + Eigen::Vector3d(0, 0, lift_h_), lift_v_);
+      enter("grasp");
+    } else if (phase_ == "grasp" && grasp_state_ == MassEstimate::GRASPED) {
+      enter("lift");
+    } else if (phase_ == "grasp" && segmentDone() && now() - seg_start_ > seg_.duration() + 1.0) {
+      abort("no grasp: the DOB saw no load after lifting " + std::to_string(lift_h_).substr(0, 4) +
+            " m");
+    } else if (phase_ == "lift" && segmentDone()) {
+      enter("hover");
+    } else if (phase_ == "hover" && T >= hover_s_) {
+      if (!transport_) {
+        enter("done", "holding the object in hover");
+      } else {
+        const Eigen::Vector3d above_place =
+            place_p_ - ee_offset_ + Eigen::Vector3d(0, 0, 0.012 + object_h_ + clearance_ + 0.1);
+        moveTo(Eigen::Vector3d(above_place.x(), above_place.y(),
+                               std::max(above_place.z(), ref_.p.z())),
+               transport_v_);
+        enter("transport");
+      }
+    } else if (phase_ == "transport" && arrived(0.1) &&
+               now() - seg_start_ > seg_.duration() + 1.0) {
+      moveTo(place_p_ - ee_offset_ + Eigen::Vector3d(0, 0, 0.012 + object_h_ + 0.01), 0.2);
+      enter("place");
+    } else if (phase_ == "place" && segmentDone() && now() - seg_start_ > seg_.duration() + 0.5) {
+      suction(false);
+      enter("release");
+    } else if (phase_ == "release" && grasp_state_ == MassEstimate::FREE) {
+      moveTo(ref_.p + Eigen::Vector3d(0, 0, 0.3), 0.3);
+      enter("retreat");
+    } else if (phase_ == "retreat" && segmentDone()) {
+      if (land_) {
+        // Back off the table, then down to the floor (the legs touch at a base height of 0.22 m).
+        seg_ = MinJerkSegment(ref_.p, ref_.p - Eigen::Vector3d(1.5, 0.0, 0.0), cruise_v_, a_max_);
+        seg_start_ = now();
+        enter("land");
+      } else {
+        enter("done", "placed");
+      }
+    } else if (phase_ == "land" && segmentDone() && ref_.p.z() > 0.3) {
+      moveTo(Eigen::Vector3d(ref_.p.x(), ref_.p.y(), 0.25), 0.4);
+    } else if (phase_ == "land" && segmentDone()) {
+      suction(false);
+      enter("done", "placed and landed");
+    }
+    const FlatSample s = seg_.at(now() - seg_start_);
+    ref_ = s;
+    TrajectorySetpoint sp;
+    sp.header.stamp = ros::Time::now();
+    sp.header.frame_id = "world";
+    sp.position_m.x = s.p.x();
+    sp.position_m.y = s.p.y();
+    sp.position_m.z = s.p.z();
+    sp.velocity_m_s.x = s.v.x();
+    sp.velocity_m_s.y = s.v.y();
+    sp.velocity_m_s.z = s.v.z();
+    sp.acceleration_m_s2.x = s.a.x();
+    sp.acceleration_m_s2.y = s.a.y();
+    sp.acceleration_m_s2.z = s.a.z();
+    setpoint_pub_.publish(sp);
+    if (++ticks_ % 10 == 0)
+      publishStatus();
+  }
+
+  void publishStatus() {
+    MissionStatus st;
+    st.header.stamp = ros::Time::now();
+    st.phase = phase_;
+    st.phase_time_s = inPhase();
+    st.failed = failed_;
+    st.reason = note_;
+    st.object_label = label_;
+    st.object_mass_kg = object_mass_;
+    status_pub_.publish(st);
+  }
+
+  std::string prompt_, phase_ = "idle", note_, label_;
+  Eigen::Vector3d presense_p_{1.97, 0.0, 1.61}, place_p_{8.0, 0.0, 0.75};
+  double takeoff_h_ = 1.0, cruise_v_ = 1.0, transport_v_ = 4.0, a_max_ = 3.0, clearance_ = 0.12,
+         descend_v_ = 0.1, press_ = 0.008, lift_v_ = 0.3, lift_h_ = 0.3, hover_s_ = 3.0,
+         settle_s_ = 2.0, phase_timeout_s_ = 20.0;
+  bool transport_ = true, land_ = true, failed_ = false, have_odom_ = false;
+  Eigen::Vector3d p_ = Eigen::Vector3d::Zero(), home_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d object_top_ = Eigen::Vector3d::Zero(), ee_offset_ = Eigen::Vector3d::Zero();
+  double object_h_ = 0.0, object_mass_ = 0.0;
+  std::uint8_t grasp_state_ = MassEstimate::FREE;
+  FlatSample ref_;
+  MinJerkSegment seg_;
+  double seg_start_ = 0.0, phase_start_ = 0.0;
+  std::uint64_t ticks_ = 0;
+  tf2_ros::Buffer tf_;
+  tf2_ros::TransformListener tf_listener_;
+  ros::Publisher setpoint_pub_, suction_pub_, status_pub_, calib_pub_;
+  ros::Subscriber odom_sub_, mass_sub_;
+  ros::Timer timer_;
+};
+
+}  // namespace
+}  // namespace flyaware
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "mission");
+  ros::NodeHandle nh, pnh("~");
+  flyaware::Mission m(nh, pnh);
+  ros::spin();
+  return 0;
+}
