@@ -14,6 +14,9 @@
   <arg name="initial_position" default="[0.0, 0.0, 1.0]"/>
   <arg name="rviz" default="false"/>
   <arg name="backend" default="knowledge_base"/>
+  <arg name="grasp_offset" default="[0.0, 0.0]"/>          <!-- grasp this far off the top's centre [m] -->
+  <arg name="estimate_com_offset" default="true"/>
+  <arg name="fuse_prior" default="true"/>
   <arg name="output" default=""/>                       <!-- a JSON path: run the metrics probe -->
   <arg name="object_height" default="0.12"/>
   <arg name="timeout" default="120.0"/>
@@ -31,6 +34,8 @@
   <include file="$(find flyaware)/launch/onboard.launch">
     <arg name="mode" value="$(arg mode)"/>
     <arg name="hold_position" value="$(arg initial_position)"/>
+    <arg name="estimate_com_offset" value="$(arg estimate_com_offset)"/>
+    <arg name="fuse_prior" value="$(arg fuse_prior)"/>
   </include>
   <include file="$(find flyaware)/launch/presensing.launch">
     <arg name="backend" value="$(arg backend)"/>
@@ -44,6 +49,7 @@
     <param name="land" value="$(arg land)"/>
     <param name="hover_s" value="$(arg hover_s)"/>
     <param name="transport_speed_m_s" value="$(arg transport_speed)"/>
+    <rosparam param="grasp_offset_m" subst_value="true">$(arg grasp_offset)</rosparam>
   </node>
   <node if="$(eval output != '')" name="mission_probe" pkg="flyaware" type="mission_probe.py" output="screen" required="true">
     <param name="output" value="$(arg output)"/>

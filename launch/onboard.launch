@@ -16,6 +16,8 @@
   <arg name="prior_mass" default="0.0"/>                  <!-- object prior when no ObjectEstimate comes (0: none) -->
   <arg name="prior_size" default="[0.1, 0.1, 0.1]"/>
   <arg name="prior_shape" default="box"/>
+  <arg name="fuse_prior" default="true"/>                 <!-- variance-weighted prior + DOB (else Eq. 4 alone) -->
+  <arg name="estimate_com_offset" default="true"/>        <!-- lateral object CoM from the residual torque -->
 
   <node name="flight_controller" pkg="flyaware" type="flight_controller" output="screen" required="true">
     <param name="platform_file" value="$(arg platform_file)"/>
@@ -44,6 +46,8 @@
     <param name="prior_mass_kg" value="$(arg prior_mass)"/>
     <rosparam param="prior_size_m" subst_value="true">$(arg prior_size)</rosparam>
     <param name="prior_shape" value="$(arg prior_shape)"/>
+    <param name="fuse_prior" value="$(arg fuse_prior)"/>
+    <param name="estimate_com_offset" value="$(arg estimate_com_offset)"/>
     <remap from="imu/data_raw" to="$(arg imu_topic)"/>
     <remap from="mocap/odom" to="$(arg odom_topic)"/>
   </node>

@@ -124,6 +124,98 @@ bool MassObserver::update(const ThrustSample& s, double c_T, double dt) {
   return true;
 }
 
+std::string MassFusionParams::validate() const {
+  if (!(mass_kg > 0.0 && min_vertical_accel > 0.0 && process_noise_kg2_s >= 0.0 &&
+        initial_meas_var_kg2 > 0.0 && meas_var_time_s > 0.0 && max_payload_kg > 0.0))
+    return "mass_fusion parameters must be positive (process noise non-negative)";
+  return {};
+}
+
+void MassFusion::reset(double prior_mass_kg, double prior_stddev_kg) {
+  m_ = std::clamp(prior_mass_kg, 0.0, p_.max_payload_kg);
+  const double sd = std::isfinite(prior_stddev_kg) && prior_stddev_kg > 0.0
+                        ? prior_stddev_kg
+                        : 0.25 * std::max(prior_mass_kg, 0.05);
+  P_ = sd * sd;
+  R_ = p_.initial_meas_var_kg2;
+}
+
+bool MassFusion::update(const ThrustSample& s, double c_T, double dt) {
+  if (!finite(s) || !std::isfinite(c_T) || !(dt > 0.0) || !std::isfinite(dt))
+    return false;
+  const Eigen::Vector3d f_w = s.R_wb * s.specific_force_b;
+  if (f_w.z() < p_.min_vertical_accel)
+    return false;
+  const double T = collectiveThrust(s.rotor_speed_rad_s, c_T);
+  // The mass that zeroes the consistent residual of Eq. (4).
+  const double z = (s.R_wb * (T * Eigen::Vector3d::UnitZ())).z() / f_w.z() - p_.mass_kg;
+  P_ += p_.process_noise_kg2_s * dt;
+  const double innovation = z - m_;
+  const double nu2 = innovation * innovation;
+  if (nu2 > 16.0 * (P_ + R_)) {
+    // A 4-sigma innovation is a change of the load, not noise: reopen the state's variance
+    // (and keep it out of the noise estimate).
+    P_ = std::max(P_, 0.25 * nu2);
+  } else {
+    // Online R: the innovation variance is P + R; average it, R above a floor.
+    const double a = std::min(1.0, dt / p_.meas_var_time_s);
+    R_ = std::max(1e-8, (1.0 - a) * R_ + a * std::max(0.0, nu2 - P_));
+  }
+  const double K = P_ / (P_ + R_);
+  m_ = std::clamp(m_ + K * innovation, 0.0, p_.max_payload_kg);
+  P_ *= 1.0 - K;
+  return true;
+}
+
+std::string ComOffsetParams::validate() const {
+  if (!(baseline_time_s > 0.0 && loaded_time_s > 0.0 && settle_s >= 0.0 && max_tilt_rad > 0.0 &&
+        max_offset_m > 0.0 && min_mass_kg > 0.0 && g > 0.0))
+    return "com_offset parameters must be positive";
+  return {};
+}
+
+bool ComOffsetEstimator::level(const Eigen::Matrix3d& R) const {
+  return R.allFinite() && std::acos(std::clamp(R(2, 2), -1.0, 1.0)) < p_.max_tilt_rad;
+}
+
+bool ComOffsetEstimator::updateUnloaded(const Eigen::Vector3d& tau, const Eigen::Matrix3d& R,
+                                        double dt) {
+  if (!tau.allFinite() || !(dt > 0.0) || !level(R))
+    return false;
+  base_s_ += dt;
+  const double a = std::min(1.0, std::max(dt / p_.baseline_time_s, dt / base_s_));
+  base_ += a * (tau.head<2>() - base_);
+  return true;
+}
+
+void ComOffsetEstimator::startLoaded() {
+  loaded_s_ = 0.0;
+  loaded_.setZero();
+  ready_ = false;
+}
+
+bool ComOffsetEstimator::updateLoaded(const Eigen::Vector3d& tau, const Eigen::Matrix3d& R,
+                                      double m, double dt) {
+  if (!tau.allFinite() || !(dt > 0.0) || !std::isfinite(m) || !level(R) || base_s_ <= 0.0)
+    return false;
+  loaded_s_ += dt;
+  const double t = loaded_s_ - p_.settle_s;
+  if (t <= 0.0)
+    return false;
+  const double a = std::min(1.0, std::max(dt / p_.loaded_time_s, dt / t));
+  loaded_ += a * (tau.head<2>() - loaded_);
+  if (m < p_.min_mass_kg || t < 0.5 * p_.loaded_time_s)
+    return false;
+  const Eigen::Vector2d d = loaded_ - base_;
+  const double w = m * p_.g;
+  offset_ = Eigen::Vector2d(-d.y() / w, d.x() / w);
+  const double n = offset_.norm();
+  if (n > p_.max_offset_m)
+    offset_ *= p_.max_offset_m / n;
+  ready_ = true;
+  return true;
+}
+
 std::string ThrustCalibrationParams::validate() const {
   if (!(mass_kg > 0.0 && max_speed_m_s > 0.0 && max_accel_m_s2 > 0.0 && time_constant_s > 0.0)) {
     return "thrust_calibration parameters must be positive";

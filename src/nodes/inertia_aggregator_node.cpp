@@ -19,6 +19,7 @@
 #include "flyaware/ObjectEstimate.h"
 #include "flyaware/SystemInertia.h"
 #include "flyaware/core/inertia_model.h"
+#include "flyaware/core/mixer.h"
 #include "flyaware/core/post_grasp.h"
 #include "flyaware/ros/params_ros.h"
 #include "flyaware/ros/stamped_queue.h"
@@ -43,6 +44,25 @@ class Aggregator {
     mp.mass_kg = platform.mass_kg;
     pnh.param("dobm_gain", mp.gain, mp.gain);  // c of Eq. (4)
     mass_obs_ = MassObserver(mp);
+    // Beyond the paper (on by default): fuse the prior and the DOB by their variances.
+    pnh.param("fuse_prior", fuse_prior_, true);
+    MassFusionParams fup;
+    fup.mass_kg = platform.mass_kg;
+    pnh.param("fusion_process_noise_kg2_s", fup.process_noise_kg2_s, fup.process_noise_kg2_s);
+    if (const std::string e = fup.validate(); !e.empty()) {
+      ROS_FATAL("inertia_aggregator: ~fusion_process_noise_kg2_s: %s", e.c_str());
+      ros::shutdown();
+    }
+    fusion_ = MassFusion(fup);
+    // Beyond the paper: the object's lateral CoM offset from the residual rotor torque.
+    pnh.param("estimate_com_offset", estimate_com_offset_, estimate_com_offset_);
+    Result<ControlParams> control = loadControlFromRos(pnh);
+    if (!control) {
+      ROS_FATAL("inertia_aggregator: %s", control.error().message.c_str());
+      ros::shutdown();
+    } else {
+      mixer_.emplace(control->mixer);
+    }
     pnh.param("unload_on_release", unload_on_release_, true);
     pnh.param("stale_after_s", stale_after_s_, 0.05);
     // In-situ c_T calibration needs a hover with nothing held: it runs only while enabled, by
@@ -100,6 +120,8 @@ class Aggregator {
     }
     prior_mass_ = prior->mass_kg;
     prior_inertia_ = prior->inertia_kg_m2;
+    prior_stddev_ = 0.25 * prior_mass_;
+    pnh.param("prior_mass_stddev_kg", prior_stddev_, prior_stddev_);
     // The object hangs below the suction cup: its centre half its height below the cup face.
     p_eo_ = Eigen::Vector3d(0.0, 0.0, -(0.012 + 0.5 * lwh.z()));
     if (pnh.getParam("prior_p_eo_m", p_eo) && p_eo.size() == 3)
@@ -111,6 +133,7 @@ class Aggregator {
     if (!o.found || !(o.mass_kg > 0.0))
       return;
     prior_mass_ = o.mass_kg;
+    prior_stddev_ = o.mass_stddev_kg > 0.0 ? o.mass_stddev_kg : 0.25 * o.mass_kg;
     for (int i = 0; i < 9; ++i)
       prior_inertia_(i / 3, i % 3) = o.inertia_kg_m2[i];
     p_eo_ = Eigen::Vector3d(0.0, 0.0, -(0.012 + 0.5 * o.size.z));
@@ -147,13 +170,23 @@ class Aggregator {
       inputs_valid = dob_.update(s);
       const GraspState before = grasp_.state();
       const GraspState now = grasp_.update(s.time_s, dob_.force());
+      const Eigen::Vector3d tau =
+          mixer_ ? Eigen::Vector3d(mixer_->wrench(s.rotor_speed_rad_s).tail<3>())
+                 : Eigen::Vector3d::Zero();
+      if (now == GraspState::kFree && dt > 0.0)
+        com_.updateUnloaded(tau, s.R_wb, dt);
       if (before != GraspState::kGrasped && now == GraspState::kGrasped) {
-        mass_obs_.reset(have_prior_ ? prior_mass_
-                                    : -dob_.force().z() / 9.81);  // Eq. (4) from the prior
+        const double start = have_prior_ ? prior_mass_ : -dob_.force().z() / 9.81;
+        mass_obs_.reset(start);  // Eq. (4) from the prior
+        fusion_.reset(start, have_prior_ ? prior_stddev_ : 0.5 * std::max(start, 0.05));
+        com_.startLoaded();
         adapt_start_ = s.time_s;
-      }
-      if (now == GraspState::kGrasped && dt > 0.0)
+      } else if (now == GraspState::kGrasped && dt > 0.0) {
+        // (The confirming sample itself publishes the pre-sensed system: stage GRASPED, prior.)
         inputs_valid &= mass_obs_.update(s, dob_.thrustCoefficient(), dt);
+        fusion_.update(s, dob_.thrustCoefficient(), dt);  // false in free fall: it holds
+        com_.updateLoaded(tau, s.R_wb, objectMass(), dt);
+      }
       if (now == GraspState::kFree && before != GraspState::kFree && unload_on_release_)
         adapt_start_ = -1.0;
     }
@@ -162,6 +195,8 @@ class Aggregator {
     last_t_ = t;
     publish(t, inputs_valid);
   }
+
+  double objectMass() const { return fuse_prior_ ? fusion_.mass() : mass_obs_.mass(); }
 
   void publish(const ros::Time& t, bool inputs_valid) {
     const GraspState g = grasp_.state();
@@ -172,7 +207,7 @@ class Aggregator {
     me.grasp_state = holding
                          ? MassEstimate::GRASPED
                          : (g == GraspState::kContact ? MassEstimate::CONTACT : MassEstimate::FREE);
-    me.mass_kg = holding ? mass_obs_.mass() : 0.0;
+    me.mass_kg = holding ? objectMass() : 0.0;
     me.external_force_n.x = dob_.force().x();
     me.external_force_n.y = dob_.force().y();
     me.external_force_n.z = dob_.force().z();
@@ -185,12 +220,18 @@ class Aggregator {
     if (joints_ && joints_->position.size() >= 3)
       theta = Eigen::Vector3d(joints_->position[0], joints_->position[1], joints_->position[2]);
     std::optional<Payload> payload;
-    if (holding && mass_obs_.mass() > 1e-3 && have_prior_) {
+    if (holding && objectMass() > 1e-3 && have_prior_) {
       Payload p;
-      p.mass_kg = mass_obs_.mass();
+      p.mass_kg = objectMass();
       p.inertia_kg_m2 =
           scaleInertiaToMass(prior_inertia_, prior_mass_, p.mass_kg).value();  // Eq. (5)
       p.p_eo_m = p_eo_;
+      if (estimate_com_offset_ && com_.ready() && last_p_m_e_) {
+        // ^E p_O across the body: ^B r of the CoM less ^B p_E (E, M and B axes are aligned).
+        const Eigen::Vector3d p_b_e = *last_p_m_e_ - platform_.p_mb_m;
+        p.p_eo_m.x() = com_.offset().x() - p_b_e.x();
+        p.p_eo_m.y() = com_.offset().y() - p_b_e.y();
+      }
       payload = p;
     }
     Result<InertiaModel::Update> u = model_.update(theta, payload);
@@ -203,6 +244,7 @@ class Aggregator {
       }
       return;
     }
+    last_p_m_e_ = u->system.p_m_e_m;
     SystemInertia si;
     si.header.stamp = t;
     si.header.frame_id = "base_link";
@@ -247,6 +289,13 @@ class Aggregator {
   ExternalForceObserver dob_;
   GraspDetector grasp_;
   MassObserver mass_obs_;
+  MassFusion fusion_;
+  ComOffsetEstimator com_;
+  bool estimate_com_offset_ = true;
+  std::optional<Mixer> mixer_;
+  std::optional<Eigen::Vector3d> last_p_m_e_;
+  bool fuse_prior_ = true;
+  double prior_stddev_ = 0.0;
   bool unload_on_release_ = true, calibrate_thrust_ = false, have_prior_ = false,
        have_last_ = false;
   std::optional<ThrustCalibrator> calibrator_;

@@ -40,6 +40,10 @@ class Mission {
     pnh.getParam("place_position", v);
     place_p_ = vec(v, place_p_);
     pnh.param("takeoff_height_m", takeoff_h_, takeoff_h_);
+    v.clear();
+    pnh.getParam("grasp_offset_m", v);  // off-centre grasps for the CoM-offset experiments
+    if (v.size() == 2)
+      grasp_offset_ = Eigen::Vector3d(v[0], v[1], 0.0);
     pnh.param("cruise_speed_m_s", cruise_v_, cruise_v_);
     pnh.param("transport_speed_m_s", transport_v_, transport_v_);
     pnh.param("max_accel_m_s2", a_max_, a_max_);
@@ -149,7 +153,8 @@ class Mission {
     try {
       const auto t = tf_.lookupTransform("world", "object", ros::Time(0), ros::Duration(1.0));
       object_top_ = Eigen::Vector3d(t.transform.translation.x, t.transform.translation.y,
-                                    t.transform.translation.z + 0.5 * e.size.z);
+                                    t.transform.translation.z + 0.5 * e.size.z) +
+                    grasp_offset_;
       object_h_ = e.size.z;
     } catch (const tf2::TransformException& ex) {
       abort(std::string("no tf world -> object: ") + ex.what());
@@ -291,6 +296,7 @@ class Mission {
   bool transport_ = true, land_ = true, failed_ = false, have_odom_ = false;
   Eigen::Vector3d p_ = Eigen::Vector3d::Zero(), home_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d object_top_ = Eigen::Vector3d::Zero(), ee_offset_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d grasp_offset_ = Eigen::Vector3d::Zero();
   double object_h_ = 0.0, object_mass_ = 0.0;
   std::uint8_t grasp_state_ = MassEstimate::FREE;
   FlatSample ref_;

@@ -1,7 +1,11 @@
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <random>
+#include <vector>
 
 #include "flyaware/core/post_grasp.h"
 
@@ -68,6 +72,112 @@ TEST(MassObserverTest, EstimateStaysPhysical) {
     obs.update(sample(t, -0.5, 0.0), kCt, 0.01);
   EXPECT_GE(obs.mass(), 0.0);
   EXPECT_TRUE(MassObserverParams().validate().empty());
+}
+
+// The same flight with accelerometer noise (sigma 0.05 m/s^2, a MEMS IMU at 100 Hz).
+ThrustSample noisy(double t, double m_o, double a_z, std::mt19937* rng) {
+  std::normal_distribution<double> n(0.0, 0.05);
+  ThrustSample s = sample(t, m_o, a_z);
+  s.specific_force_b.z() += n(*rng);
+  return s;
+}
+
+TEST(MassFusionTest, AnUncertainPriorGivesWayToTheMeasurementAtOnce) {
+  std::mt19937 rng(3);
+  MassFusion fus;
+  MassObserver dobm;
+  const double m_true = 0.219, prior = 0.197;  // 10 % light, sigma 25 %
+  fus.reset(prior, 0.25 * prior);
+  dobm.reset(prior);
+  const double dt = 0.01;
+  double t = 0.0;
+  for (; t < 0.1; t += dt) {
+    const ThrustSample s = noisy(t, m_true, 0.0, &rng);
+    fus.update(s, kCt, dt);
+    dobm.update(s, kCt, dt);
+  }
+  // After 0.1 s (less than tau = 0.138 s) the fused estimate is within 2 %, the DOBm is not.
+  EXPECT_LT(std::abs(fus.mass() - m_true) / m_true, 0.02);
+  EXPECT_GT(std::abs(dobm.mass() - m_true) / m_true, 0.03);
+  std::vector<double> fe, de;
+  for (; t < 5.0; t += dt) {
+    const ThrustSample s = noisy(t, m_true, 2.0 * std::sin(3.0 * t), &rng);
+    fus.update(s, kCt, dt);
+    dobm.update(s, kCt, dt);
+    if (t > 2.0) {
+      fe.push_back(std::abs(fus.mass() - m_true));
+      de.push_back(std::abs(dobm.mass() - m_true));
+    }
+  }
+  // Steady state: the filter averages the noise at least as well as the fixed-gain observer.
+  std::sort(fe.begin(), fe.end());
+  std::sort(de.begin(), de.end());
+  EXPECT_LT(fe[fe.size() / 2], 0.004 * m_true);
+  EXPECT_LE(fe[fe.size() / 2], de[de.size() / 2]);
+  EXPECT_GT(fus.measurementVariance(), 0.0);
+}
+
+TEST(MassFusionTest, AConfidentPriorHoldsAgainstNoise) {
+  std::mt19937 rng(4);
+  MassFusion fus;
+  fus.reset(0.219, 0.0005);  // known to half a gram
+  for (double t = 0.0; t < 0.3; t += 0.01)
+    fus.update(noisy(t, 0.219, 0.0, &rng), kCt, 0.01);
+  EXPECT_NEAR(fus.mass(), 0.219, 0.001);
+  EXPECT_LT(fus.variance(), 4.0 * 0.0005 * 0.0005);
+}
+
+TEST(MassFusionTest, FollowsAChangeAndHoldsOnBadInput) {
+  MassFusion fus;
+  fus.reset(0.3, 0.05);
+  for (double t = 0.0; t < 1.0; t += 0.01)
+    fus.update(sample(t, 0.3, 0.0), kCt, 0.01);
+  for (double t = 1.0; t < 6.0; t += 0.01)  // half the load spilled
+    fus.update(sample(t, 0.15, 0.0), kCt, 0.01);
+  EXPECT_NEAR(fus.mass(), 0.15, 0.01);
+  const double held = fus.mass();
+  ThrustSample bad = sample(0.0, 0.3, 0.0);
+  bad.rotor_speed_rad_s[2] = std::numeric_limits<double>::infinity();
+  EXPECT_FALSE(fus.update(bad, kCt, 0.01));
+  EXPECT_FALSE(fus.update(sample(0.0, 0.3, -9.0), kCt, 0.01));  // near free fall
+  EXPECT_DOUBLE_EQ(fus.mass(), held);
+  MassFusionParams bad_params;
+  bad_params.process_noise_kg2_s = -1.0;
+  EXPECT_FALSE(bad_params.validate().empty());
+}
+
+TEST(ComOffsetTest, LateralOffsetFromTheResidualTorque) {
+  std::mt19937 rng(5);
+  std::normal_distribution<double> n(0.0, 0.004);  // rate-loop torque ripple [N m]
+  ComOffsetEstimator est;
+  const Eigen::Matrix3d level = Eigen::Matrix3d::Identity();
+  const Eigen::Vector3d bias(0.003, -0.002, 0.0);  // the unloaded vehicle's own imbalance
+  const double dt = 0.01, m = 0.3;
+  for (double t = 0.0; t < 2.0; t += dt)
+    est.updateUnloaded(bias + Eigen::Vector3d(n(rng), n(rng), 0.0), level, dt);
+  est.startLoaded();
+  const Eigen::Vector2d r(0.02, -0.01);  // ^B r_xy of the object's CoM
+  const Eigen::Vector3d load(r.y() * m * 9.81, -r.x() * m * 9.81, 0.0);  // -r x m g
+  double t = 0.0;
+  for (; t < 0.3; t += dt) {
+    est.updateLoaded(bias + load + Eigen::Vector3d(0.05, -0.05, 0.0), level, m, dt);  // lift
+    EXPECT_FALSE(est.ready());
+  }
+  for (; t < 1.5; t += dt)
+    est.updateLoaded(bias + load + Eigen::Vector3d(n(rng), n(rng), 0.0), level, m, dt);
+  ASSERT_TRUE(est.ready());
+  EXPECT_NEAR(est.offset().x(), r.x(), 0.001);
+  EXPECT_NEAR(est.offset().y(), r.y(), 0.001);
+  // Tilted or non-finite samples are refused; a light load gives no estimate.
+  const Eigen::Matrix3d tilted = Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitX()).matrix();
+  EXPECT_FALSE(est.updateLoaded(bias + load, tilted, m, dt));
+  EXPECT_FALSE(est.updateLoaded(Eigen::Vector3d::Constant(std::nan("")), level, m, dt));
+  ComOffsetEstimator light;
+  light.updateUnloaded(bias, level, dt);
+  light.startLoaded();
+  for (double u = 0.0; u < 2.0; u += dt)
+    light.updateLoaded(bias, level, 0.01, dt);
+  EXPECT_FALSE(light.ready());
 }
 
 }  // namespace

@@ -96,6 +96,78 @@ class MassObserver {
   double m_ = 0.0;
 };
 
+/// Beyond the paper: the vision prior and the DOB measurement fused by their variances (a scalar
+/// Kalman filter on m_o) instead of the prior being overwritten by Eq. (4)'s fixed-gain observer.
+/// The state starts at the prior m~_o with its variance (from the density range of the
+/// knowledge base or the VLM); each sample measures z = e3.(R T e3) / (e3.f_w) - m_a (the mass
+/// the consistent residual of Eq. 4 would make zero), with a variance estimated online from the
+/// innovations; process noise lets it follow a change (a spilled load, a release).
+struct MassFusionParams {
+  double mass_kg = 1.379;           ///< m_a
+  double min_vertical_accel = 4.0;  ///< e3.f_w below this (free fall) gives no measurement [m/s^2]
+  double process_noise_kg2_s = 1e-6;   ///< Q: random walk of m_o, 1 g/sqrt(s) [(kg)^2/s]
+  double initial_meas_var_kg2 = 1e-3;  ///< R before the innovations have told it [(kg)^2]
+  double meas_var_time_s = 1.0;        ///< averaging time of the online R [s]
+  double max_payload_kg = 2.0;
+  std::string validate() const;
+};
+
+class MassFusion {
+ public:
+  explicit MassFusion(const MassFusionParams& p = {}) : p_(p) {}
+  /// Starts from the prior and its standard deviation [kg].
+  void reset(double prior_mass_kg, double prior_stddev_kg);
+  /// One sample; false (and the estimate held) on non-finite input or free fall.
+  bool update(const ThrustSample& s, double thrust_coefficient, double dt_s);
+  double mass() const { return m_; }
+  double variance() const { return P_; }
+  double measurementVariance() const { return R_; }
+
+ private:
+  MassFusionParams p_;
+  double m_ = 0.0, P_ = 0.0, R_ = 0.0;
+};
+
+/// Beyond the paper: the object's CoM offset across the body from the residual torque. In a
+/// level hover the rotors balance gravity's torque about O_B, so the rotor torque that appears
+/// with the load, d tau = tau(loaded) - tau(unloaded hover before the grasp), is -r x m_o g:
+/// r_x = -d tau_y / (m_o g), r_y = d tau_x / (m_o g) (^B r of the object's CoM). Both torques are
+/// averaged (the rate loop's transients average out); the vertical offset is unobservable so
+/// and stays with the box geometry.
+struct ComOffsetParams {
+  double baseline_time_s = 1.0;  ///< averaging of the unloaded hover's torque [s]
+  double loaded_time_s = 0.5;    ///< averaging after the grasp [s]
+  double settle_s = 0.3;         ///< ignored after the grasp (the lift transient) [s]
+  double max_tilt_rad = 0.15;    ///< samples tilted more are not "level hover" [rad]
+  double max_offset_m = 0.05;    ///< larger offsets are refused (clamped) [m]
+  double min_mass_kg = 0.05;     ///< lighter loads give too little torque [kg]
+  double g = 9.81;
+  std::string validate() const;
+};
+
+class ComOffsetEstimator {
+ public:
+  explicit ComOffsetEstimator(const ComOffsetParams& p = {}) : p_(p) {}
+  /// Unloaded hover: body torque of the rotors [N m] and the attitude.
+  bool updateUnloaded(const Eigen::Vector3d& torque_b, const Eigen::Matrix3d& R_wb, double dt_s);
+  /// The grasp: from now on the load is on.
+  void startLoaded();
+  /// Loaded: the torque and the current object-mass estimate.
+  bool updateLoaded(const Eigen::Vector3d& torque_b, const Eigen::Matrix3d& R_wb, double mass_kg,
+                    double dt_s);
+  /// ^B (r_x, r_y) of the object's CoM, once settled and averaged.
+  bool ready() const { return ready_; }
+  Eigen::Vector2d offset() const { return offset_; }
+
+ private:
+  bool level(const Eigen::Matrix3d& R) const;
+  ComOffsetParams p_;
+  Eigen::Vector2d base_ = Eigen::Vector2d::Zero(), loaded_ = Eigen::Vector2d::Zero();
+  Eigen::Vector2d offset_ = Eigen::Vector2d::Zero();
+  double base_s_ = 0.0, loaded_s_ = 0.0;
+  bool ready_ = false;
+};
+
 struct ThrustCalibrationParams {
   double mass_kg = 1.379;
   double max_speed_m_s = 0.2;    ///< hover window: |v| below
