@@ -25,7 +25,7 @@ test: build
 	catkin_test_results --verbose $(BUILD)/test_results
 
 demo: build
-	bash scripts/demo_core.sh
+	bash scripts/demo.sh
 
 bench: build
 	bash scripts/bench.sh

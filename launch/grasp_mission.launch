@@ -17,7 +17,8 @@
   <arg name="grasp_offset" default="[0.0, 0.0]"/>          <!-- grasp this far off the top's centre [m] -->
   <arg name="estimate_com_offset" default="true"/>
   <arg name="fuse_prior" default="true"/>
-  <arg name="output" default=""/>                       <!-- a JSON path: run the metrics probe -->
+  <arg name="output" default=""/>
+  <arg name="record" default=""/>                       <!-- a JSON path for the probe's time series -->                       <!-- a JSON path: run the metrics probe -->
   <arg name="object_height" default="0.12"/>
   <arg name="timeout" default="120.0"/>
 
@@ -36,8 +37,6 @@
     <arg name="hold_position" value="$(arg initial_position)"/>
     <arg name="estimate_com_offset" value="$(arg estimate_com_offset)"/>
     <arg name="fuse_prior" value="$(arg fuse_prior)"/>
-  </include>
-  <include file="$(find flyaware)/launch/presensing.launch">
     <arg name="backend" value="$(arg backend)"/>
   </include>
   <node name="mission" pkg="flyaware" type="mission" output="screen" required="true">
@@ -55,6 +54,7 @@
     <param name="output" value="$(arg output)"/>
     <param name="timeout_s" value="$(arg timeout)"/>
     <param name="object_height_m" value="$(arg object_height)"/>
+    <param name="record" value="$(arg record)"/>
     <rosparam param="place_position" subst_value="true">$(arg place_position)</rosparam>
   </node>
 </launch>

@@ -1,7 +1,10 @@
 <launch>
   <!-- Everything that runs on the vehicle's Jetson (no simulator): position loop, attitude and
-       rate loops with the mixer, and the delta arm. Topic names follow the simulator, which
-       follows the real drivers; remap with the args below for the real vehicle. -->
+       rate loops with the mixer, the delta arm, the inertia aggregator, pre-sensing (presensing +
+       physical_prior_server on the realsense2_camera topics) and, with mission:=true, the grasp
+       mission. Topic names follow the real drivers (realsense2_camera; the IMU and odometry
+       topics are args: e.g. imu_topic:=mavros/imu/data_raw odom_topic:=mavros/local_position/odom
+       or a motion-capture odometry); the simulator publishes the same names. -->
   <arg name="platform_file" default="$(find flyaware)/config/platform.yaml"/>
   <arg name="control_file" default="$(find flyaware)/config/control.yaml"/>
   <arg name="mode" default="iags"/>                       <!-- px4 | l1 | dob | iags -->
@@ -16,6 +19,11 @@
   <arg name="prior_mass" default="0.0"/>                  <!-- object prior when no ObjectEstimate comes (0: none) -->
   <arg name="prior_size" default="[0.1, 0.1, 0.1]"/>
   <arg name="prior_shape" default="box"/>
+  <arg name="presensing" default="true"/>                 <!-- presensing + physical_prior_server -->
+  <arg name="backend" default="knowledge_base"/>          <!-- physical prior: knowledge_base | vlm -->
+  <arg name="mask_server_url" default=""/>                <!-- a Grounded-SAM-style server, "" = classical -->
+  <arg name="mission" default="false"/>                   <!-- run the grasp mission -->
+  <arg name="prompt" default="the red can of coffee beans"/>
   <arg name="fuse_prior" default="true"/>                 <!-- variance-weighted prior + DOB (else Eq. 4 alone) -->
   <arg name="estimate_com_offset" default="true"/>        <!-- lateral object CoM from the residual torque -->
 
@@ -49,6 +57,14 @@
     <param name="fuse_prior" value="$(arg fuse_prior)"/>
     <param name="estimate_com_offset" value="$(arg estimate_com_offset)"/>
     <remap from="imu/data_raw" to="$(arg imu_topic)"/>
+    <remap from="mocap/odom" to="$(arg odom_topic)"/>
+  </node>
+  <include if="$(arg presensing)" file="$(find flyaware)/launch/presensing.launch">
+    <arg name="backend" value="$(arg backend)"/>
+    <arg name="mask_server_url" value="$(arg mask_server_url)"/>
+  </include>
+  <node if="$(arg mission)" name="mission" pkg="flyaware" type="mission" output="screen" required="true">
+    <param name="prompt" value="$(arg prompt)"/>
     <remap from="mocap/odom" to="$(arg odom_topic)"/>
   </node>
 </launch>

@@ -55,3 +55,20 @@ echo
 echo "== pre-sensing accuracy on simulator renders (8 objects x 0.5-3 m x 3 yaws, noise on) =="
 "$build/devel/lib/flyaware/flyaware_presense_eval" --seed 1 > "$results/presense_eval.json"
 /usr/bin/python3 -c "import json; d=json.load(open('$results/presense_eval.json')); print('size accuracy %.1f %% (paper 90.6 %%), shape %.1f %%, found %.1f %%, mass |error| median %.1f %%, latency median %.0f ms' % (100*d['size_accuracy'], 100*d['shape_accuracy'], 100*d['found_rate'], 100*d['mass_error_median'], d['latency_ms_median']))"
+
+echo
+echo "== Table III: inertia estimation through the grasp mission (the eight objects) =="
+"$here/scripts/experiment" inertia > "$results/inertia.json"
+/usr/bin/python3 -c "import json; d=json.load(open('$results/inertia.json')); print('final |m_t| error max %.3f %%, |J_t| max %.3f %%, CoM max %.2f mm, convergence max %.2f s after contact' % (100*d['final_mass_abs_max'], 100*d['final_inertia_abs_max'], 1000*d['final_com_error_m_max'], d['convergence_s_max']))"
+
+echo
+echo "== Task 1: pick and place (the eight objects, ${FLYAWARE_TRIALS:-1} trial(s) each, PX4 and IAGS) =="
+for c in px4 iags; do
+  "$here/scripts/experiment" pick-place --controller "$c" --trials "${FLYAWARE_TRIALS:-1}" > "$results/pick_place_$c.json"
+  /usr/bin/python3 -c "import json; d=json.load(open('$results/pick_place_$c.json')); print('%-5s success %.1f %% of %d, pos RMSE %.4f +- %.4f m' % ('$c', 100*d['success_rate'], d['trials_total'], d['pos_rmse_m_mean'], d['pos_rmse_m_std']))"
+done
+
+echo
+echo "== results/RESULTS.md =="
+/usr/bin/python3 "$here/scripts/make_results.py" "$results"
+echo "written"

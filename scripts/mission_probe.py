@@ -29,6 +29,8 @@ class Probe:
         self.timeout = rospy.get_param("~timeout_s", 120.0)
         self.place = np.array(rospy.get_param("~place_position", [8.0, 0.0, 0.75]))
         self.object_h = rospy.get_param("~object_height_m", 0.1)
+        self.record = rospy.get_param("~record", "")  # a JSON path for the time series (plots)
+        self.track = []  # (t, position, reference)
         self.now = 0.0
         self.est, self.truth = {}, {}
         self.status = None
@@ -41,17 +43,23 @@ class Probe:
         self.object_pose = None
         self.attached = ""
         self.rest_z = None
+        self.release_t = None  # Table III ends where the load is let go
         self.liftoff = None
         rospy.Subscriber("/clock", Clock, self.on_clock, queue_size=100)
         rospy.Subscriber("system_inertia", SystemInertia, self.on_est, queue_size=1000)
         rospy.Subscriber("ground_truth/system_inertia", SystemInertia,
                          lambda m: self.truth.__setitem__(m.header.stamp.to_sec(), m), queue_size=1000)
-        rospy.Subscriber("mission/status", MissionStatus, lambda m: setattr(self, "status", m), queue_size=10)
+        rospy.Subscriber("mission/status", MissionStatus, self.on_status, queue_size=10)
         rospy.Subscriber("object_estimate", ObjectEstimate, self.on_object, queue_size=10)
         rospy.Subscriber("sim/status", SimStatus, self.on_sim, queue_size=100)
         rospy.Subscriber("flight/setpoint", TrajectorySetpoint, lambda m: setattr(self, "ref", m), queue_size=10)
         rospy.Subscriber("ground_truth/odom", Odometry, self.on_odom, queue_size=100)
         rospy.Subscriber("ground_truth/object_pose", PoseStamped, self.on_object_pose, queue_size=100)
+
+    def on_status(self, m):
+        self.status = m
+        if m.phase == "release" and self.release_t is None:
+            self.release_t = m.header.stamp.to_sec()
 
     def on_clock(self, m):
         self.now = m.clock.to_sec()
@@ -88,6 +96,8 @@ class Probe:
         r = self.ref.position_m
         self.sq += (p.x - r.x) ** 2 + (p.y - r.y) ** 2 + (p.z - r.z) ** 2
         self.n += 1
+        if self.record and self.n % 5 == 0:
+            self.track.append((m.header.stamp.to_sec(), [p.x, p.y, p.z], [r.x, r.y, r.z], self.status.phase))
 
     def errors(self, stamp):
         e = self.est[stamp]
@@ -137,7 +147,7 @@ class Probe:
             result["presensed"] = {"label": self.estimate.label, "mass_kg": self.estimate.mass_kg,
                                    "size_m": [self.estimate.size.x, self.estimate.size.y, self.estimate.size.z],
                                    "prior_source": self.estimate.prior_source}
-        result.update(self.table3(end))
+        result.update(self.table3(self.release_t - 0.05 if self.release_t is not None else end))
         if self.object_pose is not None:
             o = self.object_pose
             err = math.hypot(o.x - self.place[0], o.y - self.place[1])
@@ -148,6 +158,19 @@ class Probe:
                                      and on_table and err < 0.05)
         return result
 
+    def write_record(self, result):
+        import json
+        stamps = sorted(s for s in self.est if s in self.truth)[::5]
+        series = {"t": stamps,
+                  "mass_est": [self.est[s].mass_kg for s in stamps],
+                  "mass_true": [self.truth[s].mass_kg for s in stamps],
+                  "inertia_est": [principal(self.est[s]).tolist() for s in stamps],
+                  "inertia_true": [principal(self.truth[s]).tolist() for s in stamps],
+                  "stage": [int(self.est[s].stage) for s in stamps],
+                  "track": self.track, "contact_s": result.get("contact_s"), "result": result}
+        with open(self.record, "w") as f:
+            json.dump(series, f)
+
     def run(self):
         import json
         import time
@@ -156,6 +179,8 @@ class Probe:
             if done or self.now > self.timeout:
                 time.sleep(0.2)  # the last samples in flight
                 result = self.finish()
+                if self.record:
+                    self.write_record(result)
                 with open(self.output, "w") as f:
                     json.dump(result, f)
                 return

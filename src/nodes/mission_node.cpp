@@ -5,8 +5,10 @@
 // release, retreat and land. Every phase has a timeout; any failure aborts to a hover where the
 // vehicle is, with the reason on mission/status. References are minimum-jerk segments published
 // on flight/setpoint at ~rate_hz of sim time.
+#include <geometry_msgs/PoseStamped.h>
 #include <geometry_msgs/TransformStamped.h>
 #include <nav_msgs/Odometry.h>
+#include <nav_msgs/Path.h>
 #include <ros/ros.h>
 #include <std_msgs/Bool.h>
 #include <tf2_ros/transform_listener.h>
@@ -52,6 +54,8 @@ class Mission {
     pnh.param("press_depth_m", press_, press_);
     pnh.param("lift_height_m", lift_h_, lift_h_);
     pnh.param("lift_speed_m_s", lift_v_, lift_v_);
+    // The touch: the table pushes back through the object (the DOB's external force turns up).
+    pnh.param("touch_force_n", touch_force_n_, touch_force_n_);
     pnh.param("hover_s", hover_s_, hover_s_);
     pnh.param("transport", transport_, transport_);
     pnh.param("land", land_, land_);
@@ -76,9 +80,12 @@ class Mission {
     status_pub_ = nh.advertise<MissionStatus>("mission/status", 10, true);
     calib_pub_ = nh.advertise<std_msgs::Bool>("inertia_aggregator/calibrate_thrust", 2, true);
     odom_sub_ = nh.subscribe("mocap/odom", 20, &Mission::onOdom, this);
-    mass_sub_ = nh.subscribe<MassEstimate>(
-        "mass_estimate", 20,
-        [this](const MassEstimateConstPtr& m) { grasp_state_ = m->grasp_state; });
+    mass_sub_ =
+        nh.subscribe<MassEstimate>("mass_estimate", 20, [this](const MassEstimateConstPtr& m) {
+          grasp_state_ = m->grasp_state;
+          external_force_z_ = m->external_force_n.z;
+        });
+    path_pub_ = nh.advertise<nav_msgs::Path>("mission/path", 2, true);
     timer_ = nh.createTimer(ros::Duration(1.0 / rate), &Mission::tick, this);
   }
 
@@ -209,7 +216,8 @@ class Mission {
       seg_ = MinJerkSegment(ref_.p, down, descend_v_, 0.5);
       seg_start_ = now();
       enter("descend");
-    } else if (phase_ == "descend" && segmentDone()) {
+    } else if (phase_ == "descend" && (external_force_z_ > touch_force_n_ ||
+                                       (segmentDone() && inPhase() > seg_.duration() + 0.3))) {
       // Pressed onto the top with the suction on: lift slowly; the load shows once the object
       // leaves the table, and the aggregator's DOB confirms the grasp.
       moveTo(ref_.p + Eigen::Vector3d(0, 0, lift_h_), lift_v_);
@@ -272,8 +280,21 @@ class Mission {
     sp.acceleration_m_s2.y = s.a.y();
     sp.acceleration_m_s2.z = s.a.z();
     setpoint_pub_.publish(sp);
-    if (++ticks_ % 10 == 0)
+    if (++ticks_ % 10 == 0) {
       publishStatus();
+      // The flown trajectory, for rviz.
+      geometry_msgs::PoseStamped ps;
+      ps.header = sp.header;
+      ps.pose.position.x = p_.x();
+      ps.pose.position.y = p_.y();
+      ps.pose.position.z = p_.z();
+      ps.pose.orientation.w = 1.0;
+      path_.header = sp.header;
+      path_.poses.push_back(ps);
+      if (path_.poses.size() > 3000)
+        path_.poses.erase(path_.poses.begin());
+      path_pub_.publish(path_);
+    }
   }
 
   void publishStatus() {
@@ -291,8 +312,9 @@ class Mission {
   std::string prompt_, phase_ = "idle", note_, label_;
   Eigen::Vector3d presense_p_{1.97, 0.0, 1.61}, place_p_{8.0, 0.0, 0.75};
   double takeoff_h_ = 1.0, cruise_v_ = 1.0, transport_v_ = 4.0, a_max_ = 3.0, clearance_ = 0.12,
-         descend_v_ = 0.1, press_ = 0.008, lift_v_ = 0.3, lift_h_ = 0.3, hover_s_ = 3.0,
-         settle_s_ = 2.0, phase_timeout_s_ = 20.0;
+         descend_v_ = 0.1, press_ = 0.01, lift_v_ = 0.3, touch_force_n_ = 0.5,
+         external_force_z_ = 0.0, lift_h_ = 0.3, hover_s_ = 3.0, settle_s_ = 2.0,
+         phase_timeout_s_ = 20.0;
   bool transport_ = true, land_ = true, failed_ = false, have_odom_ = false;
   Eigen::Vector3d p_ = Eigen::Vector3d::Zero(), home_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d object_top_ = Eigen::Vector3d::Zero(), ee_offset_ = Eigen::Vector3d::Zero();
@@ -305,7 +327,8 @@ class Mission {
   std::uint64_t ticks_ = 0;
   tf2_ros::Buffer tf_;
   tf2_ros::TransformListener tf_listener_;
-  ros::Publisher setpoint_pub_, suction_pub_, status_pub_, calib_pub_;
+  ros::Publisher setpoint_pub_, suction_pub_, status_pub_, calib_pub_, path_pub_;
+  nav_msgs::Path path_;
   ros::Subscriber odom_sub_, mass_sub_;
   ros::Timer timer_;
 };

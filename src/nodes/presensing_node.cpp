@@ -17,7 +17,11 @@
 #include <visualization_msgs/MarkerArray.h>
 
 #include <Eigen/Geometry>
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
 #include <cstring>
+#include <mutex>
 #include <optional>
 #include <stdexcept>
 
@@ -68,6 +72,8 @@ class PresensingNode {
     pnh.param("max_pair_skew_s", max_pair_skew_s_, max_pair_skew_s_);
     pnh.param("tf_timeout_s", tf_timeout_s_, tf_timeout_s_);
     pnh.param("prompt", auto_prompt_, auto_prompt_);
+    pnh.param("wait_for_new_frame", wait_for_new_frame_, wait_for_new_frame_);
+    pnh.param("frame_timeout_s", frame_timeout_s_, frame_timeout_s_);
     std::string mask_url;
     pnh.param("mask_server_url", mask_url, mask_url);
     if (!mask_url.empty()) {
@@ -95,19 +101,48 @@ class PresensingNode {
 
  private:
   void onColor(const sensor_msgs::ImageConstPtr& m) {
-    color_ = m;
+    {
+      std::lock_guard<std::mutex> l(frame_mutex_);
+      color_ = m;
+    }
+    frame_cv_.notify_all();
     maybeAuto();
   }
   void onDepth(const sensor_msgs::ImageConstPtr& m) {
-    depth_ = m;
+    {
+      std::lock_guard<std::mutex> l(frame_mutex_);
+      depth_ = m;
+    }
+    frame_cv_.notify_all();
     maybeAuto();
   }
-  void onInfo(const sensor_msgs::CameraInfoConstPtr& m) { info_ = m; }
+  void onInfo(const sensor_msgs::CameraInfoConstPtr& m) {
+    std::lock_guard<std::mutex> l(frame_mutex_);
+    info_ = m;
+  }
+
+  // With ~wait_for_new_frame, a request uses the first pair taken at or after it (the same frame
+  // for the same request time: repeatable runs), waiting at most ~frame_timeout_s of wall time.
+  void waitForFrameAfter(const ros::Time& t) {
+    if (!wait_for_new_frame_)
+      return;
+    std::unique_lock<std::mutex> l(frame_mutex_);
+    frame_cv_.wait_for(l, std::chrono::duration<double>(frame_timeout_s_), [&] {
+      return color_ && depth_ && color_->header.stamp >= t && depth_->header.stamp >= t &&
+             color_->header.stamp == depth_->header.stamp;
+    });
+  }
 
   void maybeAuto() {
-    if (auto_prompt_.empty() || auto_done_ || !pairReady())
+    if (auto_prompt_.empty() || auto_done_)
       return;
-    auto_done_ = true;
+    {
+      std::lock_guard<std::mutex> l(frame_mutex_);
+      if (!pairReady())
+        return;
+    }
+    if (auto_done_.exchange(true))
+      return;
     publish(run(auto_prompt_));
   }
 
@@ -222,6 +257,8 @@ class PresensingNode {
     ObjectEstimate out;
     out.prompt = prompt;
     out.header.stamp = ros::Time::now();
+    waitForFrameAfter(out.header.stamp);
+    std::unique_lock<std::mutex> frame_lock(frame_mutex_);
     Result<ColorCloud> c = cloud();
     if (!c) {
       out.found = false;
@@ -229,13 +266,14 @@ class PresensingNode {
       return out;
     }
     out.header = color_->header;
-    const std::optional<Eigen::Isometry3d> T_wc = worldFromCamera(color_->header);
+    frame_lock.unlock();  // the cloud is a copy: frames may come in while it is processed
+    const std::optional<Eigen::Isometry3d> T_wc = worldFromCamera(out.header);
     std::optional<Eigen::Vector3d> up;
     if (T_wc)
       up = T_wc->linear().transpose() * Eigen::Vector3d::UnitZ();
     else
       ROS_WARN_THROTTLE(5.0, "presensing: no tf %s -> %s; fitting without gravity",
-                        world_frame_.c_str(), color_->header.frame_id.c_str());
+                        world_frame_.c_str(), out.header.frame_id.c_str());
     std::optional<std::vector<perception::ObjectMask>> masks;
     if (masks_) {
       perception::RgbImage img{c->width, c->height, {}};
@@ -351,10 +389,13 @@ class PresensingNode {
   std::string world_frame_ = "world";
   std::string prior_service_ = "estimate_physical_prior";
   std::string auto_prompt_;
-  bool auto_done_ = false;
+  std::atomic<bool> auto_done_{false};
   double depth_scale_ = 0.001;
   double max_pair_skew_s_ = 0.02;
-  double tf_timeout_s_ = 0.2;
+  double tf_timeout_s_ = 0.2, frame_timeout_s_ = 2.0;
+  bool wait_for_new_frame_ = true;
+  std::mutex frame_mutex_;
+  std::condition_variable frame_cv_;
   sensor_msgs::ImageConstPtr color_, depth_;
   sensor_msgs::CameraInfoConstPtr info_;
   std::optional<perception::MaskClient> masks_;
@@ -395,9 +436,17 @@ int main(int argc, char** argv) {
               pnh.resolveName("depth_scale").c_str());
     return 1;
   }
-  flyaware::PresensingNode node(
-      nh, pnh, std::move(params).value(),
-      flyaware::perception::PhysicalPriorEstimator(std::move(kb).value(), nullptr));
-  ros::spin();
+  try {
+    flyaware::PresensingNode node(
+        nh, pnh, std::move(params).value(),
+        flyaware::perception::PhysicalPriorEstimator(std::move(kb).value(), nullptr));
+    // Frames keep coming in (a thread of their own) while a request waits for the next one.
+    ros::AsyncSpinner spinner(2);
+    spinner.start();
+    ros::waitForShutdown();
+  } catch (const std::invalid_argument& e) {
+    ROS_FATAL("presensing: %s", e.what());
+    return 1;
+  }
   return 0;
 }
