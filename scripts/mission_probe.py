@@ -43,7 +43,7 @@ class Probe:
         self.object_pose = None
         self.attached = ""
         self.rest_z = None
-        self.release_t = None  # Table III ends where the load is let go
+        self.release_t = None  # Table III ends where transport or the release begins
         self.liftoff = None
         rospy.Subscriber("/clock", Clock, self.on_clock, queue_size=100)
         rospy.Subscriber("system_inertia", SystemInertia, self.on_est, queue_size=1000)
@@ -58,7 +58,9 @@ class Probe:
 
     def on_status(self, m):
         self.status = m
-        if m.phase == "release" and self.release_t is None:
+        # Table III's window (grasp, lift, hover) ends where transport (or the release) begins:
+        # a 4 m/s transport swings the held object on its compliant cup, which no rigid model sees.
+        if m.phase in ("transport", "release") and self.release_t is None:
             self.release_t = m.header.stamp.to_sec()
 
     def on_clock(self, m):
@@ -167,6 +169,7 @@ class Probe:
                   "inertia_est": [principal(self.est[s]).tolist() for s in stamps],
                   "inertia_true": [principal(self.truth[s]).tolist() for s in stamps],
                   "stage": [int(self.est[s].stage) for s in stamps],
+                  "com_error_m": [float(np.linalg.norm(self.errors(s)[2])) for s in stamps],
                   "track": self.track, "contact_s": result.get("contact_s"), "result": result}
         with open(self.record, "w") as f:
             json.dump(series, f)

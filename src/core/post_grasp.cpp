@@ -174,13 +174,17 @@ std::string ComOffsetParams::validate() const {
   return {};
 }
 
-bool ComOffsetEstimator::level(const Eigen::Matrix3d& R) const {
-  return R.allFinite() && std::acos(std::clamp(R(2, 2), -1.0, 1.0)) < p_.max_tilt_rad;
+bool ComOffsetEstimator::quiet(const Eigen::Matrix3d& R, const Eigen::Vector3d& w,
+                               const Eigen::Vector3d& a) const {
+  return R.allFinite() && w.allFinite() && a.allFinite() &&
+         std::acos(std::clamp(R(2, 2), -1.0, 1.0)) < p_.max_tilt_rad &&
+         w.norm() < p_.max_rate_rad_s && a.norm() < p_.max_accel_m_s2;
 }
 
 bool ComOffsetEstimator::updateUnloaded(const Eigen::Vector3d& tau, const Eigen::Matrix3d& R,
+                                        const Eigen::Vector3d& w, const Eigen::Vector3d& acc,
                                         double dt) {
-  if (!tau.allFinite() || !(dt > 0.0) || !level(R))
+  if (!tau.allFinite() || !(dt > 0.0) || !quiet(R, w, acc))
     return false;
   base_s_ += dt;
   const double a = std::min(1.0, std::max(dt / p_.baseline_time_s, dt / base_s_));
@@ -190,25 +194,28 @@ bool ComOffsetEstimator::updateUnloaded(const Eigen::Vector3d& tau, const Eigen:
 
 void ComOffsetEstimator::startLoaded() {
   loaded_s_ = 0.0;
+  since_grasp_s_ = 0.0;
   loaded_.setZero();
   ready_ = false;
 }
 
 bool ComOffsetEstimator::updateLoaded(const Eigen::Vector3d& tau, const Eigen::Matrix3d& R,
+                                      const Eigen::Vector3d& omega, const Eigen::Vector3d& acc,
                                       double m, double dt) {
-  if (!tau.allFinite() || !(dt > 0.0) || !std::isfinite(m) || !level(R) || base_s_ <= 0.0)
+  if (!tau.allFinite() || !(dt > 0.0) || !std::isfinite(m) || base_s_ <= 0.0)
+    return false;
+  since_grasp_s_ += dt;
+  // After the lift transient, quiet hover only, and frozen once it has seen enough.
+  if (since_grasp_s_ <= p_.settle_s || !quiet(R, omega, acc) || loaded_s_ >= p_.freeze_after_s)
     return false;
   loaded_s_ += dt;
-  const double t = loaded_s_ - p_.settle_s;
-  if (t <= 0.0)
-    return false;
-  const double a = std::min(1.0, std::max(dt / p_.loaded_time_s, dt / t));
+  const double a = std::min(1.0, std::max(dt / p_.loaded_time_s, dt / loaded_s_));
   loaded_ += a * (tau.head<2>() - loaded_);
-  if (m < p_.min_mass_kg || t < 0.5 * p_.loaded_time_s)
+  if (m < p_.min_mass_kg || loaded_s_ < 0.5 * p_.loaded_time_s)
     return false;
   const Eigen::Vector2d d = loaded_ - base_;
-  const double w = m * p_.g;
-  offset_ = Eigen::Vector2d(-d.y() / w, d.x() / w);
+  const double weight = m * p_.g;
+  offset_ = Eigen::Vector2d(-d.y() / weight, d.x() / weight);
   const double n = offset_.norm();
   if (n > p_.max_offset_m)
     offset_ *= p_.max_offset_m / n;

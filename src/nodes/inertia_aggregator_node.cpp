@@ -168,13 +168,16 @@ class Aggregator {
           dob_.setThrustCoefficient(calibrator_->thrustCoefficient());
       }
       inputs_valid = dob_.update(s);
+      const auto& gyro = imu_->angular_velocity;
+      const Eigen::Vector3d omega(gyro.x, gyro.y, gyro.z);
+      const Eigen::Vector3d a_w = s.R_wb * s.specific_force_b - Eigen::Vector3d(0.0, 0.0, 9.81);
       const GraspState before = grasp_.state();
       const GraspState now = grasp_.update(s.time_s, dob_.force());
       const Eigen::Vector3d tau =
           mixer_ ? Eigen::Vector3d(mixer_->wrench(s.rotor_speed_rad_s).tail<3>())
                  : Eigen::Vector3d::Zero();
       if (now == GraspState::kFree && dt > 0.0)
-        com_.updateUnloaded(tau, s.R_wb, dt);
+        com_.updateUnloaded(tau, s.R_wb, omega, a_w, dt);
       if (before != GraspState::kGrasped && now == GraspState::kGrasped) {
         const double start = have_prior_ ? prior_mass_ : -dob_.force().z() / 9.81;
         mass_obs_.reset(start);  // Eq. (4) from the prior
@@ -185,7 +188,7 @@ class Aggregator {
         // (The confirming sample itself publishes the pre-sensed system: stage GRASPED, prior.)
         inputs_valid &= mass_obs_.update(s, dob_.thrustCoefficient(), dt);
         fusion_.update(s, dob_.thrustCoefficient(), dt);  // false in free fall: it holds
-        com_.updateLoaded(tau, s.R_wb, objectMass(), dt);
+        com_.updateLoaded(tau, s.R_wb, omega, a_w, objectMass(), dt);
       }
       if (now == GraspState::kFree && before != GraspState::kFree && unload_on_release_)
         adapt_start_ = -1.0;

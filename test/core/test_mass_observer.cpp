@@ -151,32 +151,48 @@ TEST(ComOffsetTest, LateralOffsetFromTheResidualTorque) {
   std::normal_distribution<double> n(0.0, 0.004);  // rate-loop torque ripple [N m]
   ComOffsetEstimator est;
   const Eigen::Matrix3d level = Eigen::Matrix3d::Identity();
-  const Eigen::Vector3d bias(0.003, -0.002, 0.0);  // the unloaded vehicle's own imbalance
+  const Eigen::Vector3d still = Eigen::Vector3d::Zero();  // no rotation, no acceleration
+  const Eigen::Vector3d bias(0.003, -0.002, 0.0);         // the unloaded vehicle's own imbalance
   const double dt = 0.01, m = 0.3;
   for (double t = 0.0; t < 2.0; t += dt)
-    est.updateUnloaded(bias + Eigen::Vector3d(n(rng), n(rng), 0.0), level, dt);
+    est.updateUnloaded(bias + Eigen::Vector3d(n(rng), n(rng), 0.0), level, still, still, dt);
   est.startLoaded();
   const Eigen::Vector2d r(0.02, -0.01);  // ^B r_xy of the object's CoM
   const Eigen::Vector3d load(r.y() * m * 9.81, -r.x() * m * 9.81, 0.0);  // -r x m g
   double t = 0.0;
   for (; t < 0.3; t += dt) {
-    est.updateLoaded(bias + load + Eigen::Vector3d(0.05, -0.05, 0.0), level, m, dt);  // lift
+    est.updateLoaded(bias + load + Eigen::Vector3d(0.05, -0.05, 0.0), level, still, still, m,
+                     dt);  // lift
     EXPECT_FALSE(est.ready());
   }
-  for (; t < 1.5; t += dt)
-    est.updateLoaded(bias + load + Eigen::Vector3d(n(rng), n(rng), 0.0), level, m, dt);
+  for (; t < 1.5; t += dt) {
+    est.updateLoaded(bias + load + Eigen::Vector3d(n(rng), n(rng), 0.0), level, still, still, m,
+                     dt);
+    // Manoeuvres in between (inertial torques) are left out.
+    est.updateLoaded(Eigen::Vector3d(0.3, -0.2, 0.0), level, Eigen::Vector3d(0.0, 1.0, 0.0), still,
+                     m, dt);
+    est.updateLoaded(Eigen::Vector3d(0.3, -0.2, 0.0), level, still, Eigen::Vector3d(2.0, 0.0, 0.0),
+                     m, dt);
+  }
   ASSERT_TRUE(est.ready());
   EXPECT_NEAR(est.offset().x(), r.x(), 0.001);
   EXPECT_NEAR(est.offset().y(), r.y(), 0.001);
+  // Frozen once it has seen enough quiet hover: later samples do not move it.
+  for (; t < 4.0; t += dt)
+    est.updateLoaded(bias + load, level, still, still, m, dt);
+  const Eigen::Vector2d frozen = est.offset();
+  EXPECT_FALSE(est.updateLoaded(bias, level, still, still, m, dt));
+  EXPECT_EQ(est.offset(), frozen);
   // Tilted or non-finite samples are refused; a light load gives no estimate.
   const Eigen::Matrix3d tilted = Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitX()).matrix();
-  EXPECT_FALSE(est.updateLoaded(bias + load, tilted, m, dt));
-  EXPECT_FALSE(est.updateLoaded(Eigen::Vector3d::Constant(std::nan("")), level, m, dt));
+  EXPECT_FALSE(est.updateLoaded(bias + load, tilted, still, still, m, dt));
+  EXPECT_FALSE(
+      est.updateLoaded(Eigen::Vector3d::Constant(std::nan("")), level, still, still, m, dt));
   ComOffsetEstimator light;
-  light.updateUnloaded(bias, level, dt);
+  light.updateUnloaded(bias, level, still, still, dt);
   light.startLoaded();
   for (double u = 0.0; u < 2.0; u += dt)
-    light.updateLoaded(bias, level, 0.01, dt);
+    light.updateLoaded(bias, level, still, still, 0.01, dt);
   EXPECT_FALSE(light.ready());
 }
 

@@ -132,13 +132,17 @@ class MassFusion {
 /// level hover the rotors balance gravity's torque about O_B, so the rotor torque that appears
 /// with the load, d tau = tau(loaded) - tau(unloaded hover before the grasp), is -r x m_o g:
 /// r_x = -d tau_y / (m_o g), r_y = d tau_x / (m_o g) (^B r of the object's CoM). Both torques are
-/// averaged (the rate loop's transients average out); the vertical offset is unobservable so
+/// averaged over quiet hover only (level, slow, unaccelerated: no inertial torques), and the
+/// loaded one is frozen once it has seen enough; the vertical offset is unobservable this way
 /// and stays with the box geometry.
 struct ComOffsetParams {
   double baseline_time_s = 1.0;  ///< averaging of the unloaded hover's torque [s]
   double loaded_time_s = 0.5;    ///< averaging after the grasp [s]
   double settle_s = 0.3;         ///< ignored after the grasp (the lift transient) [s]
   double max_tilt_rad = 0.15;    ///< samples tilted more are not "level hover" [rad]
+  double max_rate_rad_s = 0.2;   ///< ... nor those turning faster [rad/s]
+  double max_accel_m_s2 = 0.6;   ///< ... nor those accelerating more [m/s^2]
+  double freeze_after_s = 2.0;   ///< the held object does not move: stop after this much [s]
   double max_offset_m = 0.05;    ///< larger offsets are refused (clamped) [m]
   double min_mass_kg = 0.05;     ///< lighter loads give too little torque [kg]
   double g = 9.81;
@@ -149,22 +153,24 @@ class ComOffsetEstimator {
  public:
   explicit ComOffsetEstimator(const ComOffsetParams& p = {}) : p_(p) {}
   /// Unloaded hover: body torque of the rotors [N m] and the attitude.
-  bool updateUnloaded(const Eigen::Vector3d& torque_b, const Eigen::Matrix3d& R_wb, double dt_s);
+  bool updateUnloaded(const Eigen::Vector3d& torque_b, const Eigen::Matrix3d& R_wb,
+                      const Eigen::Vector3d& omega_b, const Eigen::Vector3d& accel_w, double dt_s);
   /// The grasp: from now on the load is on.
   void startLoaded();
   /// Loaded: the torque and the current object-mass estimate.
-  bool updateLoaded(const Eigen::Vector3d& torque_b, const Eigen::Matrix3d& R_wb, double mass_kg,
+  bool updateLoaded(const Eigen::Vector3d& torque_b, const Eigen::Matrix3d& R_wb,
+                    const Eigen::Vector3d& omega_b, const Eigen::Vector3d& accel_w, double mass_kg,
                     double dt_s);
   /// ^B (r_x, r_y) of the object's CoM, once settled and averaged.
   bool ready() const { return ready_; }
   Eigen::Vector2d offset() const { return offset_; }
 
  private:
-  bool level(const Eigen::Matrix3d& R) const;
+  bool quiet(const Eigen::Matrix3d& R, const Eigen::Vector3d& w, const Eigen::Vector3d& a) const;
   ComOffsetParams p_;
   Eigen::Vector2d base_ = Eigen::Vector2d::Zero(), loaded_ = Eigen::Vector2d::Zero();
   Eigen::Vector2d offset_ = Eigen::Vector2d::Zero();
-  double base_s_ = 0.0, loaded_s_ = 0.0;
+  double base_s_ = 0.0, loaded_s_ = 0.0, since_grasp_s_ = 0.0;
   bool ready_ = false;
 };
 
