@@ -17,6 +17,9 @@
   <arg name="grasp_offset" default="[0.0, 0.0]"/>          <!-- grasp this far off the top's centre [m] -->
   <arg name="estimate_com_offset" default="true"/>
   <arg name="fuse_prior" default="true"/>
+  <arg name="thrust_coefficient" default="1.81712e-6"/>   <!-- the aggregator's starting c_T -->
+  <arg name="calibrate_thrust" default="true"/>           <!-- in-situ c_T calibration before the grasp -->
+  <arg name="bag" default=""/>                            <!-- a path: record every topic to this rosbag -->
   <arg name="output" default=""/>
   <arg name="record" default=""/>                       <!-- a JSON path for the probe's time series -->                       <!-- a JSON path: run the metrics probe -->
   <arg name="object_height" default="0.12"/>
@@ -37,6 +40,7 @@
     <arg name="hold_position" value="$(arg initial_position)"/>
     <arg name="estimate_com_offset" value="$(arg estimate_com_offset)"/>
     <arg name="fuse_prior" value="$(arg fuse_prior)"/>
+    <arg name="thrust_coefficient" value="$(arg thrust_coefficient)"/>
     <arg name="backend" value="$(arg backend)"/>
   </include>
   <node name="mission" pkg="flyaware" type="mission" output="screen" required="true">
@@ -49,6 +53,7 @@
     <param name="hover_s" value="$(arg hover_s)"/>
     <param name="transport_speed_m_s" value="$(arg transport_speed)"/>
     <rosparam param="grasp_offset_m" subst_value="true">$(arg grasp_offset)</rosparam>
+    <param name="calibrate_thrust" value="$(arg calibrate_thrust)"/>
   </node>
   <node if="$(eval output != '')" name="mission_probe" pkg="flyaware" type="mission_probe.py" output="screen" required="true">
     <param name="output" value="$(arg output)"/>
@@ -57,4 +62,5 @@
     <param name="record" value="$(arg record)"/>
     <rosparam param="place_position" subst_value="true">$(arg place_position)</rosparam>
   </node>
+  <node if="$(eval bag != '')" name="rosbag_record" pkg="rosbag" type="record" args="-a -O $(arg bag)"/>
 </launch>

@@ -24,6 +24,7 @@
   <arg name="mask_server_url" default=""/>                <!-- a Grounded-SAM-style server, "" = classical -->
   <arg name="mission" default="false"/>                   <!-- run the grasp mission -->
   <arg name="prompt" default="the red can of coffee beans"/>
+  <arg name="thrust_coefficient" default="1.81712e-6"/>   <!-- c_T the DOB starts from (calibrated in flight) -->
   <arg name="fuse_prior" default="true"/>                 <!-- variance-weighted prior + DOB (else Eq. 4 alone) -->
   <arg name="estimate_com_offset" default="true"/>        <!-- lateral object CoM from the residual torque -->
 
@@ -55,6 +56,7 @@
     <rosparam param="prior_size_m" subst_value="true">$(arg prior_size)</rosparam>
     <param name="prior_shape" value="$(arg prior_shape)"/>
     <param name="fuse_prior" value="$(arg fuse_prior)"/>
+    <param name="thrust_coefficient" value="$(arg thrust_coefficient)"/>
     <param name="estimate_com_offset" value="$(arg estimate_com_offset)"/>
     <remap from="imu/data_raw" to="$(arg imu_topic)"/>
     <remap from="mocap/odom" to="$(arg odom_topic)"/>

@@ -13,7 +13,7 @@ import math
 
 import numpy as np
 import rospy
-from flyaware.msg import MissionStatus, ObjectEstimate, SimStatus, SystemInertia, TrajectorySetpoint
+from flyaware.msg import MassEstimate, MissionStatus, ObjectEstimate, SimStatus, SystemInertia, TrajectorySetpoint
 from geometry_msgs.msg import PoseStamped
 from nav_msgs.msg import Odometry
 from rosgraph_msgs.msg import Clock
@@ -51,6 +51,9 @@ class Probe:
                          lambda m: self.truth.__setitem__(m.header.stamp.to_sec(), m), queue_size=1000)
         rospy.Subscriber("mission/status", MissionStatus, self.on_status, queue_size=10)
         rospy.Subscriber("object_estimate", ObjectEstimate, self.on_object, queue_size=10)
+        self.c_T = None
+        self.true_c_T = rospy.get_param("~true_thrust_coefficient", 1.81712e-6)  # config/sim.yaml
+        rospy.Subscriber("mass_estimate", MassEstimate, lambda m: setattr(self, "c_T", m.thrust_coefficient), queue_size=10)
         rospy.Subscriber("sim/status", SimStatus, self.on_sim, queue_size=100)
         rospy.Subscriber("flight/setpoint", TrajectorySetpoint, lambda m: setattr(self, "ref", m), queue_size=10)
         rospy.Subscriber("ground_truth/odom", Odometry, self.on_odom, queue_size=100)
@@ -149,6 +152,8 @@ class Probe:
             result["presensed"] = {"label": self.estimate.label, "mass_kg": self.estimate.mass_kg,
                                    "size_m": [self.estimate.size.x, self.estimate.size.y, self.estimate.size.z],
                                    "prior_source": self.estimate.prior_source}
+        if self.c_T is not None:
+            result["thrust_coefficient_error"] = self.c_T / self.true_c_T - 1.0
         result.update(self.table3(self.release_t - 0.05 if self.release_t is not None else end))
         if self.object_pose is not None:
             o = self.object_pose

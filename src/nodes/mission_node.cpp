@@ -59,6 +59,7 @@ class Mission {
     pnh.param("hover_s", hover_s_, hover_s_);
     pnh.param("transport", transport_, transport_);
     pnh.param("land", land_, land_);
+    pnh.param("calibrate_thrust", calibrate_thrust_, calibrate_thrust_);
     pnh.param("settle_s", settle_s_, settle_s_);
     pnh.param("phase_timeout_s", phase_timeout_s_, phase_timeout_s_);
     double rate = 50.0;
@@ -198,7 +199,7 @@ class Mission {
       // In-situ c_T calibration (paper Sec. III-B) while the vehicle hovers with nothing held;
       // the calibrator itself keeps to the hover windows.
       std_msgs::Bool on;
-      on.data = true;
+      on.data = calibrate_thrust_;
       calib_pub_.publish(on);
       enter("goto_presense");
     } else if (phase_ == "goto_presense" && arrived(0.05) &&
@@ -315,7 +316,8 @@ class Mission {
          descend_v_ = 0.1, press_ = 0.01, lift_v_ = 0.3, touch_force_n_ = 0.5,
          external_force_z_ = 0.0, lift_h_ = 0.3, hover_s_ = 3.0, settle_s_ = 2.0,
          phase_timeout_s_ = 20.0;
-  bool transport_ = true, land_ = true, failed_ = false, have_odom_ = false;
+  bool transport_ = true, land_ = true, failed_ = false, have_odom_ = false,
+       calibrate_thrust_ = true;
   Eigen::Vector3d p_ = Eigen::Vector3d::Zero(), home_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d object_top_ = Eigen::Vector3d::Zero(), ee_offset_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d grasp_offset_ = Eigen::Vector3d::Zero();

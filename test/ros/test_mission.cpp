@@ -32,7 +32,8 @@ TEST(MissionTest, PicksTheCanFromAPromptAndPlacesIt) {
       });
   ros::Subscriber s2 = nh.subscribe<flyaware::MassEstimate>(
       "mass_estimate", 50, [&](const flyaware::MassEstimateConstPtr& m) {
-        if (m->grasp_state == flyaware::MassEstimate::GRASPED)
+        // The adapted mass in the hover after the lift (it falls to zero through the release).
+        if (m->grasp_state == flyaware::MassEstimate::GRASPED && status && status->phase == "hover")
           held_mass = m->mass_kg;
       });
   ros::Subscriber s3 = nh.subscribe<geometry_msgs::PoseStamped>(
