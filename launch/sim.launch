@@ -13,6 +13,7 @@
   <arg name="object_attached" default="false"/>
   <arg name="lockstep_servo" default="false"/>
   <arg name="rviz" default="false"/>
+  <arg name="wind" default="false"/>                     <!-- the lateral wind region of sim.yaml (Task 2) -->
 
   <param name="use_sim_time" value="true"/>
   <param name="robot_description" textfile="$(find flyaware)/sim/urdf/aerial_manipulator.urdf"/>
@@ -30,6 +31,7 @@
     <param name="max_sim_time_s" value="$(arg max_sim_time)"/>
     <param name="object_attached" value="$(arg object_attached)"/>
     <param name="lockstep_servo" value="$(arg lockstep_servo)"/>
+    <param name="wind" value="$(arg wind)"/>
   </node>
 
   <node name="robot_state_publisher" pkg="robot_state_publisher" type="robot_state_publisher"/>

@@ -72,3 +72,11 @@ echo
 echo "== results/RESULTS.md =="
 /usr/bin/python3 "$here/scripts/make_results.py" "$results"
 echo "written"
+
+echo
+echo "== Task 2: gate with lateral wind (coffee can held, arm folded), PX4 and IAGS =="
+for c in px4 iags; do
+  "$here/scripts/experiment" gate-wind --controller "$c" > "$results/gate_wind_$c.json"
+  /usr/bin/python3 -c "import json; d=json.load(open('$results/gate_wind_$c.json')); print('%-5s pos %.4f m, vel %.4f m/s, att %.4f rad, rate %.4f rad/s, passed %s' % ('$c', d['pos_rmse_m'], d['vel_rmse_m_s'], d['att_rmse_rad'], d['rate_rmse_rad_s'], d['passed_gate']))"
+done
+/usr/bin/python3 "$here/scripts/make_results.py" "$results"

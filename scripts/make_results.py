@@ -92,7 +92,19 @@ def main(results):
         out.append("\nPaper: IAGS reduces the RMSE mean by 17.47 % and its std by 59.91 % against PX4.\n")
     else:
         out.append("not run\n")
-    out.append("## Not yet reproduced\n\nTask 2 (gate with wind) and Table IV (ablation) have no experiment yet.\n")
+    out.append("## Task 2: gate with lateral wind\n")
+    rows = []
+    for c in ("px4", "iags"):
+        g = load(results, "gate_wind_%s.json" % c)
+        if g:
+            rows.append("| %s | %.4f | %.4f | %.4f | %.4f | %s |" % (c, g["pos_rmse_m"], g["vel_rmse_m_s"], g["att_rmse_rad"], g["rate_rmse_rad_s"], g["passed_gate"]))
+    if rows:
+        out.append("| controller | pos RMSE [m] | vel RMSE [m/s] | att RMSE [rad] | rate RMSE [rad/s] | passed |\n|---|---:|---:|---:|---:|---|")
+        out.extend(rows)
+        out.append("\nrate RMSE is against the attitude target's feed-forward rates (the rate loop's own reference is internal).\n")
+    else:
+        out.append("not run\n")
+    out.append("## Not yet reproduced\n\nTable IV (ablation) has no experiment yet.\n")
     core = os.path.join(results, "core_bench.md")
     if os.path.exists(core):
         out.append("## Core micro-benchmarks\n")

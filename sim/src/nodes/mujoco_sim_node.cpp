@@ -437,6 +437,7 @@ int main(int argc, char** argv) {
     c.initial_position_m = Eigen::Vector3d(p0[0], p0[1], p0[2]);
   pnh.param("initial_rotor_speed_rad_s", c.initial_rotor_speed_rad_s, c.initial_rotor_speed_rad_s);
   pnh.param("object_attached", c.object_attached, c.object_attached);
+  pnh.param("wind", c.wind.enabled, c.wind.enabled);  // the Task 2 wind region of sim.yaml
   bool lockstep = true;
   double rate_factor = 1.0;
   pnh.param("lockstep", lockstep, lockstep);

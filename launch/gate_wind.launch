@@ -1,0 +1,40 @@
+<launch>
+  <!-- Task 2 (scripts/experiment gate-wind): carrying the object from the start (pre-sensed
+       prior, adapted by the aggregator), the vehicle retracts the arm and flies through a 40 cm
+       gate 6 m ahead at 1.2 m; a 5 m/s lateral wind blows 1.5 to 2.5 m before the gate. -->
+  <arg name="mode" default="iags"/>
+  <arg name="object" default="coffee_can"/>
+  <arg name="seed" default="1"/>
+  <arg name="output" default="/tmp/flyaware_gate.json"/>
+  <arg name="wind" default="true"/>
+  <arg name="speed" default="1.5"/>
+  <arg name="prior_mass" default="0.21"/>
+  <arg name="prior_size" default="[0.085, 0.085, 0.12]"/>
+  <arg name="prior_shape" default="cylinder"/>
+  <arg name="initial_rotor_speed" default="1460.0"/>
+  <arg name="retract" default="[0.0, 0.0, -0.077]"/>   <!-- ^M p_E with the arm folded up (theta 0.05) -->
+  <include file="$(find flyaware)/launch/sim.launch">
+    <arg name="scene" value="scene_gate.xml"/>
+    <arg name="object" value="$(arg object)"/>
+    <arg name="object_attached" value="true"/>
+    <arg name="seed" value="$(arg seed)"/>
+    <arg name="camera" value="false"/>
+    <arg name="lockstep_servo" value="true"/>
+    <arg name="wind" value="$(arg wind)"/>
+    <arg name="initial_position" value="[0.0, 0.0, 1.2]"/>
+    <arg name="initial_rotor_speed" value="$(arg initial_rotor_speed)"/>
+  </include>
+  <include file="$(find flyaware)/launch/onboard.launch">
+    <arg name="presensing" value="false"/>
+    <arg name="mode" value="$(arg mode)"/>
+    <arg name="hold_position" value="[0.0, 0.0, 1.2]"/>
+    <arg name="prior_mass" value="$(arg prior_mass)"/>
+    <arg name="prior_size" value="$(arg prior_size)"/>
+    <arg name="prior_shape" value="$(arg prior_shape)"/>
+  </include>
+  <node name="gate_probe" pkg="flyaware" type="gate_probe.py" output="screen" required="true">
+    <param name="output" value="$(arg output)"/>
+    <param name="speed_m_s" value="$(arg speed)"/>
+    <rosparam param="retract_m" subst_value="true">$(arg retract)</rosparam>
+  </node>
+</launch>
