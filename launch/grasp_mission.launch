@@ -17,6 +17,9 @@
   <arg name="grasp_offset" default="[0.0, 0.0]"/>          <!-- grasp this far off the top's centre [m] -->
   <arg name="estimate_com_offset" default="true"/>
   <arg name="fuse_prior" default="true"/>
+  <arg name="adapt_mass" default="true"/>
+  <arg name="use_object_estimate" default="true"/>
+  <arg name="object_offset" default="[0.0, 0.0]"/>         <!-- move the object on its table [m] -->
   <arg name="thrust_coefficient" default="1.81712e-6"/>   <!-- the aggregator's starting c_T -->
   <arg name="calibrate_thrust" default="true"/>           <!-- in-situ c_T calibration before the grasp -->
   <arg name="bag" default=""/>                            <!-- a path: record every topic to this rosbag -->
@@ -34,12 +37,15 @@
     <arg name="initial_position" value="$(arg initial_position)"/>
     <arg name="initial_rotor_speed" value="1460.0"/>
     <arg name="rviz" value="$(arg rviz)"/>
+    <arg name="object_offset" value="$(arg object_offset)"/>
   </include>
   <include file="$(find flyaware)/launch/onboard.launch">
     <arg name="mode" value="$(arg mode)"/>
     <arg name="hold_position" value="$(arg initial_position)"/>
     <arg name="estimate_com_offset" value="$(arg estimate_com_offset)"/>
     <arg name="fuse_prior" value="$(arg fuse_prior)"/>
+    <arg name="adapt_mass" value="$(arg adapt_mass)"/>
+    <arg name="use_object_estimate" value="$(arg use_object_estimate)"/>
     <arg name="thrust_coefficient" value="$(arg thrust_coefficient)"/>
     <arg name="backend" value="$(arg backend)"/>
   </include>

@@ -7,7 +7,7 @@
        or a motion-capture odometry); the simulator publishes the same names. -->
   <arg name="platform_file" default="$(find flyaware)/config/platform.yaml"/>
   <arg name="control_file" default="$(find flyaware)/config/control.yaml"/>
-  <arg name="mode" default="iags"/>                       <!-- px4 | l1 | dob | iags -->
+  <arg name="mode" default="iags"/>                       <!-- px4 | l1 | dob | iags | iags_dob -->
   <arg name="inertia_topic" default="system_inertia"/>    <!-- SystemInertia for K_k and m_t (the aggregator's) -->
   <arg name="hold_position" default="[0.0, 0.0, 1.0]"/>
   <arg name="arm_trajectory" default="hold"/>             <!-- hold | sweep -->
@@ -25,6 +25,8 @@
   <arg name="mission" default="false"/>                   <!-- run the grasp mission -->
   <arg name="prompt" default="the red can of coffee beans"/>
   <arg name="thrust_coefficient" default="1.81712e-6"/>   <!-- c_T the DOB starts from (calibrated in flight) -->
+  <arg name="adapt_mass" default="true"/>                 <!-- false: keep the pre-sensed prior (Table IV "Pre only") -->
+  <arg name="use_object_estimate" default="true"/>        <!-- false: no pre-sensed prior (Table IV "DOBm only") -->
   <arg name="fuse_prior" default="true"/>                 <!-- variance-weighted prior + DOB (else Eq. 4 alone) -->
   <arg name="estimate_com_offset" default="true"/>        <!-- lateral object CoM from the residual torque -->
 
@@ -56,6 +58,8 @@
     <rosparam param="prior_size_m" subst_value="true">$(arg prior_size)</rosparam>
     <param name="prior_shape" value="$(arg prior_shape)"/>
     <param name="fuse_prior" value="$(arg fuse_prior)"/>
+    <param name="adapt_mass" value="$(arg adapt_mass)"/>
+    <param name="use_object_estimate" value="$(arg use_object_estimate)"/>
     <param name="thrust_coefficient" value="$(arg thrust_coefficient)"/>
     <param name="estimate_com_offset" value="$(arg estimate_com_offset)"/>
     <remap from="imu/data_raw" to="$(arg imu_topic)"/>

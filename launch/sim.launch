@@ -13,7 +13,8 @@
   <arg name="object_attached" default="false"/>
   <arg name="lockstep_servo" default="false"/>
   <arg name="rviz" default="false"/>
-  <arg name="wind" default="false"/>                     <!-- the lateral wind region of sim.yaml (Task 2) -->
+  <arg name="wind" default="false"/>
+  <arg name="object_offset" default="[0.0, 0.0]"/>       <!-- x, y added to sim.yaml's object position [m] -->                     <!-- the lateral wind region of sim.yaml (Task 2) -->
 
   <param name="use_sim_time" value="true"/>
   <param name="robot_description" textfile="$(find flyaware)/sim/urdf/aerial_manipulator.urdf"/>
@@ -32,6 +33,7 @@
     <param name="object_attached" value="$(arg object_attached)"/>
     <param name="lockstep_servo" value="$(arg lockstep_servo)"/>
     <param name="wind" value="$(arg wind)"/>
+    <rosparam param="object_offset_m" subst_value="true">$(arg object_offset)</rosparam>
   </node>
 
   <node name="robot_state_publisher" pkg="robot_state_publisher" type="robot_state_publisher"/>

@@ -13,7 +13,7 @@ import math
 
 import numpy as np
 import rospy
-from flyaware.msg import MassEstimate, MissionStatus, ObjectEstimate, SimStatus, SystemInertia, TrajectorySetpoint
+from flyaware.msg import AttitudeTarget, MassEstimate, MissionStatus, ObjectEstimate, SimStatus, SystemInertia, TrajectorySetpoint
 from geometry_msgs.msg import PoseStamped
 from nav_msgs.msg import Odometry
 from rosgraph_msgs.msg import Clock
@@ -40,6 +40,8 @@ class Probe:
         self.first_grasped = None
         self.ref = None
         self.sq, self.n = 0.0, 0
+        self.pos_max, self.att_sq, self.att_n, self.att_max = 0.0, 0.0, 0, 0.0
+        self.att_target = None
         self.object_pose = None
         self.attached = ""
         self.rest_z = None
@@ -57,6 +59,7 @@ class Probe:
         rospy.Subscriber("sim/status", SimStatus, self.on_sim, queue_size=100)
         rospy.Subscriber("flight/setpoint", TrajectorySetpoint, lambda m: setattr(self, "ref", m), queue_size=10)
         rospy.Subscriber("ground_truth/odom", Odometry, self.on_odom, queue_size=100)
+        rospy.Subscriber("flight/attitude_target", AttitudeTarget, lambda m: setattr(self, "att_target", m), queue_size=10)
         rospy.Subscriber("ground_truth/object_pose", PoseStamped, self.on_object_pose, queue_size=100)
 
     def on_status(self, m):
@@ -99,8 +102,17 @@ class Probe:
             return
         p = m.pose.pose.position
         r = self.ref.position_m
-        self.sq += (p.x - r.x) ** 2 + (p.y - r.y) ** 2 + (p.z - r.z) ** 2
+        e2 = (p.x - r.x) ** 2 + (p.y - r.y) ** 2 + (p.z - r.z) ** 2
+        self.sq += e2
         self.n += 1
+        self.pos_max = max(self.pos_max, math.sqrt(e2))
+        if self.att_target is not None:
+            q, t = m.pose.pose.orientation, self.att_target.orientation
+            dot = abs(q.w * t.w + q.x * t.x + q.y * t.y + q.z * t.z)
+            a = 2.0 * math.acos(min(1.0, dot))
+            self.att_sq += a * a
+            self.att_n += 1
+            self.att_max = max(self.att_max, a)
         if self.record and self.n % 5 == 0:
             self.track.append((m.header.stamp.to_sec(), [p.x, p.y, p.z], [r.x, r.y, r.z], self.status.phase))
 
@@ -147,6 +159,9 @@ class Probe:
                   "estimate_ready_s": self.estimate_ready if self.estimate_ready is not None else float("nan"),
                   "contact_s": self.contact if self.contact is not None else float("nan"),
                   "pos_rmse_m": math.sqrt(self.sq / self.n) if self.n else float("nan"),
+                  "pos_max_m": self.pos_max,
+                  "att_rmse_rad": math.sqrt(self.att_sq / self.att_n) if self.att_n else float("nan"),
+                  "att_max_rad": self.att_max,
                   "duration_s": end}
         if self.estimate is not None:
             result["presensed"] = {"label": self.estimate.label, "mass_kg": self.estimate.mass_kg,

@@ -24,7 +24,7 @@ void InProcessFlight::tick() {
     target_ = pos_.update(m.position_m, m.velocity_m_s, m.orientation, ref_, truth.system_mass_kg,
                           5.0 * dt);
   }
-  if (control_.mode == RateMode::kIags) {
+  if (schedulesInertia(control_.mode)) {
     kk_ = inertiaAwareGain(platform_.inertia_kg_m2, truth.system_inertia_kg_m2, platform_.kk_bounds)
               .diag;  // Eq. (14)
   }

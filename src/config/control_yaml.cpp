@@ -22,8 +22,10 @@ Result<RateMode> parseRateMode(const std::string& name) {
     return RateMode::kDob;
   if (name == "iags")
     return RateMode::kIags;
+  if (name == "iags_dob")
+    return RateMode::kIagsDob;
   return makeError(ErrorCode::kInvalidArgument,
-                   "unknown mode '" + name + "' (px4, l1, dob or iags)");
+                   "unknown mode '" + name + "' (px4, l1, dob, iags or iags_dob)");
 }
 
 const char* rateModeName(RateMode mode) {
@@ -36,6 +38,8 @@ const char* rateModeName(RateMode mode) {
       return "dob";
     case RateMode::kIags:
       return "iags";
+    case RateMode::kIagsDob:
+      return "iags_dob";
   }
   return "px4";
 }

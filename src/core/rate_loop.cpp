@@ -14,11 +14,11 @@ RateLoopOutput RateLoop::update(const Eigen::Quaterniond& q, const Eigen::Quater
   RateLoopOutput out;
   bool att_ok = true;
   out.rate_sp_rad_s = att_.update(q, q_des, Eigen::Vector3d::Zero(), &att_ok);
-  const Eigen::Vector3d kk = mode_ == RateMode::kIags ? kk_diag : Eigen::Vector3d::Ones();
+  const Eigen::Vector3d kk = schedulesInertia(mode_) ? kk_diag : Eigen::Vector3d::Ones();
   Eigen::Vector3d tau = rate_.update(gyro, out.rate_sp_rad_s, dt, landed, kk);  // Eq. (11)
   if (mode_ == RateMode::kL1)
     tau += l1_.update(gyro, applied_, dt);
-  if (mode_ == RateMode::kDob)
+  if (usesDob(mode_))
     tau += dob_.update(gyro, applied_, dt);
   out.torque_demand_nm = tau + injection;
   out.mixer = mixer_.mix(thrust, out.torque_demand_nm);

@@ -46,6 +46,10 @@ class Aggregator {
     mass_obs_ = MassObserver(mp);
     // Beyond the paper (on by default): fuse the prior and the DOB by their variances.
     pnh.param("fuse_prior", fuse_prior_, true);
+    // Table IV's ablation: without adaptation the pre-sensed prior is kept ("Pre only"); without
+    // the object estimate there is no prior ("DOBm only", "Baseline").
+    pnh.param("adapt_mass", adapt_mass_, adapt_mass_);
+    pnh.param("use_object_estimate", use_object_estimate_, use_object_estimate_);
     MassFusionParams fup;
     fup.mass_kg = platform.mass_kg;
     pnh.param("fusion_process_noise_kg2_s", fup.process_noise_kg2_s, fup.process_noise_kg2_s);
@@ -130,7 +134,7 @@ class Aggregator {
   }
 
   void onObject(const ObjectEstimate& o) {
-    if (!o.found || !(o.mass_kg > 0.0))
+    if (!use_object_estimate_ || !o.found || !(o.mass_kg > 0.0))
       return;
     prior_mass_ = o.mass_kg;
     prior_stddev_ = o.mass_stddev_kg > 0.0 ? o.mass_stddev_kg : 0.25 * o.mass_kg;
@@ -199,7 +203,11 @@ class Aggregator {
     publish(t, inputs_valid);
   }
 
-  double objectMass() const { return fuse_prior_ ? fusion_.mass() : mass_obs_.mass(); }
+  double objectMass() const {
+    if (!adapt_mass_ && have_prior_)
+      return prior_mass_;
+    return fuse_prior_ ? fusion_.mass() : mass_obs_.mass();
+  }
 
   void publish(const ros::Time& t, bool inputs_valid) {
     const GraspState g = grasp_.state();
@@ -297,7 +305,7 @@ class Aggregator {
   bool estimate_com_offset_ = true;
   std::optional<Mixer> mixer_;
   std::optional<Eigen::Vector3d> last_p_m_e_;
-  bool fuse_prior_ = true;
+  bool fuse_prior_ = true, adapt_mass_ = true, use_object_estimate_ = true;
   double prior_stddev_ = 0.0;
   bool unload_on_release_ = true, calibrate_thrust_ = false, have_prior_ = false,
        have_last_ = false;

@@ -89,7 +89,7 @@ class RateNode {
     const auto& qd = target_.orientation;
     const Eigen::Vector3d w(imu.angular_velocity.x, imu.angular_velocity.y, imu.angular_velocity.z);
     Eigen::Vector3d kk = Eigen::Vector3d::Ones();
-    if (c_.mode == RateMode::kIags && !inertia_.header.stamp.isZero()) {
+    if (schedulesInertia(c_.mode) && !inertia_.header.stamp.isZero()) {
       kk = Eigen::Vector3d(inertia_.K_k_diag.x, inertia_.K_k_diag.y, inertia_.K_k_diag.z);
     }
     const bool landed = target_.thrust_n < 0.3 * platform_.mass_kg * 9.81;

@@ -33,4 +33,16 @@ TEST(ControlYamlTest, ValuesAreReadAndErrorsNameTheKey) {
 }
 
 }  // namespace
+
+TEST(ControlYamlTest, RateModesIncludingIagsOnTheDobBaseline) {
+  for (const char* name : {"px4", "l1", "dob", "iags", "iags_dob"}) {
+    Result<RateMode> m = parseRateMode(name);
+    ASSERT_TRUE(m.ok()) << name;
+    EXPECT_STREQ(rateModeName(*m), name);
+  }
+  EXPECT_TRUE(schedulesInertia(RateMode::kIagsDob) && usesDob(RateMode::kIagsDob));
+  EXPECT_FALSE(schedulesInertia(RateMode::kDob) || usesDob(RateMode::kIags));
+  EXPECT_FALSE(parseRateMode("iags+px4").ok());
+}
+
 }  // namespace flyaware

@@ -14,7 +14,16 @@
 namespace flyaware {
 
 /// The rate-loop variant: the PX4 baseline, L1 or DOB augmentation, or IAGS (Eq. 11, 14).
-enum class RateMode { kPx4, kL1, kDob, kIags };
+enum class RateMode { kPx4, kL1, kDob, kIags, kIagsDob };
+
+/// IAGS: the rate gains scheduled on the inertia (Eq. 14): iags and iags_dob.
+inline bool schedulesInertia(RateMode m) {
+  return m == RateMode::kIags || m == RateMode::kIagsDob;
+}
+/// The DOB torque compensation of the baseline of Table IV's group 2: dob and iags_dob.
+inline bool usesDob(RateMode m) {
+  return m == RateMode::kDob || m == RateMode::kIagsDob;
+}
 
 /// One cycle's result.
 struct RateLoopOutput {

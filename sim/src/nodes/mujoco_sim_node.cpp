@@ -438,6 +438,9 @@ int main(int argc, char** argv) {
   pnh.param("initial_rotor_speed_rad_s", c.initial_rotor_speed_rad_s, c.initial_rotor_speed_rad_s);
   pnh.param("object_attached", c.object_attached, c.object_attached);
   pnh.param("wind", c.wind.enabled, c.wind.enabled);  // the Task 2 wind region of sim.yaml
+  std::vector<double> shift;
+  if (pnh.getParam("object_offset_m", shift) && shift.size() == 2)  // a randomly placed object
+    c.object_position_m += Eigen::Vector3d(shift[0], shift[1], 0.0);
   bool lockstep = true;
   double rate_factor = 1.0;
   pnh.param("lockstep", lockstep, lockstep);
