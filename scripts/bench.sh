@@ -80,3 +80,13 @@ for c in px4 iags; do
   /usr/bin/python3 -c "import json; d=json.load(open('$results/gate_wind_$c.json')); print('%-5s pos %.4f m, vel %.4f m/s, att %.4f rad, rate %.4f rad/s, passed %s' % ('$c', d['pos_rmse_m'], d['vel_rmse_m_s'], d['att_rmse_rad'], d['rate_rmse_rad_s'], d['passed_gate']))"
 done
 /usr/bin/python3 "$here/scripts/make_results.py" "$results"
+
+echo
+echo "== Table IV: ablation (coffee can and coke can, ${FLYAWARE_ABLATION_TRIALS:-2} randomly placed trials each) =="
+for b in px4 dob; do
+  for v in pre+dobm pre dobm baseline; do
+    "$here/scripts/experiment" ablation --variant "$v" --base "$b" --trials "${FLYAWARE_ABLATION_TRIALS:-2}" > "$results/ablation_${b}_${v}.json"
+    /usr/bin/python3 -c "import json; d=json.load(open('$results/ablation_${b}_${v}.json')); print('%-4s %-9s pos %.4f max %.4f m, att %.4f max %.4f rad' % ('$b', '$v', d['pos_rmse_m'], d['pos_max_m'], d['att_rmse_rad'], d['att_max_rad']))"
+  done
+done
+/usr/bin/python3 "$here/scripts/make_results.py" "$results"

@@ -104,7 +104,24 @@ def main(results):
         out.append("\nrate RMSE is against the attitude target's feed-forward rates (the rate loop's own reference is internal).\n")
     else:
         out.append("not run\n")
-    out.append("## Not yet reproduced\n\nTable IV (ablation) has no experiment yet.\n")
+    out.append("## Table IV: ablation\n")
+    paper4 = {("px4", "pre+dobm"): "0.064 / 0.141 / 0.062 / 0.298", ("px4", "pre"): "0.071 / 0.150 / 0.058 / 0.293",
+              ("px4", "dobm"): "0.087 / 0.291 / 0.097 / 0.307", ("px4", "baseline"): "0.087 / 0.291 / 0.097 / 0.307",
+              ("dob", "pre+dobm"): "0.052 / 0.137 / 0.042 / 0.193", ("dob", "pre"): "0.059 / 0.151 / 0.046 / 0.170",
+              ("dob", "dobm"): "0.071 / 0.147 / 0.067 / 0.220", ("dob", "baseline"): "0.071 / 0.147 / 0.067 / 0.220"}
+    rows = []
+    for b in ("px4", "dob"):
+        for v in ("pre+dobm", "pre", "dobm", "baseline"):
+            a = load(results, "ablation_%s_%s.json" % (b, v))
+            if a:
+                rows.append("| %s | %s | %.4f | %.4f | %.4f | %.4f | %d | %s |" % (
+                    b, v, a["pos_rmse_m"], a["pos_max_m"], a["att_rmse_rad"], a["att_max_rad"], len(a["trials"]), paper4[(b, v)]))
+    if rows:
+        out.append("| base | variant | pos RMSE [m] | pos max [m] | att RMSE [rad] | att max [rad] | trials | paper (same columns) |\n|---|---|---:|---:|---:|---:|---:|---|")
+        out.extend(rows)
+        out.append("")
+    else:
+        out.append("not run\n")
     core = os.path.join(results, "core_bench.md")
     if os.path.exists(core):
         out.append("## Core micro-benchmarks\n")
