@@ -126,7 +126,8 @@ bool MassObserver::update(const ThrustSample& s, double c_T, double dt) {
 
 std::string MassFusionParams::validate() const {
   if (!(mass_kg > 0.0 && min_vertical_accel > 0.0 && process_noise_kg2_s >= 0.0 &&
-        initial_meas_var_kg2 > 0.0 && meas_var_time_s > 0.0 && max_payload_kg > 0.0))
+        initial_meas_var_kg2 > 0.0 && meas_var_time_s > 0.0 && max_payload_kg > 0.0 &&
+        load_ramp_s >= 0.0))
     return "mass_fusion parameters must be positive (process noise non-negative)";
   return {};
 }
@@ -137,6 +138,8 @@ void MassFusion::reset(double prior_mass_kg, double prior_stddev_kg) {
                         ? prior_stddev_kg
                         : 0.25 * std::max(prior_mass_kg, 0.05);
   P_ = sd * sd;
+  P0_ = P_;
+  t_ = 0.0;
   R_ = p_.initial_meas_var_kg2;
 }
 
@@ -149,7 +152,10 @@ bool MassFusion::update(const ThrustSample& s, double c_T, double dt) {
   const double T = collectiveThrust(s.rotor_speed_rad_s, c_T);
   // The mass that zeroes the consistent residual of Eq. (4).
   const double z = (s.R_wb * (T * Eigen::Vector3d::UnitZ())).z() / f_w.z() - p_.mass_kg;
+  t_ += dt;
   P_ += p_.process_noise_kg2_s * dt;
+  if (t_ < p_.load_ramp_s)
+    P_ = std::max(P_, P0_);  // the load is still coming on: keep following it
   const double innovation = z - m_;
   const double nu2 = innovation * innovation;
   if (nu2 > 16.0 * (P_ + R_)) {
@@ -211,7 +217,7 @@ bool ComOffsetEstimator::updateLoaded(const Eigen::Vector3d& tau, const Eigen::M
   loaded_s_ += dt;
   const double a = std::min(1.0, std::max(dt / p_.loaded_time_s, dt / loaded_s_));
   loaded_ += a * (tau.head<2>() - loaded_);
-  if (m < p_.min_mass_kg || loaded_s_ < 0.5 * p_.loaded_time_s)
+  if (m < p_.min_mass_kg || loaded_s_ < p_.loaded_time_s)
     return false;
   const Eigen::Vector2d d = loaded_ - base_;
   const double weight = m * p_.g;

@@ -237,7 +237,7 @@ class Aggregator {
       p.inertia_kg_m2 =
           scaleInertiaToMass(prior_inertia_, prior_mass_, p.mass_kg).value();  // Eq. (5)
       p.p_eo_m = p_eo_;
-      if (estimate_com_offset_ && com_.ready() && last_p_m_e_) {
+      if (estimate_com_offset_ && com_.significant() && last_p_m_e_) {
         // ^E p_O across the body: ^B r of the CoM less ^B p_E (E, M and B axes are aligned).
         const Eigen::Vector3d p_b_e = *last_p_m_e_ - platform_.p_mb_m;
         p.p_eo_m.x() = com_.offset().x() - p_b_e.x();

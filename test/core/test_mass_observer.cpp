@@ -175,6 +175,7 @@ TEST(ComOffsetTest, LateralOffsetFromTheResidualTorque) {
                      m, dt);
   }
   ASSERT_TRUE(est.ready());
+  EXPECT_TRUE(est.significant());  // 22 mm off the centre line
   EXPECT_NEAR(est.offset().x(), r.x(), 0.001);
   EXPECT_NEAR(est.offset().y(), r.y(), 0.001);
   // Frozen once it has seen enough quiet hover: later samples do not move it.
@@ -188,6 +189,15 @@ TEST(ComOffsetTest, LateralOffsetFromTheResidualTorque) {
   EXPECT_FALSE(est.updateLoaded(bias + load, tilted, still, still, m, dt));
   EXPECT_FALSE(
       est.updateLoaded(Eigen::Vector3d::Constant(std::nan("")), level, still, still, m, dt));
+  // A centred grasp: ready, but within the noise, so the box geometry stays.
+  ComOffsetEstimator centred;
+  centred.updateUnloaded(bias, level, still, still, dt);
+  centred.startLoaded();
+  for (double u = 0.0; u < 1.5; u += dt)
+    centred.updateLoaded(bias + Eigen::Vector3d(0.0005 * m * 9.81, 0.0, 0.0), level, still, still,
+                         m, dt);
+  EXPECT_TRUE(centred.ready());
+  EXPECT_FALSE(centred.significant());
   ComOffsetEstimator light;
   light.updateUnloaded(bias, level, still, still, dt);
   light.startLoaded();

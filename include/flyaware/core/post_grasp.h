@@ -109,6 +109,10 @@ struct MassFusionParams {
   double initial_meas_var_kg2 = 1e-3;  ///< R before the innovations have told it [(kg)^2]
   double meas_var_time_s = 1.0;        ///< averaging time of the online R [s]
   double max_payload_kg = 2.0;
+  /// The load comes on over the first moments of the grasp (the object still partly on the
+  /// table when the grasp is confirmed): for this long the state keeps the prior's variance, so
+  /// the filter follows the measurement instead of settling on a half-lifted reading [s].
+  double load_ramp_s = 0.5;
   std::string validate() const;
 };
 
@@ -125,7 +129,7 @@ class MassFusion {
 
  private:
   MassFusionParams p_;
-  double m_ = 0.0, P_ = 0.0, R_ = 0.0;
+  double m_ = 0.0, P_ = 0.0, R_ = 0.0, P0_ = 0.0, t_ = 0.0;
 };
 
 /// Beyond the paper: the object's CoM offset across the body from the residual torque. In a
@@ -145,6 +149,7 @@ struct ComOffsetParams {
   double freeze_after_s = 2.0;   ///< the held object does not move: stop after this much [s]
   double max_offset_m = 0.05;    ///< larger offsets are refused (clamped) [m]
   double min_mass_kg = 0.05;     ///< lighter loads give too little torque [kg]
+  double min_offset_m = 0.004;   ///< smaller offsets are within the noise: the grasp is centred [m]
   double g = 9.81;
   std::string validate() const;
 };
@@ -161,8 +166,10 @@ class ComOffsetEstimator {
   bool updateLoaded(const Eigen::Vector3d& torque_b, const Eigen::Matrix3d& R_wb,
                     const Eigen::Vector3d& omega_b, const Eigen::Vector3d& accel_w, double mass_kg,
                     double dt_s);
-  /// ^B (r_x, r_y) of the object's CoM, once settled and averaged.
+  /// ^B (r_x, r_y) of the object's CoM, once settled and averaged over a full window.
   bool ready() const { return ready_; }
+  /// Ready and clearly off the centre line (above min_offset_m): worth using over the geometry.
+  bool significant() const { return ready_ && offset_.norm() > p_.min_offset_m; }
   Eigen::Vector2d offset() const { return offset_; }
 
  private:
