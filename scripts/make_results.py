@@ -17,6 +17,16 @@ def load(results, name):
     return json.load(open(p)) if os.path.exists(p) else None
 
 
+def table(out, header, rows, after):
+    """A Markdown table of the rows under its header, then `after`; "not run" without rows."""
+    if rows:
+        out.append(header)
+        out.extend(rows)
+        out.append(after)
+    else:
+        out.append("not run\n")
+
+
 def pct(v):
     return "%+.2f %%" % (100.0 * v)
 
@@ -86,12 +96,7 @@ def main(results):
             p = PAPER_TABLE2.get(c)
             rows.append("| %s | %.4f | %.4f | %.4f | %.4f | %s |" % (label, h["pos_rmse_m"], h["pos_max_m"], h["roll_rmse_rad"], h["roll_max_rad"],
                                                                  "%.3f / %.3f / %.3f / %.3f" % p if p else "-"))
-    if rows:
-        out.append("| controller | pos RMSE [m] | pos max [m] | roll RMSE [rad] | roll max [rad] | paper (same columns) |\n|---|---:|---:|---:|---:|---|")
-        out.extend(rows)
-        out.append("")
-    else:
-        out.append("not run\n")
+    table(out, "| controller | pos RMSE [m] | pos max [m] | roll RMSE [rad] | roll max [rad] | paper (same columns) |\n|---|---:|---:|---:|---:|---|", rows, "")
 
     out.append("## Task 1: pick and place\n")
     rows = []
@@ -99,24 +104,14 @@ def main(results):
         t = load(results, "pick_place_%s.json" % c)
         if t:
             rows.append("| %s | %d | %.1f %% | %.4f | %.4f |" % (c, t["trials_total"], 100 * t["success_rate"], t["pos_rmse_m_mean"], t["pos_rmse_m_std"]))
-    if rows:
-        out.append("| controller | trials | success | pos RMSE mean [m] | std [m] |\n|---|---:|---:|---:|---:|")
-        out.extend(rows)
-        out.append("\nPaper: IAGS reduces the RMSE mean by 17.47 % and its std by 59.91 % against PX4.\n")
-    else:
-        out.append("not run\n")
+    table(out, "| controller | trials | success | pos RMSE mean [m] | std [m] |\n|---|---:|---:|---:|---:|", rows, "\nPaper: IAGS reduces the RMSE mean by 17.47 % and its std by 59.91 % against PX4.\n")
     out.append("## Task 2: gate with lateral wind\n")
     rows = []
     for c in ("px4", "iags"):
         g = load(results, "gate_wind_%s.json" % c)
         if g:
             rows.append("| %s | %.4f | %.4f | %.4f | %.4f | %s |" % (c, g["pos_rmse_m"], g["vel_rmse_m_s"], g["att_rmse_rad"], g["rate_rmse_rad_s"], g["passed_gate"]))
-    if rows:
-        out.append("| controller | pos RMSE [m] | vel RMSE [m/s] | att RMSE [rad] | rate RMSE [rad/s] | passed |\n|---|---:|---:|---:|---:|---|")
-        out.extend(rows)
-        out.append("\nrate RMSE is against the attitude target's feed-forward rates (the rate loop's own reference is internal).\n")
-    else:
-        out.append("not run\n")
+    table(out, "| controller | pos RMSE [m] | vel RMSE [m/s] | att RMSE [rad] | rate RMSE [rad/s] | passed |\n|---|---:|---:|---:|---:|---|", rows, "\nrate RMSE is against the attitude target's feed-forward rates (the rate loop's own reference is internal).\n")
     out.append("## Table IV: ablation\n")
     paper4 = {("px4", "pre+dobm"): "0.064 / 0.141 / 0.062 / 0.298", ("px4", "pre"): "0.071 / 0.150 / 0.058 / 0.293",
               ("px4", "dobm"): "0.087 / 0.291 / 0.097 / 0.307", ("px4", "baseline"): "0.087 / 0.291 / 0.097 / 0.307",
@@ -129,12 +124,7 @@ def main(results):
             if a:
                 rows.append("| %s | %s | %.4f | %.4f | %.4f | %.4f | %d | %s |" % (
                     b, v, a["pos_rmse_m"], a["pos_max_m"], a["att_rmse_rad"], a["att_max_rad"], len(a["trials"]), paper4[(b, v)]))
-    if rows:
-        out.append("| base | variant | pos RMSE [m] | pos max [m] | att RMSE [rad] | att max [rad] | trials | paper (same columns) |\n|---|---|---:|---:|---:|---:|---:|---|")
-        out.extend(rows)
-        out.append("")
-    else:
-        out.append("not run\n")
+    table(out, "| base | variant | pos RMSE [m] | pos max [m] | att RMSE [rad] | att max [rad] | trials | paper (same columns) |\n|---|---|---:|---:|---:|---:|---:|---|", rows, "")
     core = os.path.join(results, "core_bench.md")
     if os.path.exists(core):
         out.append("## Core micro-benchmarks\n")

@@ -163,18 +163,17 @@ class Aggregator {
       for (int i = 0; i < 4; ++i)
         s.rotor_speed_rad_s[i] = esc_->speed_rad_s[i];
       const double dt = last_t_.isZero() ? 0.0 : (t - last_t_).toSec();
+      const Eigen::Vector3d a_w = s.R_wb * s.specific_force_b - Eigen::Vector3d(0.0, 0.0, 9.81);
       // In-situ c_T while hovering with nothing held (paper Sec. III-B); the DOB then uses it.
       if (calibrate_thrust_ && grasp_.state() == GraspState::kFree && dt > 0.0) {
         const auto& tw = odom.twist.twist.linear;
         const Eigen::Vector3d v_w = s.R_wb * Eigen::Vector3d(tw.x, tw.y, tw.z);
-        const Eigen::Vector3d a_w = s.R_wb * s.specific_force_b - Eigen::Vector3d(0.0, 0.0, 9.81);
         if (calibrator_->update(s, v_w, a_w, dt))
           dob_.setThrustCoefficient(calibrator_->thrustCoefficient());
       }
       inputs_valid = dob_.update(s);
       const auto& gyro = imu_->angular_velocity;
       const Eigen::Vector3d omega(gyro.x, gyro.y, gyro.z);
-      const Eigen::Vector3d a_w = s.R_wb * s.specific_force_b - Eigen::Vector3d(0.0, 0.0, 9.81);
       const GraspState before = grasp_.state();
       const GraspState now = grasp_.update(s.time_s, dob_.force());
       const Eigen::Vector3d tau =

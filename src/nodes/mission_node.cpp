@@ -186,7 +186,6 @@ class Mission {
       return;
     if (phase_ == "idle") {
       ref_.p = p_;
-      home_ = p_;
       seg_ = MinJerkSegment(p_, p_ + Eigen::Vector3d(0, 0, takeoff_h_), cruise_v_, a_max_);
       seg_start_ = now();
       enter("takeoff");
@@ -318,7 +317,7 @@ class Mission {
          phase_timeout_s_ = 20.0;
   bool transport_ = true, land_ = true, failed_ = false, have_odom_ = false,
        calibrate_thrust_ = true;
-  Eigen::Vector3d p_ = Eigen::Vector3d::Zero(), home_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d p_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d object_top_ = Eigen::Vector3d::Zero(), ee_offset_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d grasp_offset_ = Eigen::Vector3d::Zero();
   double object_h_ = 0.0, object_mass_ = 0.0;

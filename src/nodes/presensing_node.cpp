@@ -48,6 +48,13 @@ Eigen::Isometry3d toEigen(const geometry_msgs::Transform& t) {
   return T;
 }
 
+void setColor(visualization_msgs::Marker* m, float r, float g, float b, float a) {
+  m->color.r = r;
+  m->color.g = g;
+  m->color.b = b;
+  m->color.a = a;
+}
+
 geometry_msgs::Pose toPose(const Eigen::Isometry3d& T) {
   geometry_msgs::Pose p;
   p.position.x = T.translation().x();
@@ -65,7 +72,7 @@ class PresensingNode {
  public:
   PresensingNode(ros::NodeHandle& nh, ros::NodeHandle& pnh, perception::PresenseParams params,
                  perception::PhysicalPriorEstimator local)
-      : nh_(nh), params_(std::move(params)), local_(std::move(local)), tf_listener_(tf_buffer_) {
+      : params_(std::move(params)), local_(std::move(local)), tf_listener_(tf_buffer_) {
     pnh.param("world_frame", world_frame_, world_frame_);
     pnh.param("prior_service", prior_service_, prior_service_);
     pnh.param("depth_scale", depth_scale_, depth_scale_);
@@ -239,12 +246,13 @@ class PresensingNode {
         p.confidence = srv.response.confidence;
         p.rationale = srv.response.rationale;
         p.backend = srv.response.backend;
-        if (const std::string e = perception::checkPhysicalBounds(p); e.empty())
+        const std::string e = perception::checkPhysicalBounds(p);
+        if (e.empty())
           return p;
         ROS_WARN(
             "presensing: %s answered an implausible prior (%s); using the local "
             "knowledge base",
-            prior_service_.c_str(), perception::checkPhysicalBounds(p).c_str());
+            prior_service_.c_str(), e.c_str());
       } else {
         ROS_WARN("presensing: %s failed (%s); using the local knowledge base",
                  prior_service_.c_str(), srv.response.message.c_str());
@@ -353,19 +361,13 @@ class PresensingNode {
                                        : visualization_msgs::Marker::CUBE;
       box.pose = e.pose;
       box.scale = e.size;
-      box.color.r = 0.1f;
-      box.color.g = 0.8f;
-      box.color.b = 0.3f;
-      box.color.a = 0.5f;
+      setColor(&box, 0.1f, 0.8f, 0.3f, 0.5f);
       arr.markers.push_back(box);
       visualization_msgs::Marker com = box;
       com.ns = "object_com";
       com.type = visualization_msgs::Marker::SPHERE;
       com.scale.x = com.scale.y = com.scale.z = 0.02;
-      com.color.r = 1.0f;
-      com.color.g = 0.2f;
-      com.color.b = 0.2f;
-      com.color.a = 1.0f;
+      setColor(&com, 1.0f, 0.2f, 0.2f, 1.0f);
       arr.markers.push_back(com);
       visualization_msgs::Marker label = box;
       label.ns = "object_label";
@@ -373,7 +375,7 @@ class PresensingNode {
       label.pose.position.y -= 0.5 * e.size.z + 0.05;  // above it (optical y is down)
       label.scale.x = label.scale.y = 0.0;
       label.scale.z = 0.04;
-      label.color.r = label.color.g = label.color.b = label.color.a = 1.0f;
+      setColor(&label, 1.0f, 1.0f, 1.0f, 1.0f);
       char text[160];
       std::snprintf(text, sizeof(text), "%s %.0f g (%s)", e.label.c_str(), 1000.0 * e.mass_kg,
                     e.prior_source.c_str());
@@ -383,7 +385,6 @@ class PresensingNode {
     marker_pub_.publish(arr);
   }
 
-  ros::NodeHandle nh_;
   perception::PresenseParams params_;
   perception::PhysicalPriorEstimator local_;
   std::string world_frame_ = "world";

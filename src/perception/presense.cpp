@@ -235,10 +235,6 @@ std::vector<std::uint8_t> encodePng(const RgbImage& img) {
   return png;
 }
 
-std::vector<std::uint8_t> cropPng(const ColorCloud& cloud, const Detection& d, int margin) {
-  return encodePng(cropRgb(cloud, d, margin));
-}
-
 ObjectEstimateData presense(const ColorCloud& cloud, const std::string& prompt,
                             const PresenseParams& params, const PriorSource& prior,
                             const std::optional<Eigen::Vector3d>& up,

@@ -69,8 +69,6 @@ Detection detectObjectWithMasks(const ColorCloud& cloud, const std::string& prom
 RgbImage cropRgb(const ColorCloud& cloud, const Detection& d, int margin_px = 8);
 /// PNG bytes of an RGB image (empty for an empty or malformed image).
 std::vector<std::uint8_t> encodePng(const RgbImage& image);
-/// PNG bytes of the detection's colour crop (organized clouds; empty otherwise).
-std::vector<std::uint8_t> cropPng(const ColorCloud& cloud, const Detection& d, int margin_px = 8);
 
 /// The pre-sensed object: detection, prior and Eq. (3).
 struct ObjectEstimateData {
