@@ -26,6 +26,7 @@
   </include>
   <include file="$(find flyaware)/launch/onboard.launch">
     <arg name="presensing" value="false"/>
+    <arg name="lockstep" value="true"/>                   <!-- gate_probe answers every odometry sample -->
     <arg name="mode" value="$(arg mode)"/>
     <arg name="hold_position" value="[0.0, 0.0, 1.2]"/>
     <arg name="prior_mass" value="$(arg prior_mass)"/>

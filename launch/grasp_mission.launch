@@ -23,8 +23,8 @@
   <arg name="thrust_coefficient" default="1.81712e-6"/>   <!-- the aggregator's starting c_T -->
   <arg name="calibrate_thrust" default="true"/>           <!-- in-situ c_T calibration before the grasp -->
   <arg name="bag" default=""/>                            <!-- a path: record every topic to this rosbag -->
-  <arg name="output" default=""/>
-  <arg name="record" default=""/>                       <!-- a JSON path for the probe's time series -->                       <!-- a JSON path: run the metrics probe -->
+  <arg name="output" default=""/>                         <!-- a JSON path: run the metrics probe -->
+  <arg name="record" default=""/>                         <!-- a JSON path for the probe's time series -->
   <arg name="object_height" default="0.12"/>
   <arg name="timeout" default="120.0"/>
 
@@ -38,6 +38,7 @@
     <arg name="initial_rotor_speed" value="1460.0"/>
     <arg name="rviz" value="$(arg rviz)"/>
     <arg name="object_offset" value="$(arg object_offset)"/>
+    <arg name="lockstep_timeout" value="20.0"/>
   </include>
   <include file="$(find flyaware)/launch/onboard.launch">
     <arg name="mode" value="$(arg mode)"/>
@@ -48,8 +49,12 @@
     <arg name="use_object_estimate" value="$(arg use_object_estimate)"/>
     <arg name="thrust_coefficient" value="$(arg thrust_coefficient)"/>
     <arg name="backend" value="$(arg backend)"/>
+    <arg name="lockstep" value="true"/>
+    <arg name="prior_delay" value="0.6"/>                 <!-- past the mission's presense_wait_s (0.5 s) -->
+    <arg name="input_timeout" value="15.0"/>              <!-- the mission holds the simulator while pre-sensing finishes -->
   </include>
   <node name="mission" pkg="flyaware" type="mission" output="screen" required="true">
+    <param name="platform_file" value="$(find flyaware)/config/platform.yaml"/>
     <param name="prompt" value="$(arg prompt)"/>
     <rosparam param="presense_position" subst_value="true">$(arg presense_position)</rosparam>
     <rosparam param="place_position" subst_value="true">$(arg place_position)</rosparam>
@@ -60,6 +65,8 @@
     <param name="transport_speed_m_s" value="$(arg transport_speed)"/>
     <rosparam param="grasp_offset_m" subst_value="true">$(arg grasp_offset)</rosparam>
     <param name="calibrate_thrust" value="$(arg calibrate_thrust)"/>
+    <param name="lockstep" value="true"/>
+    <param name="wait_for_start" value="$(eval output != '')"/>  <!-- the probe starts it -->
   </node>
   <node if="$(eval output != '')" name="mission_probe" pkg="flyaware" type="mission_probe.py" output="screen" required="true">
     <param name="output" value="$(arg output)"/>

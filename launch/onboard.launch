@@ -23,6 +23,12 @@
   <arg name="backend" default="knowledge_base"/>          <!-- physical prior: knowledge_base | vlm -->
   <arg name="mask_server_url" default=""/>                <!-- a Grounded-SAM-style server, "" = classical -->
   <arg name="mission" default="false"/>                   <!-- run the grasp mission -->
+  <!-- In the simulator's lockstep: the flight controller waits for the setpoint of each odometry
+       sample (from the mission, or another node that answers every sample) and the mission takes
+       the pre-sensing answer at a fixed sim time; the same seed then gives the same run. -->
+  <arg name="lockstep" default="false"/>
+  <arg name="prior_delay" default="0.0"/>
+  <arg name="input_timeout" default="1.0"/>               <!-- wall seconds the loops wait for an input of a sample -->                 <!-- take the ObjectEstimate this long after its frame (lockstep: the mission's presense_wait_s) -->
   <arg name="prompt" default="the red can of coffee beans"/>
   <arg name="thrust_coefficient" default="1.81712e-6"/>   <!-- c_T the DOB starts from (calibrated in flight) -->
   <arg name="adapt_mass" default="true"/>                 <!-- false: keep the pre-sensed prior (Table IV "Pre only") -->
@@ -34,6 +40,9 @@
     <param name="platform_file" value="$(arg platform_file)"/>
     <param name="control_file" value="$(arg control_file)"/>
     <param name="inertia_topic" value="$(arg inertia_topic)"/>
+    <param name="wait_for_inertia" value="true"/>
+    <param name="wait_for_setpoint" value="$(arg lockstep)"/>
+    <param name="input_timeout_s" value="$(arg input_timeout)"/>
     <rosparam param="hold_position" subst_value="true">$(arg hold_position)</rosparam>
     <remap from="mocap/odom" to="$(arg odom_topic)"/>
   </node>
@@ -43,6 +52,7 @@
     <param name="mode" value="$(arg mode)"/>
     <param name="inertia_topic" value="$(arg inertia_topic)"/>
     <param name="wait_for_inertia" value="true"/>
+    <param name="target_timeout_s" value="$(arg input_timeout)"/>
     <remap from="imu/data_raw" to="$(arg imu_topic)"/>
     <remap from="mocap/odom" to="$(arg odom_topic)"/>
   </node>
@@ -62,6 +72,7 @@
     <param name="use_object_estimate" value="$(arg use_object_estimate)"/>
     <param name="thrust_coefficient" value="$(arg thrust_coefficient)"/>
     <param name="estimate_com_offset" value="$(arg estimate_com_offset)"/>
+    <param name="prior_delay_s" value="$(arg prior_delay)"/>
     <remap from="imu/data_raw" to="$(arg imu_topic)"/>
     <remap from="mocap/odom" to="$(arg odom_topic)"/>
   </node>
@@ -70,7 +81,9 @@
     <arg name="mask_server_url" value="$(arg mask_server_url)"/>
   </include>
   <node if="$(arg mission)" name="mission" pkg="flyaware" type="mission" output="screen" required="true">
+    <param name="platform_file" value="$(arg platform_file)"/>
     <param name="prompt" value="$(arg prompt)"/>
+    <param name="lockstep" value="$(arg lockstep)"/>
     <remap from="mocap/odom" to="$(arg odom_topic)"/>
   </node>
 </launch>

@@ -6,6 +6,7 @@
   <arg name="object" default="coffee_can"/>
   <arg name="seed" default="1"/>
   <arg name="lockstep" default="true"/>
+  <arg name="lockstep_timeout" default="2.0"/>            <!-- wall seconds a tick may wait for its answer -->
   <arg name="camera" default="true"/>
   <arg name="initial_position" default="[0.0, 0.0, 0.22]"/>
   <arg name="initial_rotor_speed" default="0.0"/>
@@ -26,6 +27,7 @@
     <param name="object" value="$(arg object)"/>
     <param name="seed" value="$(arg seed)"/>
     <param name="lockstep" value="$(arg lockstep)"/>
+    <param name="lockstep_timeout_s" value="$(arg lockstep_timeout)"/>
     <param name="camera" value="$(arg camera)"/>
     <rosparam param="initial_position_m" subst_value="true">$(arg initial_position)</rosparam>
     <param name="initial_rotor_speed_rad_s" value="$(arg initial_rotor_speed)"/>

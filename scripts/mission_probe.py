@@ -3,13 +3,18 @@
 pick-place). It waits for the mission to end (done or abort), then writes:
 - Table III: `presensing` and `final` relative errors of the system's m_t, c_t, J_t principal
   moments (presensing: the first SystemInertia after the grasp is confirmed, built on the
-  pre-sensed prior; final: the last), `estimate_ready_s` (the ObjectEstimate after start),
+  pre-sensed prior; final: the last), `estimate_ready_s` (when the mission had the estimate and
+  set off for the object),
   `convergence_s` after contact (the paper's criteria: mass 4 %, MoI 20 %, CoM 2 mm, entered and
   kept), contact being the moment the suction cup takes hold (simulator truth), and the same
   after lift-off (the object leaves the table);
 - Task 1: `success` (mission done, the object released within 5 cm of the place target on the
-  drop table), `pos_rmse_m` (vehicle against the reference, take-off to end), the place error."""
+  drop table), `pos_rmse_m` (vehicle against the reference, take-off to end), the place error.
+Every sample is paired with the others by its stamp (the setpoint, attitude target and mission
+phase in force at it), never by arrival, so the same seed gives the same numbers."""
+import bisect
 import math
+import threading
 
 import numpy as np
 import rospy
@@ -17,6 +22,7 @@ from flyaware.msg import AttitudeTarget, MassEstimate, MissionStatus, ObjectEsti
 from geometry_msgs.msg import PoseStamped
 from nav_msgs.msg import Odometry
 from rosgraph_msgs.msg import Clock
+from std_msgs.msg import Bool
 
 
 def principal(msg):
@@ -30,40 +36,65 @@ class Probe:
         self.place = np.array(rospy.get_param("~place_position", [8.0, 0.0, 0.75]))
         self.object_h = rospy.get_param("~object_height_m", 0.1)
         self.record = rospy.get_param("~record", "")  # a JSON path for the time series (plots)
-        self.track = []  # (t, position, reference)
+        self.track = []  # (t, position, reference, phase)
+        self.odom = []  # (stamp, position, orientation) of the ground truth
+        self.setpoints, self.att_targets, self.phases = {}, {}, []  # by stamp
         self.now = 0.0
         self.est, self.truth = {}, {}
         self.status = None
-        self.estimate_ready = None
         self.estimate = None
         self.contact = None
         self.first_grasped = None
-        self.ref = None
-        self.sq, self.n = 0.0, 0
-        self.pos_max, self.att_sq, self.att_n, self.att_max = 0.0, 0.0, 0, 0.0
-        self.att_target = None
-        self.object_pose = None
+        self.object_poses = []  # (stamp, position)
         self.attached = ""
+        self.attached_at = []  # (stamp, attached object)
         self.rest_z = None
         self.release_t = None  # Table III ends where transport or the release begins
         self.liftoff = None
-        rospy.Subscriber("/clock", Clock, self.on_clock, queue_size=100)
-        rospy.Subscriber("system_inertia", SystemInertia, self.on_est, queue_size=1000)
-        rospy.Subscriber("ground_truth/system_inertia", SystemInertia,
+        self.subscribers = []
+        self.lock, self.frozen = threading.Lock(), False
+        self.start_pub = rospy.Publisher("mission/start", Bool, queue_size=1, latch=True)
+        self.sub("/clock", Clock, self.on_clock, queue_size=100)
+        self.sub("system_inertia", SystemInertia, self.on_est, queue_size=1000)
+        self.sub("ground_truth/system_inertia", SystemInertia,
                          lambda m: self.truth.__setitem__(m.header.stamp.to_sec(), m), queue_size=1000)
-        rospy.Subscriber("mission/status", MissionStatus, self.on_status, queue_size=10)
-        rospy.Subscriber("object_estimate", ObjectEstimate, self.on_object, queue_size=10)
+        self.sub("mission/status", MissionStatus, self.on_status, queue_size=10)
+        self.sub("object_estimate", ObjectEstimate, self.on_object, queue_size=10)
         self.c_T = None
         self.true_c_T = rospy.get_param("~true_thrust_coefficient", 1.81712e-6)  # config/sim.yaml
-        rospy.Subscriber("mass_estimate", MassEstimate, lambda m: setattr(self, "c_T", m.thrust_coefficient), queue_size=10)
-        rospy.Subscriber("sim/status", SimStatus, self.on_sim, queue_size=100)
-        rospy.Subscriber("flight/setpoint", TrajectorySetpoint, lambda m: setattr(self, "ref", m), queue_size=10)
-        rospy.Subscriber("ground_truth/odom", Odometry, self.on_odom, queue_size=100)
-        rospy.Subscriber("flight/attitude_target", AttitudeTarget, lambda m: setattr(self, "att_target", m), queue_size=10)
-        rospy.Subscriber("ground_truth/object_pose", PoseStamped, self.on_object_pose, queue_size=100)
+        self.sub("mass_estimate", MassEstimate, lambda m: setattr(self, "c_T", m.thrust_coefficient), queue_size=10)
+        self.sub("sim/status", SimStatus, self.on_sim, queue_size=100)
+        self.sub("flight/setpoint", TrajectorySetpoint,
+                         lambda m: self.setpoints.__setitem__(m.header.stamp.to_sec(), m), queue_size=1000)
+        self.sub("ground_truth/odom", Odometry, self.on_odom, queue_size=1000)
+        self.sub("flight/attitude_target", AttitudeTarget,
+                         lambda m: self.att_targets.__setitem__(m.header.stamp.to_sec(), m), queue_size=1000)
+        self.sub("ground_truth/object_pose", PoseStamped, self.on_object_pose, queue_size=100)
+
+    def sub(self, topic, msg_type, callback, **kwargs):
+        """A subscription whose callback stops once the results are being computed."""
+        def guarded(m):
+            with self.lock:
+                if not self.frozen:
+                    callback(m)
+        self.subscribers.append(rospy.Subscriber(topic, msg_type, guarded, **kwargs))
+
+    def start_mission(self):
+        """Lets the mission start (~wait_for_start) once every subscription is connected, so that
+        the probe sees every run from its first sample (the simulator holds its first tick)."""
+        import time
+        deadline = time.monotonic() + 60.0
+        while any(s.get_num_connections() == 0 for s in self.subscribers) and time.monotonic() < deadline \
+                and not rospy.is_shutdown():
+            time.sleep(0.05)
+        missing = [s.name for s in self.subscribers if s.get_num_connections() == 0]
+        if missing:
+            rospy.logwarn("mission_probe: no publisher on %s; starting anyway", ", ".join(missing))
+        self.start_pub.publish(Bool(data=True))
 
     def on_status(self, m):
         self.status = m
+        self.phases.append((m.header.stamp.to_sec(), m.phase))
         # Table III's window (grasp, lift, hover) ends where transport (or the release) begins:
         # a 4 m/s transport swings the held object on its compliant cup, which no rigid model sees.
         if m.phase in ("transport", "release") and self.release_t is None:
@@ -79,14 +110,14 @@ class Probe:
             self.first_grasped = s
 
     def on_object(self, m):
-        if m.found and self.estimate_ready is None:
-            self.estimate_ready = self.now
+        if m.found and self.estimate is None:
             self.estimate = m
 
     def on_sim(self, m):
         if m.attached_object and self.contact is None:
             self.contact = m.header.stamp.to_sec()
         self.attached = m.attached_object
+        self.attached_at.append((m.header.stamp.to_sec(), m.attached_object))
 
     def on_object_pose(self, m):
         # Lift-off: the held object leaves the table (the whole load is on the vehicle).
@@ -95,26 +126,43 @@ class Probe:
             self.rest_z = z
         if self.liftoff is None and self.attached and z > self.rest_z + 0.002:
             self.liftoff = m.header.stamp.to_sec()
-        self.object_pose = m.pose.position
+        self.object_poses.append((m.header.stamp.to_sec(), m.pose.position))
 
     def on_odom(self, m):
-        if self.ref is None or self.status is None or self.status.phase in ("idle", "done", "abort"):
-            return
-        p = m.pose.pose.position
-        r = self.ref.position_m
-        e2 = (p.x - r.x) ** 2 + (p.y - r.y) ** 2 + (p.z - r.z) ** 2
-        self.sq += e2
-        self.n += 1
-        self.pos_max = max(self.pos_max, math.sqrt(e2))
-        if self.att_target is not None:
-            q, t = m.pose.pose.orientation, self.att_target.orientation
-            dot = abs(q.w * t.w + q.x * t.x + q.y * t.y + q.z * t.z)
-            a = 2.0 * math.acos(min(1.0, dot))
-            self.att_sq += a * a
-            self.att_n += 1
-            self.att_max = max(self.att_max, a)
-        if self.record and self.n % 5 == 0:
-            self.track.append((m.header.stamp.to_sec(), [p.x, p.y, p.z], [r.x, r.y, r.z], self.status.phase))
+        self.odom.append((m.header.stamp.to_sec(), m.pose.pose.position, m.pose.pose.orientation))
+
+    @staticmethod
+    def at(stamps, values, t):
+        """The value in force at t: the latest stamped at or before it."""
+        i = bisect.bisect_right(stamps, t + 1e-9) - 1
+        return values[i] if i >= 0 else None
+
+    def tracking(self, end):
+        """Position and attitude errors against the setpoint and attitude target in force, from
+        take-off to the end of the mission."""
+        sp_t = sorted(self.setpoints)
+        sp_v = [self.setpoints[s] for s in sp_t]
+        at_t = sorted(self.att_targets)
+        at_v = [self.att_targets[s] for s in at_t]
+        ph = sorted(self.phases, key=lambda x: x[0])
+        ph_t, ph_v = [x[0] for x in ph], [x[1] for x in ph]
+        e_pos, e_att = [], []
+        for t, p, q in sorted(self.odom, key=lambda x: x[0]):
+            phase, ref = self.at(ph_t, ph_v, t), self.at(sp_t, sp_v, t)
+            if t > end or ref is None or phase in (None, "idle", "done", "abort"):
+                continue
+            r = ref.position_m
+            e_pos.append(math.sqrt((p.x - r.x) ** 2 + (p.y - r.y) ** 2 + (p.z - r.z) ** 2))
+            tgt = self.at(at_t, at_v, t)
+            if tgt is not None:
+                o = tgt.orientation
+                dot = abs(q.w * o.w + q.x * o.x + q.y * o.y + q.z * o.z)
+                e_att.append(2.0 * math.acos(min(1.0, dot)))
+            if self.record and round(t * 100) % 5 == 0:  # 20 Hz, on the same stamps in every run
+                self.track.append((t, [p.x, p.y, p.z], [r.x, r.y, r.z], phase))
+        rms = lambda e: math.sqrt(sum(x * x for x in e) / len(e)) if e else float("nan")
+        return {"pos_rmse_m": rms(e_pos), "pos_max_m": max(e_pos, default=float("nan")),
+                "att_rmse_rad": rms(e_att), "att_max_rad": max(e_att, default=float("nan"))}
 
     def errors(self, stamp):
         e = self.est[stamp]
@@ -150,19 +198,19 @@ class Probe:
         return out
 
     def finish(self):
-        # A snapshot: the callbacks go on while this runs.
-        self.est, self.truth = dict(self.est), dict(self.truth)
+        with self.lock:
+            self.frozen = True  # the data stay as they are from here
         st = self.status
-        end = self.now
+        # The end: the mission's own stamp of done/abort (the probe's clock on a timeout).
+        ended = [t for t, ph in self.phases if ph in ("done", "abort")]
+        end = min(ended) if ended else self.now
+        ready = [t for t, ph in self.phases if ph == "approach"]
         result = {"phase": st.phase if st else "none", "failed": bool(st.failed) if st else True,
                   "reason": st.reason if st else "no mission status",
-                  "estimate_ready_s": self.estimate_ready if self.estimate_ready is not None else float("nan"),
+                  "estimate_ready_s": min(ready) if ready else float("nan"),
                   "contact_s": self.contact if self.contact is not None else float("nan"),
-                  "pos_rmse_m": math.sqrt(self.sq / self.n) if self.n else float("nan"),
-                  "pos_max_m": self.pos_max,
-                  "att_rmse_rad": math.sqrt(self.att_sq / self.att_n) if self.att_n else float("nan"),
-                  "att_max_rad": self.att_max,
                   "duration_s": end}
+        result.update(self.tracking(end))
         if self.estimate is not None:
             result["presensed"] = {"label": self.estimate.label, "mass_kg": self.estimate.mass_kg,
                                    "size_m": [self.estimate.size.x, self.estimate.size.y, self.estimate.size.z],
@@ -170,19 +218,20 @@ class Probe:
         if self.c_T is not None:
             result["thrust_coefficient_error"] = self.c_T / self.true_c_T - 1.0
         result.update(self.table3(self.release_t - 0.05 if self.release_t is not None else end))
-        if self.object_pose is not None:
-            o = self.object_pose
+        o = self.at([x[0] for x in self.object_poses], [x[1] for x in self.object_poses], end)
+        attached = self.at([x[0] for x in self.attached_at], [x[1] for x in self.attached_at], end) or ""
+        if o is not None:
             err = math.hypot(o.x - self.place[0], o.y - self.place[1])
             on_table = abs(o.z - (self.place[2] + 0.5 * self.object_h)) < 0.03
             result["place_error_m"] = err
             result["object_on_table"] = bool(on_table)
-            result["success"] = bool(st is not None and st.phase == "done" and not st.failed and not self.attached
+            result["success"] = bool(st is not None and st.phase == "done" and not st.failed and not attached
                                      and on_table and err < 0.05)
         return result
 
     def write_record(self, result):
         import json
-        stamps = sorted(s for s in self.est if s in self.truth)[::5]
+        stamps = sorted(s for s in self.est if s in self.truth and round(s * 100) % 5 == 0)
         series = {"t": stamps,
                   "mass_est": [self.est[s].mass_kg for s in stamps],
                   "mass_true": [self.truth[s].mass_kg for s in stamps],
@@ -197,10 +246,16 @@ class Probe:
     def run(self):
         import json
         import time
+        self.start_mission()
         while not rospy.is_shutdown():
             done = self.status is not None and self.status.phase in ("done", "abort")
             if done or self.now > self.timeout:
-                time.sleep(0.2)  # the last samples in flight
+                # The samples up to the end still in flight: wait until the stream has passed it.
+                end = self.status.header.stamp.to_sec() if done else self.now
+                deadline = time.monotonic() + 5.0
+                while (not self.odom or self.odom[-1][0] < end + 0.05) and time.monotonic() < deadline \
+                        and not rospy.is_shutdown():
+                    time.sleep(0.01)
                 result = self.finish()
                 if self.record:
                     self.write_record(result)

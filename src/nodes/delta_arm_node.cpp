@@ -6,6 +6,8 @@
 #include <ros/ros.h>
 #include <sensor_msgs/JointState.h>
 
+#include <map>
+
 #include "flyaware/EndEffectorSetpoint.h"
 #include "flyaware/ServoCommand.h"
 #include "flyaware/core/delta_kinematics.h"
@@ -51,7 +53,15 @@ class ArmNode {
   }
 
  private:
+  // A setpoint stamped ahead of the joint states takes effect at the first sample at or after
+  // its stamp (the same tick in every run); one stamped zero or in the past, at once.
   void onSetpoint(const EndEffectorSetpoint& s) {
+    if (!s.header.stamp.isZero() && s.header.stamp > last_joint_stamp_)
+      pending_[s.header.stamp] = s;
+    else
+      useSetpoint(s);
+  }
+  void useSetpoint(const EndEffectorSetpoint& s) {
     external_p_ = Eigen::Vector3d(s.position_m.x, s.position_m.y, s.position_m.z);
     external_v_ = Eigen::Vector3d(s.velocity_m_s.x, s.velocity_m_s.y, s.velocity_m_s.z);
     external_ = true;
@@ -83,6 +93,11 @@ class ArmNode {
   void onJoints(const sensor_msgs::JointState& js) {
     if (js.position.size() < 3)
       return;
+    last_joint_stamp_ = js.header.stamp;
+    while (!pending_.empty() && pending_.begin()->first <= js.header.stamp) {
+      useSetpoint(pending_.begin()->second);
+      pending_.erase(pending_.begin());
+    }
     const Eigen::Vector3d theta(js.position[0], js.position[1], js.position[2]);
     Eigen::Vector3d p, v;
     reference(js.header.stamp.toSec(), &p, &v);
@@ -122,6 +137,8 @@ class ArmNode {
   Eigen::Vector3d external_p_ = Eigen::Vector3d::Zero(), external_v_ = Eigen::Vector3d::Zero();
   ArmCommand last_;
   ros::Publisher pub_;
+  std::map<ros::Time, EndEffectorSetpoint> pending_;
+  ros::Time last_joint_stamp_;
   ros::Subscriber setpoint_sub_, joint_sub_;
 };
 

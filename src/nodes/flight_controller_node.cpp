@@ -3,16 +3,25 @@
 // which the rate controller waits for in lockstep. The reference is ~hold_position (default:
 // where the vehicle starts) until a TrajectorySetpoint arrives on flight/setpoint. The mass is
 // m^_t from SystemInertia once one is stamped before the sample (m_a until then).
+//
+// Determinism (the simulator's lockstep): with ~wait_for_inertia the SystemInertia of the
+// previous odometry sample is waited for (the aggregator answered it before the simulator moved
+// on); with ~wait_for_setpoint (a mission that answers every odometry sample) the setpoint
+// stamped with this sample is, and none is answered before the mission's first. Each wait gives
+// up after ~input_timeout_s of wall time and flies on the latest.
 #include <nav_msgs/Odometry.h>
+#include <ros/callback_queue.h>
 #include <ros/ros.h>
 
 #include <deque>
+#include <optional>
 
 #include "flyaware/AttitudeTarget.h"
 #include "flyaware/SystemInertia.h"
 #include "flyaware/TrajectorySetpoint.h"
 #include "flyaware/config/control_yaml.h"
 #include "flyaware/ros/params_ros.h"
+#include "flyaware/ros/stamped_queue.h"
 
 namespace flyaware {
 namespace {
@@ -30,16 +39,69 @@ class FlightNode {
     pnh.param("hold_yaw", ref_.yaw, 0.0);
     std::string inertia_topic = "system_inertia";
     pnh.param("inertia_topic", inertia_topic, inertia_topic);
+    pnh.param("wait_for_inertia", wait_for_inertia_, false);
+    pnh.param("wait_for_setpoint", wait_for_setpoint_, false);
+    pnh.param("input_timeout_s", input_timeout_s_, 1.0);
     pub_ = nh.advertise<AttitudeTarget>("flight/attitude_target", 20);
     const auto nodelay = ros::TransportHints().tcpNoDelay();
-    inertia_sub_ = nh.subscribe<SystemInertia>(
-        inertia_topic, 20, [this](const SystemInertiaConstPtr& m) { inertia_q_.push_back(*m); }, {},
-        nodelay);
-    setpoint_sub_ = nh.subscribe("flight/setpoint", 10, &FlightNode::onSetpoint, this);
+    // Inputs on a queue of their own, so that onOdom can wait for them.
+    ros::SubscribeOptions io = ros::SubscribeOptions::create<SystemInertia>(
+        inertia_topic, 20, [this](const SystemInertiaConstPtr& m) { inertia_q_.push_back(*m); },
+        ros::VoidPtr(), &input_queue_);
+    io.transport_hints = nodelay;
+    inertia_sub_ = nh.subscribe(io);
+    ros::SubscribeOptions so = ros::SubscribeOptions::create<TrajectorySetpoint>(
+        "flight/setpoint", 20,
+        [this](const TrajectorySetpointConstPtr& m) {
+          if (wait_for_setpoint_)
+            setpoint_q_.push_back(*m);
+          else
+            onSetpoint(*m);  // in order of arrival
+        },
+        ros::VoidPtr(), &input_queue_);
+    so.transport_hints = nodelay;
+    setpoint_sub_ = nh.subscribe(so);
     odom_sub_ = nh.subscribe("mocap/odom", 20, &FlightNode::onOdom, this, nodelay);
   }
 
  private:
+  // Reads the inputs for the sample at t (see the file comment); false: do not answer it yet.
+  bool readInputs(const ros::Time& t) {
+    const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(input_timeout_s_);
+    input_queue_.callAvailable();
+    while (ros::ok()) {
+      absorbBefore(inertia_q_, t, &inertia_);
+      TrajectorySetpoint sp;
+      if (absorbBefore(setpoint_q_, t, &sp, true)) {
+        onSetpoint(sp);
+        last_setpoint_ = sp.header.stamp;
+        have_setpoint_ = true;
+      }
+      const bool inertia_ok =
+          !wait_for_inertia_ || !answered_ || (inertia_ && inertia_->header.stamp >= last_t_);
+      const bool setpoint_ok = !wait_for_setpoint_ || (have_setpoint_ && last_setpoint_ >= t);
+      if (inertia_ok && setpoint_ok)
+        break;
+      if (wait_for_setpoint_ && !have_setpoint_) {
+        // The mission is not up: leave the first tick unanswered (lockstep repeats it) rather
+        // than wait here and fall behind the repeats.
+        input_queue_.callAvailable(ros::WallDuration(0.01));
+        if (setpoint_q_.empty() || setpoint_q_.front().header.stamp > t)
+          return false;
+        continue;  // it came: absorbed above
+      }
+      if (ros::WallTime::now() > deadline) {
+        ROS_WARN_THROTTLE(1.0, "flight_controller: no %s for t = %.3f s; using the latest",
+                          setpoint_ok ? "SystemInertia" : "setpoint", t.toSec());
+        break;
+      }
+      input_queue_.callAvailable(ros::WallDuration(0.0005));
+    }
+    if (inertia_ && std::isfinite(inertia_->mass_kg) && inertia_->mass_kg > 0.0)
+      mass_ = inertia_->mass_kg;
+    return true;
+  }
+
   void onSetpoint(const TrajectorySetpoint& s) {
     ref_.p = Eigen::Vector3d(s.position_m.x, s.position_m.y, s.position_m.z);
     ref_.v = Eigen::Vector3d(s.velocity_m_s.x, s.velocity_m_s.y, s.velocity_m_s.z);
@@ -50,12 +112,8 @@ class FlightNode {
 
   void onOdom(const nav_msgs::Odometry& m) {
     const ros::Time t = m.header.stamp;
-    while (!inertia_q_.empty() && inertia_q_.front().header.stamp < t) {
-      if (std::isfinite(inertia_q_.front().mass_kg) && inertia_q_.front().mass_kg > 0.0) {
-        mass_ = inertia_q_.front().mass_kg;
-      }
-      inertia_q_.pop_front();
-    }
+    if (!readInputs(t))
+      return;
     const auto& pp = m.pose.pose.position;
     const auto& qq = m.pose.pose.orientation;
     const auto& vv = m.twist.twist.linear;
@@ -67,8 +125,9 @@ class FlightNode {
       ref_.p = p;
       have_ref_ = true;
     }
-    const double dt = last_t_.isZero() ? 0.0 : (t - last_t_).toSec();
+    const double dt = answered_ ? (t - last_t_).toSec() : 0.0;
     last_t_ = t;
+    answered_ = true;
     const ThrustAttitude out = ctl_.update(p, v, q, ref_, mass_, dt);
     if (!out.valid)
       ROS_WARN_THROTTLE(1.0, "flight_controller: invalid input, holding the last setpoint");
@@ -87,8 +146,14 @@ class FlightNode {
   PositionController ctl_;
   FlatReference ref_;
   bool have_ref_ = false;
-  ros::Time last_t_;
+  ros::Time last_t_, last_setpoint_;
+  bool wait_for_inertia_ = false, wait_for_setpoint_ = false, have_setpoint_ = false,
+       answered_ = false;
+  double input_timeout_s_ = 1.0;
+  ros::CallbackQueue input_queue_;
   std::deque<SystemInertia> inertia_q_;
+  std::deque<TrajectorySetpoint> setpoint_q_;
+  std::optional<SystemInertia> inertia_;
   ros::Publisher pub_;
   ros::Subscriber inertia_sub_, setpoint_sub_, odom_sub_;
 };

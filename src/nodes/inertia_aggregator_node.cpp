@@ -12,11 +12,13 @@
 #include <visualization_msgs/Marker.h>
 
 #include <deque>
+#include <map>
 #include <optional>
 
 #include "flyaware/MassEstimate.h"
 #include "flyaware/MotorSpeeds.h"
 #include "flyaware/ObjectEstimate.h"
+#include "flyaware/SwitchCommand.h"
 #include "flyaware/SystemInertia.h"
 #include "flyaware/core/inertia_model.h"
 #include "flyaware/core/mixer.h"
@@ -75,6 +77,14 @@ class Aggregator {
     calibrate_sub_ = pnh.subscribe<std_msgs::Bool>(
         "calibrate_thrust", 2,
         [this](const std_msgs::BoolConstPtr& m) { calibrate_thrust_ = m->data; });
+    // The same stamped: switched at the first sample at or after its stamp (repeatable runs).
+    calibrate_cmd_sub_ = pnh.subscribe<SwitchCommand>(
+        "calibrate_thrust_command", 5, [this](const SwitchCommandConstPtr& m) {
+          if (m->header.stamp.isZero() || m->header.stamp <= last_t_)
+            calibrate_thrust_ = m->on;
+          else
+            pending_calibrate_[m->header.stamp] = m->on;
+        });
     ThrustCalibrationParams cp;
     cp.mass_kg = platform.mass_kg;
     calibrator_.emplace(cp, fp.thrust_coefficient);
@@ -92,7 +102,17 @@ class Aggregator {
     joint_sub_ = nh.subscribe<sensor_msgs::JointState>(
         "joint_states", 20,
         [this](const sensor_msgs::JointStateConstPtr& m) { joint_q_.push_back(*m); }, {}, nodelay);
-    object_sub_ = nh.subscribe("object_estimate", 2, &Aggregator::onObject, this);
+    // ~prior_delay_s > 0: the estimate is taken that long after its frame's stamp, not on arrival
+    // (the mission takes it presense_wait_s after its request: the same sample in every run).
+    pnh.param("prior_delay_s", prior_delay_s_, 0.0);
+    object_sub_ =
+        nh.subscribe<ObjectEstimate>("object_estimate", 2, [this](const ObjectEstimateConstPtr& o) {
+          const ros::Time at = o->header.stamp + ros::Duration(prior_delay_s_);
+          if (prior_delay_s_ <= 0.0 || at <= last_t_)
+            onObject(*o);
+          else
+            pending_objects_.emplace(at, *o);
+        });
     odom_sub_ = nh.subscribe("mocap/odom", 20, &Aggregator::onOdom, this, nodelay);
   }
 
@@ -146,6 +166,14 @@ class Aggregator {
 
   void onOdom(const nav_msgs::Odometry& odom) {
     const ros::Time t = odom.header.stamp;
+    while (!pending_calibrate_.empty() && pending_calibrate_.begin()->first <= t) {
+      calibrate_thrust_ = pending_calibrate_.begin()->second;
+      pending_calibrate_.erase(pending_calibrate_.begin());
+    }
+    while (!pending_objects_.empty() && pending_objects_.begin()->first <= t) {
+      onObject(pending_objects_.begin()->second);
+      pending_objects_.erase(pending_objects_.begin());
+    }
     absorbBefore(imu_q_, t, &imu_);
     absorbBefore(esc_q_, t, &esc_);
     absorbBefore(joint_q_, t, &joints_);
@@ -321,7 +349,11 @@ class Aggregator {
   ros::Time last_t_;
   SystemInertia last_;
   ros::Publisher mass_pub_, inertia_pub_, marker_pub_;
-  ros::Subscriber imu_sub_, esc_sub_, joint_sub_, object_sub_, odom_sub_, calibrate_sub_;
+  ros::Subscriber imu_sub_, esc_sub_, joint_sub_, object_sub_, odom_sub_, calibrate_sub_,
+      calibrate_cmd_sub_;
+  std::map<ros::Time, bool> pending_calibrate_;
+  std::multimap<ros::Time, ObjectEstimate> pending_objects_;
+  double prior_delay_s_ = 0.0;
 };
 
 }  // namespace

@@ -4,25 +4,40 @@
 // (its DOB, not the simulator), lift, hover (~hover_s), transport to ~place_position, place,
 // release, retreat and land. Every phase has a timeout; any failure aborts to a hover where the
 // vehicle is, with the reason on mission/status. References are minimum-jerk segments published
-// on flight/setpoint at ~rate_hz of sim time.
+// on flight/setpoint, one per odometry sample, stamped with it.
+//
+// Determinism (~lockstep, on in the simulator): the state machine steps on the odometry samples
+// and reads the aggregator's MassEstimate of the previous sample (waited for), the flight
+// controller waits for this node's setpoint, and the pre-sensing answer is taken exactly
+// ~presense_wait_s of sim time after the request (the simulator is held there until it is in).
+// So a run with the same seed gives the same result. Without ~lockstep (on the vehicle) the
+// answer is taken as soon as it is in.
 #include <geometry_msgs/PoseStamped.h>
 #include <geometry_msgs/TransformStamped.h>
 #include <nav_msgs/Odometry.h>
 #include <nav_msgs/Path.h>
+#include <ros/callback_queue.h>
 #include <ros/ros.h>
+#include <sensor_msgs/JointState.h>
 #include <std_msgs/Bool.h>
 #include <tf2_ros/transform_listener.h>
 
 #include <Eigen/Geometry>
-#include <map>
+#include <chrono>
+#include <deque>
+#include <future>
 #include <optional>
 
 #include "flyaware/MassEstimate.h"
 #include "flyaware/MissionStatus.h"
 #include "flyaware/ObjectEstimate.h"
 #include "flyaware/Presense.h"
+#include "flyaware/SwitchCommand.h"
 #include "flyaware/TrajectorySetpoint.h"
+#include "flyaware/core/delta_kinematics.h"
 #include "flyaware/core/min_jerk.h"
+#include "flyaware/ros/params_ros.h"
+#include "flyaware/ros/stamped_queue.h"
 
 namespace flyaware {
 namespace {
@@ -33,7 +48,8 @@ Eigen::Vector3d vec(const std::vector<double>& v, const Eigen::Vector3d& fallbac
 
 class Mission {
  public:
-  Mission(ros::NodeHandle& nh, ros::NodeHandle& pnh) : tf_listener_(tf_) {
+  Mission(ros::NodeHandle& nh, ros::NodeHandle& pnh, const PlatformParams& platform)
+      : kinematics_(std::in_place, platform.delta), p_mb_(platform.p_mb_m), tf_listener_(tf_) {
     pnh.param("prompt", prompt_, prompt_);
     std::vector<double> v;
     pnh.getParam("presense_position", v);
@@ -62,11 +78,20 @@ class Mission {
     pnh.param("calibrate_thrust", calibrate_thrust_, calibrate_thrust_);
     pnh.param("settle_s", settle_s_, settle_s_);
     pnh.param("phase_timeout_s", phase_timeout_s_, phase_timeout_s_);
-    double rate = 50.0;
-    pnh.param("rate_hz", rate, rate);
-    if (!(rate > 0.0 && cruise_v_ > 0.0 && transport_v_ > 0.0 && a_max_ > 0.0 && descend_v_ > 0.0 &&
-          phase_timeout_s_ > 0.0 && hover_s_ >= 0.0)) {
-      ROS_FATAL("mission: rate_hz, speeds, max_accel_m_s2 and phase_timeout_s must be positive");
+    pnh.param("lockstep", lockstep_, lockstep_);
+    // Hold the first sample (no setpoint: in lockstep the simulator waits) until mission/start.
+    pnh.param("wait_for_start", wait_for_start_, wait_for_start_);
+    start_sub_ = nh.subscribe<std_msgs::Bool>(
+        "mission/start", 1, [this](const std_msgs::BoolConstPtr& m) { started_ |= m->data; });
+    pnh.param("presense_wait_s", presense_wait_s_, presense_wait_s_);
+    pnh.param("presense_timeout_s", presense_timeout_s_, presense_timeout_s_);
+    pnh.param("input_timeout_s", input_timeout_s_, input_timeout_s_);
+    if (!(cruise_v_ > 0.0 && transport_v_ > 0.0 && a_max_ > 0.0 && descend_v_ > 0.0 &&
+          phase_timeout_s_ > 0.0 && hover_s_ >= 0.0 && presense_wait_s_ >= 0.0 &&
+          presense_timeout_s_ > 0.0 && input_timeout_s_ > 0.0)) {
+      ROS_FATAL(
+          "mission: speeds, max_accel_m_s2, phase_timeout_s, presense_timeout_s and "
+          "input_timeout_s must be positive, presense_wait_s not negative");
       ros::shutdown();
       return;
     }
@@ -77,26 +102,71 @@ class Mission {
       return;
     }
     setpoint_pub_ = nh.advertise<TrajectorySetpoint>("flight/setpoint", 10);
-    suction_pub_ = nh.advertise<std_msgs::Bool>("gripper/suction", 2, true);
+    suction_pub_ = nh.advertise<SwitchCommand>("gripper/suction_command", 2, true);
     status_pub_ = nh.advertise<MissionStatus>("mission/status", 10, true);
-    calib_pub_ = nh.advertise<std_msgs::Bool>("inertia_aggregator/calibrate_thrust", 2, true);
-    odom_sub_ = nh.subscribe("mocap/odom", 20, &Mission::onOdom, this);
-    mass_sub_ =
-        nh.subscribe<MassEstimate>("mass_estimate", 20, [this](const MassEstimateConstPtr& m) {
-          grasp_state_ = m->grasp_state;
-          external_force_z_ = m->external_force_n.z;
-        });
+    calib_pub_ =
+        nh.advertise<SwitchCommand>("inertia_aggregator/calibrate_thrust_command", 2, true);
     path_pub_ = nh.advertise<nav_msgs::Path>("mission/path", 2, true);
-    timer_ = nh.createTimer(ros::Duration(1.0 / rate), &Mission::tick, this);
+    const auto nodelay = ros::TransportHints().tcpNoDelay();
+    // The aggregator's estimates on a queue of their own, read by stamp (waited for in lockstep).
+    ros::SubscribeOptions mo = ros::SubscribeOptions::create<MassEstimate>(
+        "mass_estimate", 50, [this](const MassEstimateConstPtr& m) { mass_q_.push_back(*m); },
+        ros::VoidPtr(), &input_queue_);
+    mo.transport_hints = nodelay;
+    mass_sub_ = nh.subscribe(mo);
+    joint_sub_ = nh.subscribe<sensor_msgs::JointState>(
+        "joint_states", 20,
+        [this](const sensor_msgs::JointStateConstPtr& m) {
+          joint_q_.push_back(*m);
+          while (joint_q_.size() > 50)
+            joint_q_.pop_front();
+        },
+        {}, nodelay);
+    odom_sub_ = nh.subscribe("mocap/odom", 20, &Mission::onOdom, this, nodelay);
   }
 
  private:
+  // One step per odometry sample, on its stamp.
   void onOdom(const nav_msgs::Odometry& m) {
+    const ros::Time t = m.header.stamp;
+    if ((have_odom_ && t < last_odom_) || (wait_for_start_ && !started_))
+      return;
+    readMassEstimates(t);
+    absorbBefore(joint_q_, t, &joints_);
     p_ = Eigen::Vector3d(m.pose.pose.position.x, m.pose.pose.position.y, m.pose.pose.position.z);
+    const auto& q = m.pose.pose.orientation;
+    q_ = Eigen::Quaterniond(q.w, q.x, q.y, q.z);
+    now_ = t.toSec();
+    last_odom_ = t;
     have_odom_ = true;
+    step(t);
   }
 
-  double now() const { return ros::Time::now().toSec(); }
+  // The estimates stamped before t; in lockstep the one of the previous sample is waited for
+  // (the aggregator answered it before the simulator moved on, so it is on its way).
+  void readMassEstimates(const ros::Time& t) {
+    const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(input_timeout_s_);
+    input_queue_.callAvailable();
+    while (lockstep_ && have_odom_ && last_odom_ < t &&
+           (!mass_ || mass_->header.stamp < last_odom_) && ros::ok()) {
+      absorbBefore(mass_q_, t, &mass_);
+      if (mass_ && mass_->header.stamp >= last_odom_)
+        break;
+      if (ros::WallTime::now() > deadline) {
+        ROS_WARN_THROTTLE(1.0, "mission: no MassEstimate for t = %.3f s; using the latest",
+                          last_odom_.toSec());
+        break;
+      }
+      input_queue_.callAvailable(ros::WallDuration(0.0005));
+    }
+    absorbBefore(mass_q_, t, &mass_);
+    if (mass_) {
+      grasp_state_ = mass_->grasp_state;
+      external_force_z_ = mass_->external_force_n.z;
+    }
+  }
+
+  double now() const { return now_; }
   double inPhase() const { return now() - phase_start_; }
 
   void enter(const std::string& phase, const std::string& note = "") {
@@ -125,33 +195,70 @@ class Mission {
     ROS_ERROR("mission: aborted to hover: %s", why.c_str());
   }
 
-  void suction(bool on) {
-    std_msgs::Bool b;
-    b.data = on;
-    suction_pub_.publish(b);
+  // Stamped one odometry sample (10 ms) ahead: the receiver switches at that tick in every run.
+  SwitchCommand switchAhead(bool on) const {
+    SwitchCommand c;
+    c.header.stamp = ros::Time(now() + 0.01);
+    c.on = on;
+    return c;
   }
+  void suction(bool on) { suction_pub_.publish(switchAhead(on)); }
 
-  // End effector minus vehicle position in world (arm held still during the mission).
+  // End effector minus vehicle position in world (arm held still during the mission): the
+  // forward kinematics (Eq. 2a) of the joint state of the previous sample, turned by this
+  // sample's attitude; the same numbers in every run (tf would interpolate whatever samples its
+  // buffer happens to hold).
   std::optional<Eigen::Vector3d> eeOffset() const {
-    try {
-      const auto ee = tf_.lookupTransform("world", "end_effector", ros::Time(0));
-      const auto b = tf_.lookupTransform("world", "base_link", ros::Time(0));
-      return Eigen::Vector3d(ee.transform.translation.x - b.transform.translation.x,
-                             ee.transform.translation.y - b.transform.translation.y,
-                             ee.transform.translation.z - b.transform.translation.z);
-    } catch (const tf2::TransformException&) {
+    if (!joints_ || joints_->position.size() < 3)
       return std::nullopt;
-    }
+    const Result<Eigen::Vector3d> p_m_e = kinematics_->forward(
+        Eigen::Vector3d(joints_->position[0], joints_->position[1], joints_->position[2]));
+    if (!p_m_e)
+      return std::nullopt;
+    return Eigen::Vector3d(q_ * (*p_m_e - p_mb_));  // ^B p_E (M and B axes are aligned)
   }
 
-  void presense() {
-    Presense srv;
-    srv.request.prompt = prompt_;
-    if (!ros::service::call("presensing/presense", srv)) {
+  // Asks presensing for the object in the first frame taken at or after now (its own thread:
+  // the simulator goes on while it works).
+  void requestPresense() {
+    presense_request_t_ = now();
+    const std::string prompt = prompt_;
+    const ros::Time not_before(now());
+    presense_answer_ = std::async(std::launch::async, [prompt, not_before] {
+      Presense srv;
+      srv.request.prompt = prompt;
+      srv.request.not_before = not_before;
+      std::optional<ObjectEstimate> e;
+      if (ros::service::waitForService("presensing/presense", ros::Duration(5.0)) &&
+          ros::service::call("presensing/presense", srv))
+        e = srv.response.estimate;
+      return e;
+    });
+  }
+
+  // In lockstep the answer is taken exactly presense_wait_s after the request: before that the
+  // vehicle hovers; at that sample this node (so the simulator) waits until it is in.
+  void pollPresense() {
+    if (!presense_answer_.valid())
+      return;
+    const bool due = now() - presense_request_t_ >= presense_wait_s_;
+    if (lockstep_ && !due)
+      return;
+    const auto wait = std::chrono::duration<double>(lockstep_ ? presense_timeout_s_ : 0.0);
+    if (presense_answer_.wait_for(wait) != std::future_status::ready) {
+      if (lockstep_ || now() - presense_request_t_ > presense_timeout_s_)
+        abort("pre-sensing did not answer within " + std::to_string(presense_timeout_s_) + " s");
+      return;
+    }
+    const std::optional<ObjectEstimate> e = presense_answer_.get();
+    if (!e) {
       abort("presensing/presense service unavailable");
       return;
     }
-    const ObjectEstimate& e = srv.response.estimate;
+    usePresense(*e);
+  }
+
+  void usePresense(const ObjectEstimate& e) {
     if (!e.found) {
       abort("pre-sensing found nothing: " + e.reason);
       return;
@@ -170,7 +277,7 @@ class Mission {
     }
     const std::optional<Eigen::Vector3d> off = eeOffset();
     if (!off) {
-      abort("no tf world -> end_effector");
+      abort("no end-effector position (no joint state, or its forward kinematics failed)");
       return;
     }
     ee_offset_ = *off;
@@ -181,9 +288,7 @@ class Mission {
     enter("approach", label_ + ", " + std::to_string(object_mass_).substr(0, 5) + " kg");
   }
 
-  void tick(const ros::TimerEvent&) {
-    if (!have_odom_ || ros::Time::now().isZero())
-      return;
+  void step(const ros::Time& stamp) {
     if (phase_ == "idle") {
       ref_.p = p_;
       seg_ = MinJerkSegment(p_, p_ + Eigen::Vector3d(0, 0, takeoff_h_), cruise_v_, a_max_);
@@ -197,18 +302,16 @@ class Mission {
       moveTo(presense_p_, cruise_v_);
       // In-situ c_T calibration (paper Sec. III-B) while the vehicle hovers with nothing held;
       // the calibrator itself keeps to the hover windows.
-      std_msgs::Bool on;
-      on.data = calibrate_thrust_;
-      calib_pub_.publish(on);
+      calib_pub_.publish(switchAhead(calibrate_thrust_));
       enter("goto_presense");
     } else if (phase_ == "goto_presense" && arrived(0.05) &&
                now() - seg_start_ > seg_.duration() + settle_s_) {
       enter("presense");
       // The c_T calibration of the unloaded hover ran on the way; freeze it before the grasp.
-      std_msgs::Bool off;
-      off.data = false;
-      calib_pub_.publish(off);
-      presense();
+      calib_pub_.publish(switchAhead(false));
+      requestPresense();
+    } else if (phase_ == "presense") {
+      pollPresense();
     } else if (phase_ == "approach" && arrived(0.03) &&
                now() - seg_start_ > seg_.duration() + 1.0) {
       suction(true);
@@ -268,7 +371,7 @@ class Mission {
     const FlatSample s = seg_.at(now() - seg_start_);
     ref_ = s;
     TrajectorySetpoint sp;
-    sp.header.stamp = ros::Time::now();
+    sp.header.stamp = stamp;
     sp.header.frame_id = "world";
     sp.position_m.x = s.p.x();
     sp.position_m.y = s.p.y();
@@ -299,7 +402,7 @@ class Mission {
 
   void publishStatus() {
     MissionStatus st;
-    st.header.stamp = ros::Time::now();
+    st.header.stamp = ros::Time(now());
     st.phase = phase_;
     st.phase_time_s = inPhase();
     st.failed = failed_;
@@ -315,8 +418,16 @@ class Mission {
          descend_v_ = 0.1, press_ = 0.01, lift_v_ = 0.3, touch_force_n_ = 0.5,
          external_force_z_ = 0.0, lift_h_ = 0.3, hover_s_ = 3.0, settle_s_ = 2.0,
          phase_timeout_s_ = 20.0;
-  bool transport_ = true, land_ = true, failed_ = false, have_odom_ = false,
-       calibrate_thrust_ = true;
+  bool transport_ = true, land_ = true, failed_ = false, calibrate_thrust_ = true,
+       lockstep_ = false;
+  bool wait_for_start_ = false, started_ = false, have_odom_ = false;
+  double presense_wait_s_ = 0.5, presense_timeout_s_ = 10.0, input_timeout_s_ = 1.0;
+  double now_ = 0.0, presense_request_t_ = 0.0;
+  ros::Time last_odom_;
+  std::future<std::optional<ObjectEstimate>> presense_answer_;
+  ros::CallbackQueue input_queue_;
+  std::deque<MassEstimate> mass_q_;
+  std::optional<MassEstimate> mass_;
   Eigen::Vector3d p_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d object_top_ = Eigen::Vector3d::Zero(), ee_offset_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d grasp_offset_ = Eigen::Vector3d::Zero();
@@ -326,12 +437,16 @@ class Mission {
   MinJerkSegment seg_;
   double seg_start_ = 0.0, phase_start_ = 0.0;
   std::uint64_t ticks_ = 0;
+  std::optional<DeltaKinematics> kinematics_;
+  Eigen::Vector3d p_mb_;
   tf2_ros::Buffer tf_;
   tf2_ros::TransformListener tf_listener_;
   ros::Publisher setpoint_pub_, suction_pub_, status_pub_, calib_pub_, path_pub_;
   nav_msgs::Path path_;
-  ros::Subscriber odom_sub_, mass_sub_;
-  ros::Timer timer_;
+  ros::Subscriber odom_sub_, mass_sub_, start_sub_, joint_sub_;
+  Eigen::Quaterniond q_ = Eigen::Quaterniond::Identity();
+  std::deque<sensor_msgs::JointState> joint_q_;
+  std::optional<sensor_msgs::JointState> joints_;
 };
 
 }  // namespace
@@ -340,7 +455,12 @@ class Mission {
 int main(int argc, char** argv) {
   ros::init(argc, argv, "mission");
   ros::NodeHandle nh, pnh("~");
-  flyaware::Mission m(nh, pnh);
+  auto platform = flyaware::loadPlatformFromRos(pnh);
+  if (!platform) {
+    ROS_FATAL("mission: %s", platform.error().message.c_str());
+    return 1;
+  }
+  flyaware::Mission m(nh, pnh, platform->params);
   ros::spin();
   return 0;
 }

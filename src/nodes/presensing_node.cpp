@@ -21,6 +21,7 @@
 #include <chrono>
 #include <condition_variable>
 #include <cstring>
+#include <deque>
 #include <mutex>
 #include <optional>
 #include <stdexcept>
@@ -97,9 +98,10 @@ class PresensingNode {
     }
     estimate_pub_ = nh.advertise<ObjectEstimate>("object_estimate", 2, true);
     marker_pub_ = nh.advertise<visualization_msgs::MarkerArray>("object_markers", 2, true);
-    color_sub_ = nh.subscribe("camera/color/image_raw", 2, &PresensingNode::onColor, this);
+    // Queues long enough that no frame is dropped while the simulator runs ahead of a request.
+    color_sub_ = nh.subscribe("camera/color/image_raw", 10, &PresensingNode::onColor, this);
     depth_sub_ =
-        nh.subscribe("camera/aligned_depth_to_color/image_raw", 2, &PresensingNode::onDepth, this);
+        nh.subscribe("camera/aligned_depth_to_color/image_raw", 10, &PresensingNode::onDepth, this);
     info_sub_ = nh.subscribe("camera/color/camera_info", 2, &PresensingNode::onInfo, this);
     prompt_sub_ = pnh.subscribe<std_msgs::String>(
         "prompt", 2, [this](const std_msgs::StringConstPtr& m) { publish(run(m->data)); });
@@ -111,6 +113,7 @@ class PresensingNode {
     {
       std::lock_guard<std::mutex> l(frame_mutex_);
       color_ = m;
+      keep(colors_, m);
     }
     frame_cv_.notify_all();
     maybeAuto();
@@ -119,6 +122,7 @@ class PresensingNode {
     {
       std::lock_guard<std::mutex> l(frame_mutex_);
       depth_ = m;
+      keep(depths_, m);
     }
     frame_cv_.notify_all();
     maybeAuto();
@@ -128,16 +132,38 @@ class PresensingNode {
     info_ = m;
   }
 
-  // With ~wait_for_new_frame, a request uses the first pair taken at or after it (the same frame
-  // for the same request time: repeatable runs), waiting at most ~frame_timeout_s of wall time.
-  void waitForFrameAfter(const ros::Time& t) {
-    if (!wait_for_new_frame_)
-      return;
-    std::unique_lock<std::mutex> l(frame_mutex_);
-    frame_cv_.wait_for(l, std::chrono::duration<double>(frame_timeout_s_), [&] {
-      return color_ && depth_ && color_->header.stamp >= t && depth_->header.stamp >= t &&
-             color_->header.stamp == depth_->header.stamp;
-    });
+  static void keep(std::deque<sensor_msgs::ImageConstPtr>& history,
+                   const sensor_msgs::ImageConstPtr& m) {
+    history.push_back(m);
+    while (history.size() > kFrameHistory)
+      history.pop_front();
+  }
+
+  using Frame = std::pair<sensor_msgs::ImageConstPtr, sensor_msgs::ImageConstPtr>;
+
+  // The RGB-D pair a request taken at t uses (frame_mutex_ held by l). With ~wait_for_new_frame,
+  // the first pair taken at or after t, from a short history: the same frame for the same t
+  // however late the request is served (repeatable runs); waiting at most ~frame_timeout_s of
+  // wall time for it, then the latest.
+  Frame selectFrame(const ros::Time& t, std::unique_lock<std::mutex>& l) {
+    if (wait_for_new_frame_) {
+      Frame found;
+      const auto first_after = [&] {
+        for (const auto& c : colors_) {
+          if (c->header.stamp < t)
+            continue;
+          for (const auto& d : depths_)
+            if (d->header.stamp == c->header.stamp) {
+              found = {c, d};
+              return true;
+            }
+        }
+        return false;
+      };
+      if (frame_cv_.wait_for(l, std::chrono::duration<double>(frame_timeout_s_), first_after))
+        return found;
+    }
+    return {color_, depth_};
   }
 
   void maybeAuto() {
@@ -159,22 +185,23 @@ class PresensingNode {
   }
 
   bool onService(Presense::Request& req, Presense::Response& res) {
-    res.estimate = run(req.prompt);
+    res.estimate = run(req.prompt, req.not_before);
     publish(res.estimate);
     return true;
   }
 
-  // The latest pair as a cloud, or a reason.
-  Result<ColorCloud> cloud() const {
-    if (!color_ || !depth_ || !info_)
+  // A pair as a cloud, or a reason.
+  Result<ColorCloud> cloud(const Frame& f) const {
+    if (!f.first || !f.second || !info_)
       return makeError(ErrorCode::kInvalidArgument,
-                       std::string("no RGB-D frame yet (") + (color_ ? "" : " color") +
-                           (depth_ ? "" : " depth") + (info_ ? "" : " camera_info") + " missing)");
-    if (!pairReady())
+                       std::string("no RGB-D frame yet (") + (f.first ? "" : " color") +
+                           (f.second ? "" : " depth") + (info_ ? "" : " camera_info") +
+                           " missing)");
+    if (std::fabs((f.first->header.stamp - f.second->header.stamp).toSec()) > max_pair_skew_s_)
       return makeError(ErrorCode::kInvalidArgument, "colour and depth stamps differ by more than " +
                                                         std::to_string(max_pair_skew_s_) + " s");
-    const sensor_msgs::Image& c = *color_;
-    const sensor_msgs::Image& d = *depth_;
+    const sensor_msgs::Image& c = *f.first;
+    const sensor_msgs::Image& d = *f.second;
     if (c.width != d.width || c.height != d.height)
       return makeError(ErrorCode::kInvalidArgument, "colour and depth sizes differ");
     if (c.encoding != "rgb8" && c.encoding != "bgr8")
@@ -261,19 +288,20 @@ class PresensingNode {
     return local_.estimate(q);
   }
 
-  ObjectEstimate run(const std::string& prompt) {
+  // not_before: the request's time (zero: now).
+  ObjectEstimate run(const std::string& prompt, const ros::Time& not_before = ros::Time()) {
     ObjectEstimate out;
     out.prompt = prompt;
-    out.header.stamp = ros::Time::now();
-    waitForFrameAfter(out.header.stamp);
+    out.header.stamp = not_before.isZero() ? ros::Time::now() : not_before;
     std::unique_lock<std::mutex> frame_lock(frame_mutex_);
-    Result<ColorCloud> c = cloud();
+    const Frame frame = selectFrame(out.header.stamp, frame_lock);
+    Result<ColorCloud> c = cloud(frame);
     if (!c) {
       out.found = false;
       out.reason = c.error().message;
       return out;
     }
-    out.header = color_->header;
+    out.header = frame.first->header;
     frame_lock.unlock();  // the cloud is a copy: frames may come in while it is processed
     const std::optional<Eigen::Isometry3d> T_wc = worldFromCamera(out.header);
     std::optional<Eigen::Vector3d> up;
@@ -397,7 +425,9 @@ class PresensingNode {
   bool wait_for_new_frame_ = true;
   std::mutex frame_mutex_;
   std::condition_variable frame_cv_;
+  static constexpr std::size_t kFrameHistory = 30;  // 1 s at the D435i's 30 Hz
   sensor_msgs::ImageConstPtr color_, depth_;
+  std::deque<sensor_msgs::ImageConstPtr> colors_, depths_;
   sensor_msgs::CameraInfoConstPtr info_;
   std::optional<perception::MaskClient> masks_;
   tf2_ros::Buffer tf_buffer_;

@@ -75,6 +75,11 @@ class RateNode {
           !wait_for_inertia_ || (have_inertia_ && inertia_.header.stamp >= expected);
       if ((target_ok && inertia_ok) || ros::WallTime::now() > deadline)
         break;
+      // Before the first target the flight loop is not up: leave the tick unanswered (lockstep
+      // repeats it) rather than wait here and fall behind the repeats.
+      if (!have_target_ && ros::WallTime::now() > deadline - ros::WallDuration(target_timeout_s_) +
+                                                      ros::WallDuration(0.01))
+        break;
       target_queue_.callAvailable(ros::WallDuration(0.0005));
     }
     if (!have_target_)

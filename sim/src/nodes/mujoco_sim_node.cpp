@@ -18,6 +18,7 @@
 #include <chrono>
 #include <condition_variable>
 #include <cstring>
+#include <map>
 #include <mutex>
 #include <thread>
 
@@ -25,6 +26,7 @@
 #include "flyaware/MotorSpeeds.h"
 #include "flyaware/ServoCommand.h"
 #include "flyaware/SimStatus.h"
+#include "flyaware/SwitchCommand.h"
 #include "flyaware/SystemInertia.h"
 #include "flyaware/core/inertia_model.h"
 #include "flyaware/ros/params_ros.h"
@@ -86,6 +88,8 @@ class SimNode {
                               ros::TransportHints().tcpNoDelay());
     servo_sub_ = nh.subscribe("arm/servo_command", 10, &SimNode::onServo, this);
     suction_sub_ = nh.subscribe("gripper/suction", 10, &SimNode::onSuction, this);
+    suction_cmd_sub_ =
+        nh.subscribe("gripper/suction_command", 10, &SimNode::onSuctionCommand, this);
     // Render on a thread of its own while physics and the lockstep round trips go on.
     if (sim_->renderBackend() != "none" && sim_->releaseRenderContext()) {
       render_thread_ = std::thread(&SimNode::renderLoop, this);
@@ -118,6 +122,7 @@ class SimNode {
           std::this_thread::sleep_until(due);
         }
       }
+      applyDueSuction();
       sim_->stepTick();
       rtf_ =
           sim_->time() /
@@ -146,9 +151,23 @@ class SimNode {
     last_servo_stamp_ = msg.header.stamp;
     have_servo_ = true;
   }
-  void onSuction(const std_msgs::Bool& msg) {
-    suction_on_ = msg.data;
-    sim_->setSuction(msg.data);
+  void onSuction(const std_msgs::Bool& msg) { setSuction(msg.data); }
+  // Stamped: switched at the first tick at or after its stamp (see applyDueSuction).
+  void onSuctionCommand(const SwitchCommand& msg) {
+    if (msg.header.stamp.isZero() || msg.header.stamp <= stamp_)
+      setSuction(msg.on);
+    else
+      pending_suction_[msg.header.stamp] = msg.on;
+  }
+  void applyDueSuction() {
+    while (!pending_suction_.empty() && pending_suction_.begin()->first <= stamp_) {
+      setSuction(pending_suction_.begin()->second);
+      pending_suction_.erase(pending_suction_.begin());
+    }
+  }
+  void setSuction(bool on) {
+    suction_on_ = on;
+    sim_->setSuction(on);
   }
 
   // True when every lockstep participant has answered tick `want`: the rate loop always, the
@@ -388,13 +407,14 @@ class SimNode {
   nav_msgs::Odometry last_mocap_;
   sensor_msgs::JointState last_joints_;
   bool started_ = false;
+  std::map<ros::Time, bool> pending_suction_;
   bool have_command_ = false, suction_on_ = false, lockstep_servo_ = false, have_servo_ = false;
   ros::Time last_servo_stamp_;
   std::uint32_t timeouts_ = 0;
   ros::Publisher clock_pub_, imu_pub_, esc_pub_, joint_pub_, mocap_pub_, color_pub_,
       color_info_pub_, depth_pub_, depth_info_pub_, gt_odom_pub_, gt_inertia_pub_, gt_object_pub_,
       status_pub_;
-  ros::Subscriber motor_sub_, servo_sub_, suction_sub_;
+  ros::Subscriber motor_sub_, servo_sub_, suction_sub_, suction_cmd_sub_;
   std::thread render_thread_;
   std::mutex render_mutex_;
   std::condition_variable render_cv_;

@@ -1,0 +1,6 @@
+# An on/off command taking effect at header.stamp (sim time in the simulator; zero: on arrival):
+# the suction cup (gripper/suction_command) and the in-situ c_T calibration
+# (inertia_aggregator/calibrate_thrust_command). The mission stamps it one odometry sample
+# ahead, so the receiver switches at the same tick in every run.
+Header header
+bool on

@@ -1,0 +1,41 @@
+"""INTERFACES.md: the same seed gives the same numbers. Runs two closed-loop experiments twice
+each, the two runs side by side (so each loads the machine while the other runs), and asserts
+that their JSON results are equal to the last bit: the grasp mission (Table III protocol on the
+coffee can: pre-sensing, grasp, adaptation) and Task 2 (the gate with wind). Needs the build the
+test runs in (FLYAWARE_BUILD_DIR is passed on)."""
+import json
+import os
+import subprocess
+import unittest
+
+ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
+EXPERIMENT = os.path.join(ROOT, "scripts", "experiment")
+
+
+def run_twice(*args):
+    """The experiment twice at once; both parsed results."""
+    procs = [subprocess.Popen([EXPERIMENT] + list(args), stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                              text=True) for _ in range(2)]
+    outs = []
+    for p in procs:
+        out, err = p.communicate(timeout=600)
+        if p.returncode != 0:
+            raise AssertionError("%s failed (%d): %s" % (" ".join(args), p.returncode, err[-2000:]))
+        outs.append(json.loads(out))
+    return outs
+
+
+class RepeatableTest(unittest.TestCase):
+    def test_grasp_mission_is_repeatable(self):
+        a, b = run_twice("inertia", "--object", "coffee_can", "--seed", "3")
+        self.assertEqual(a, b)
+        self.assertLess(abs(a["final"]["mass"]), 0.01)  # it did adapt: a real run, not an empty one
+
+    def test_gate_wind_is_repeatable(self):
+        a, b = run_twice("gate-wind", "--controller", "iags", "--seed", "2")
+        self.assertEqual(a, b)
+        self.assertTrue(a["passed_gate"])
+
+
+if __name__ == "__main__":
+    unittest.main()
