@@ -62,11 +62,19 @@ echo "== Table III: inertia estimation through the grasp mission (the eight obje
 /usr/bin/python3 -c "import json; d=json.load(open('$results/inertia.json')); print('final |m_t| error max %.3f %%, |J_t| max %.3f %%, CoM max %.2f mm, convergence max %.2f s after contact' % (100*d['final_mass_abs_max'], 100*d['final_inertia_abs_max'], 1000*d['final_com_error_m_max'], d['convergence_s_max']))"
 
 echo
-echo "== Task 1: pick and place (the eight objects, ${FLYAWARE_TRIALS:-1} trial(s) each, PX4 and IAGS) =="
+echo "== Task 1: pick and place (the eight objects, ${FLYAWARE_TRIALS:-1} trial(s) each, placed within +-${FLYAWARE_OBJECT_SPREAD:-0.1} m, PX4 and IAGS) =="
 for c in px4 iags; do
-  "$here/scripts/experiment" pick-place --controller "$c" --trials "${FLYAWARE_TRIALS:-1}" > "$results/pick_place_$c.json"
+  "$here/scripts/experiment" pick-place --controller "$c" --trials "${FLYAWARE_TRIALS:-1}" \
+    --object-spread "${FLYAWARE_OBJECT_SPREAD:-0.1}" > "$results/pick_place_$c.json"
   /usr/bin/python3 -c "import json; d=json.load(open('$results/pick_place_$c.json')); print('%-5s success %.1f %% of %d, pos RMSE %.4f +- %.4f m' % ('$c', 100*d['success_rate'], d['trials_total'], d['pos_rmse_m_mean'], d['pos_rmse_m_std']))"
 done
+echo "tracking error per controller (the coffee can, seed 1): $results/tracking_controllers.png"
+for c in px4 iags; do
+  "$here/scripts/experiment" pick-place --controller "$c" --object coffee_can \
+    --record "$results/track_$c.json" > /dev/null
+done
+/usr/bin/python3 "$here/scripts/plot_tracking.py" "$results/tracking_controllers.png" \
+  "PX4=$results/track_px4.json" "IAGS=$results/track_iags.json"
 
 echo
 echo "== results/RESULTS.md =="

@@ -105,6 +105,20 @@ def main(results):
         if t:
             rows.append("| %s | %d | %.1f %% | %.4f | %.4f |" % (c, t["trials_total"], 100 * t["success_rate"], t["pos_rmse_m_mean"], t["pos_rmse_m_std"]))
     table(out, "| controller | trials | success | pos RMSE mean [m] | std [m] |\n|---|---:|---:|---:|---:|", rows, "\nPaper: IAGS reduces the RMSE mean by 17.47 % and its std by 59.91 % against PX4.\n")
+    runs = {c: load(results, "pick_place_%s.json" % c) for c in ("px4", "iags")}
+    if all(runs.values()):
+        rows = []
+        for name in runs["iags"]["per_object"]:
+            cells = []
+            for c in ("px4", "iags"):
+                o = runs[c]["per_object"].get(name)
+                cells.append("%d/%d" % (sum(1 for t in o["trials"] if t.get("success")), len(o["trials"])) if o else "-")
+            for c in ("px4", "iags"):
+                o = runs[c]["per_object"].get(name)
+                cells.append("%.4f" % o["pos_rmse_m"] if o else "-")
+            rows.append("| %s | %s |" % (name, " | ".join(cells)))
+        table(out, "| object | PX4 placed | IAGS placed | PX4 pos RMSE [m] | IAGS pos RMSE [m] |\n|---|---:|---:|---:|---:|", rows,
+              "\nFailed trials and their reasons are in pick_place_*.json (per_object.*.trials).\n")
     out.append("## Task 2: gate with lateral wind\n")
     rows = []
     for c in ("px4", "iags"):
@@ -125,6 +139,15 @@ def main(results):
                 rows.append("| %s | %s | %.4f | %.4f | %.4f | %.4f | %d | %s |" % (
                     b, v, a["pos_rmse_m"], a["pos_max_m"], a["att_rmse_rad"], a["att_max_rad"], len(a["trials"]), paper4[(b, v)]))
     table(out, "| base | variant | pos RMSE [m] | pos max [m] | att RMSE [rad] | att max [rad] | trials | paper (same columns) |\n|---|---|---:|---:|---:|---:|---:|---|", rows, "")
+    plots = [(f, d) for f, d in (("tracking_controllers.png", "tracking error per controller, the same pick-and-place mission"),
+                                 ("demo_inertia.png", "inertia estimate over time against the truth (make demo)"),
+                                 ("demo_tracking.png", "tracking error of the demo mission"),
+                                 ("bode.png", "Bode plot of the rate loop with its margins"))
+             if os.path.exists(os.path.join(results, f))]
+    if plots:
+        out.append("## Plots\n")
+        out.extend("- `%s`: %s" % p for p in plots)
+        out.append("")
     core = os.path.join(results, "core_bench.md")
     if os.path.exists(core):
         out.append("## Core micro-benchmarks\n")

@@ -52,6 +52,7 @@ class Aggregator {
     // the object estimate there is no prior ("DOBm only", "Baseline").
     pnh.param("adapt_mass", adapt_mass_, adapt_mass_);
     pnh.param("use_object_estimate", use_object_estimate_, use_object_estimate_);
+    pnh.param("no_prior_depth_m", no_prior_depth_m_, no_prior_depth_m_);
     MassFusionParams fup;
     fup.mass_kg = platform.mass_kg;
     pnh.param("fusion_process_noise_kg2_s", fup.process_noise_kg2_s, fup.process_noise_kg2_s);
@@ -258,12 +259,16 @@ class Aggregator {
     if (joints_ && joints_->position.size() >= 3)
       theta = Eigen::Vector3d(joints_->position[0], joints_->position[1], joints_->position[2]);
     std::optional<Payload> payload;
-    if (holding && objectMass() > 1e-3 && have_prior_) {
+    // Without a prior (Table IV "DOBm only") the DOBm mass still counts: a point mass (no
+    // shape, so no MoI of its own) ~no_prior_depth_m below the cup face.
+    if (holding && objectMass() > 1e-3 && (have_prior_ || adapt_mass_)) {
       Payload p;
       p.mass_kg = objectMass();
       p.inertia_kg_m2 =
-          scaleInertiaToMass(prior_inertia_, prior_mass_, p.mass_kg).value();  // Eq. (5)
-      p.p_eo_m = p_eo_;
+          have_prior_
+              ? scaleInertiaToMass(prior_inertia_, prior_mass_, p.mass_kg).value()  // Eq. (5)
+              : Eigen::Matrix3d::Zero();
+      p.p_eo_m = have_prior_ ? p_eo_ : Eigen::Vector3d(0.0, 0.0, -(0.012 + no_prior_depth_m_));
       if (estimate_com_offset_ && com_.significant() && last_p_m_e_) {
         // ^E p_O across the body: ^B r of the CoM less ^B p_E (E, M and B axes are aligned).
         const Eigen::Vector3d p_b_e = *last_p_m_e_ - platform_.p_mb_m;
@@ -340,6 +345,7 @@ class Aggregator {
   double prior_mass_ = 0.0, adapt_start_ = -1.0, stale_after_s_ = 0.05;
   Eigen::Matrix3d prior_inertia_ = Eigen::Matrix3d::Zero();
   Eigen::Vector3d p_eo_ = Eigen::Vector3d::Zero();
+  double no_prior_depth_m_ = 0.05;
   std::deque<sensor_msgs::Imu> imu_q_;
   std::deque<MotorSpeeds> esc_q_;
   std::deque<sensor_msgs::JointState> joint_q_;
