@@ -53,6 +53,10 @@ class Aggregator {
     pnh.param("adapt_mass", adapt_mass_, adapt_mass_);
     pnh.param("use_object_estimate", use_object_estimate_, use_object_estimate_);
     pnh.param("no_prior_depth_m", no_prior_depth_m_, no_prior_depth_m_);
+    if (!(no_prior_depth_m_ > 0.0 && no_prior_depth_m_ < 1.0)) {
+      ROS_FATAL("inertia_aggregator: ~no_prior_depth_m must be in (0, 1) m");
+      ros::shutdown();
+    }
     MassFusionParams fup;
     fup.mass_kg = platform.mass_kg;
     pnh.param("fusion_process_noise_kg2_s", fup.process_noise_kg2_s, fup.process_noise_kg2_s);
@@ -259,15 +263,16 @@ class Aggregator {
     if (joints_ && joints_->position.size() >= 3)
       theta = Eigen::Vector3d(joints_->position[0], joints_->position[1], joints_->position[2]);
     std::optional<Payload> payload;
-    // Without a prior (Table IV "DOBm only") the DOBm mass still counts: a point mass (no
-    // shape, so no MoI of its own) ~no_prior_depth_m below the cup face.
+    // Without a prior (Table IV "DOBm only") the DOBm mass still counts, as a uniform cube of
+    // side 2 ~no_prior_depth_m (no shape is known) centred that far below the cup face.
     if (holding && objectMass() > 1e-3 && (have_prior_ || adapt_mass_)) {
       Payload p;
       p.mass_kg = objectMass();
+      const double side = 2.0 * no_prior_depth_m_;
       p.inertia_kg_m2 =
           have_prior_
               ? scaleInertiaToMass(prior_inertia_, prior_mass_, p.mass_kg).value()  // Eq. (5)
-              : Eigen::Matrix3d::Zero();
+              : Eigen::Matrix3d(Eigen::Matrix3d::Identity() * p.mass_kg * side * side / 6.0);
       p.p_eo_m = have_prior_ ? p_eo_ : Eigen::Vector3d(0.0, 0.0, -(0.012 + no_prior_depth_m_));
       if (estimate_com_offset_ && com_.significant() && last_p_m_e_) {
         // ^E p_O across the body: ^B r of the CoM less ^B p_E (E, M and B axes are aligned).
