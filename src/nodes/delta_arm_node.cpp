@@ -12,6 +12,7 @@
 #include "flyaware/ServoCommand.h"
 #include "flyaware/core/delta_kinematics.h"
 #include "flyaware/ros/params_ros.h"
+#include "flyaware/ros/stamped_queue.h"
 
 namespace flyaware {
 namespace {
@@ -94,10 +95,7 @@ class ArmNode {
     if (js.position.size() < 3)
       return;
     last_joint_stamp_ = js.header.stamp;
-    while (!pending_.empty() && pending_.begin()->first <= js.header.stamp) {
-      useSetpoint(pending_.begin()->second);
-      pending_.erase(pending_.begin());
-    }
+    applyDue(pending_, js.header.stamp, [this](const EndEffectorSetpoint& s) { useSetpoint(s); });
     const Eigen::Vector3d theta(js.position[0], js.position[1], js.position[2]);
     Eigen::Vector3d p, v;
     reference(js.header.stamp.toSec(), &p, &v);

@@ -171,14 +171,8 @@ class Aggregator {
 
   void onOdom(const nav_msgs::Odometry& odom) {
     const ros::Time t = odom.header.stamp;
-    while (!pending_calibrate_.empty() && pending_calibrate_.begin()->first <= t) {
-      calibrate_thrust_ = pending_calibrate_.begin()->second;
-      pending_calibrate_.erase(pending_calibrate_.begin());
-    }
-    while (!pending_objects_.empty() && pending_objects_.begin()->first <= t) {
-      onObject(pending_objects_.begin()->second);
-      pending_objects_.erase(pending_objects_.begin());
-    }
+    applyDue(pending_calibrate_, t, [this](bool on) { calibrate_thrust_ = on; });
+    applyDue(pending_objects_, t, [this](const ObjectEstimate& o) { onObject(o); });
     absorbBefore(imu_q_, t, &imu_);
     absorbBefore(esc_q_, t, &esc_);
     absorbBefore(joint_q_, t, &joints_);

@@ -5,6 +5,7 @@
 #include <ros/time.h>
 
 #include <deque>
+#include <map>
 #include <optional>
 
 namespace flyaware {
@@ -31,6 +32,16 @@ bool absorbBefore(std::deque<Msg>& queue, const ros::Time& t, std::optional<Msg>
     return false;
   *latest = m;
   return true;
+}
+
+/// Commands stamped with the time they take effect: calls use(value) on those due at t (stamped
+/// at or before it), in stamp order, and drops them.
+template <typename Map, typename Use>
+void applyDue(Map& pending, const ros::Time& t, Use use) {
+  while (!pending.empty() && pending.begin()->first <= t) {
+    use(pending.begin()->second);
+    pending.erase(pending.begin());
+  }
 }
 
 }  // namespace flyaware

@@ -30,6 +30,7 @@
 #include "flyaware/SystemInertia.h"
 #include "flyaware/core/inertia_model.h"
 #include "flyaware/ros/params_ros.h"
+#include "flyaware/ros/stamped_queue.h"
 #include "flyaware/sim/sim_config_yaml.h"
 #include "flyaware/sim/simulator.h"
 
@@ -160,10 +161,7 @@ class SimNode {
       pending_suction_[msg.header.stamp] = msg.on;
   }
   void applyDueSuction() {
-    while (!pending_suction_.empty() && pending_suction_.begin()->first <= stamp_) {
-      setSuction(pending_suction_.begin()->second);
-      pending_suction_.erase(pending_suction_.begin());
-    }
+    applyDue(pending_suction_, stamp_, [this](bool on) { setSuction(on); });
   }
   void setSuction(bool on) {
     suction_on_ = on;
