@@ -54,7 +54,8 @@ add_library(flyaware_core
   src/core/rate_augmentation.cpp
   src/core/robustness.cpp
   src/core/rate_loop.cpp
-  src/core/post_grasp.cpp)
+  src/core/post_grasp.cpp
+  src/core/hover_thrust_estimator.cpp)
 target_link_libraries(flyaware_core PUBLIC Eigen3::Eigen)
 
 # --- Config loaders: ROS-free, yaml-cpp kept out of public headers ---------------------------
@@ -158,7 +159,8 @@ if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   foreach(name delta_kinematics inertia_model platform_params platform_yaml rate_controller
       attitude_controller position_controller mixer rate_augmentation robustness
-      external_force_observer grasp_detector mass_observer thrust_calibrator control_yaml)
+      external_force_observer grasp_detector mass_observer thrust_calibrator control_yaml
+      hover_thrust_estimator)
     catkin_add_gtest(test_${name} test/core/test_${name}.cpp)
     target_link_libraries(test_${name} flyaware_config gtest_main)
     target_compile_definitions(test_${name} PRIVATE

@@ -31,6 +31,7 @@
   <arg name="input_timeout" default="1.0"/>               <!-- wall seconds the loops wait for an input of a sample -->                 <!-- take the ObjectEstimate this long after its frame (lockstep: the mission's presense_wait_s) -->
   <arg name="prompt" default="the red can of coffee beans"/>
   <arg name="thrust_coefficient" default="1.81712e-6"/>   <!-- c_T the DOB starts from (calibrated in flight) -->
+  <arg name="hover_thrust_estimator" default="false"/>     <!-- true: the position loop's mass from a PX4-style hover-thrust estimate (Table IV "Baseline") -->
   <arg name="adapt_mass" default="true"/>                 <!-- false: keep the pre-sensed prior (Table IV "Pre only") -->
   <arg name="use_object_estimate" default="true"/>        <!-- false: no pre-sensed prior (Table IV "DOBm only") -->
   <arg name="fuse_prior" default="true"/>                 <!-- variance-weighted prior + DOB (else Eq. 4 alone) -->
@@ -43,6 +44,7 @@
     <param name="wait_for_inertia" value="true"/>
     <param name="wait_for_setpoint" value="$(arg lockstep)"/>
     <param name="input_timeout_s" value="$(arg input_timeout)"/>
+    <param name="hover_thrust_estimator" value="$(arg hover_thrust_estimator)"/>
     <rosparam param="hold_position" subst_value="true">$(arg hold_position)</rosparam>
     <remap from="mocap/odom" to="$(arg odom_topic)"/>
   </node>

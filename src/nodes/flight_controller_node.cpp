@@ -9,6 +9,9 @@
 // on); with ~wait_for_setpoint (a mission that answers every odometry sample) the setpoint
 // stamped with this sample is, and none is answered before the mission's first. Each wait gives
 // up after ~input_timeout_s of wall time and flies on the latest.
+//
+// ~hover_thrust_estimator (Table IV "Baseline", PX4 as shipped): the mass comes from a
+// hover-thrust estimator on the vertical acceleration instead of SystemInertia's m^_t.
 #include <nav_msgs/Odometry.h>
 #include <ros/callback_queue.h>
 #include <ros/ros.h>
@@ -20,6 +23,7 @@
 #include "flyaware/SystemInertia.h"
 #include "flyaware/TrajectorySetpoint.h"
 #include "flyaware/config/control_yaml.h"
+#include "flyaware/core/hover_thrust_estimator.h"
 #include "flyaware/ros/params_ros.h"
 #include "flyaware/ros/stamped_queue.h"
 
@@ -30,7 +34,7 @@ class FlightNode {
  public:
   FlightNode(ros::NodeHandle& nh, ros::NodeHandle& pnh, const PlatformParams& platform,
              const ControlParams& c)
-      : mass_(platform.mass_kg), ctl_(c.position) {
+      : mass_(platform.mass_kg), ctl_(c.position), hte_(HoverThrustParams{}, platform.mass_kg) {
     std::vector<double> hold;
     if (pnh.getParam("hold_position", hold) && hold.size() == 3) {
       ref_.p = Eigen::Vector3d(hold[0], hold[1], hold[2]);
@@ -42,6 +46,7 @@ class FlightNode {
     pnh.param("wait_for_inertia", wait_for_inertia_, false);
     pnh.param("wait_for_setpoint", wait_for_setpoint_, false);
     pnh.param("input_timeout_s", input_timeout_s_, 1.0);
+    pnh.param("hover_thrust_estimator", use_hte_, false);
     pub_ = nh.advertise<AttitudeTarget>("flight/attitude_target", 20);
     const auto nodelay = ros::TransportHints().tcpNoDelay();
     // Inputs on a queue of their own, so that onOdom can wait for them.
@@ -97,7 +102,7 @@ class FlightNode {
       }
       input_queue_.callAvailable(ros::WallDuration(0.0005));
     }
-    if (inertia_ && std::isfinite(inertia_->mass_kg) && inertia_->mass_kg > 0.0)
+    if (!use_hte_ && inertia_ && std::isfinite(inertia_->mass_kg) && inertia_->mass_kg > 0.0)
       mass_ = inertia_->mass_kg;
     return true;
   }
@@ -127,8 +132,11 @@ class FlightNode {
     }
     const double dt = answered_ ? (t - last_t_).toSec() : 0.0;
     last_t_ = t;
+    if (use_hte_ && answered_)  // the thrust of the last answer acted along today's body z
+      mass_ = hte_.update(v, dt, last_thrust_n_, (q * Eigen::Vector3d::UnitZ()).z());
     answered_ = true;
     const ThrustAttitude out = ctl_.update(p, v, q, ref_, mass_, dt);
+    last_thrust_n_ = out.thrust_n;
     if (!out.valid)
       ROS_WARN_THROTTLE(1.0, "flight_controller: invalid input, holding the last setpoint");
     AttitudeTarget target;
@@ -144,6 +152,9 @@ class FlightNode {
 
   double mass_;
   PositionController ctl_;
+  HoverThrustEstimator hte_;
+  bool use_hte_ = false;
+  double last_thrust_n_ = 0.0;
   FlatReference ref_;
   bool have_ref_ = false;
   ros::Time last_t_, last_setpoint_;
