@@ -8,3 +8,4 @@ bool suction_on
 geometry_msgs/Vector3 wind_force_n     # world frame [N]
 float64 chain_violation_m              # worst parallelogram loop-closure gap [m]
 uint32 lockstep_timeouts               # ticks that ran without their motor command
+string[] vehicle_contacts              # environment geoms the vehicle (arm, held object) touched since the last status

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <set>
 
 #include "flyaware/core/delta_kinematics.h"
 #include "offscreen_renderer.h"
@@ -113,6 +114,30 @@ struct Simulator::Impl {
   int accel_adr = 0, gyro_adr = 0;
   std::vector<ObjectInfo> objects;
   std::vector<int> object_body, object_qpos, object_weld, object_geom;
+  std::set<std::string> touched;  // environment geoms the vehicle touched (takeContacts)
+
+  bool vehicleBody(int b) const {
+    return b == ee || m->body_rootid[b] == base || (attached >= 0 && b == object_body[attached]);
+  }
+  void recordContacts() {
+    for (int c = 0; c < d->ncon; ++c) {
+      const mjContact& con = d->contact[c];
+      if (con.dist > 0.0)
+        continue;  // within the margin, not touching
+      const bool v1 = vehicleBody(m->geom_bodyid[con.geom1]);
+      const bool v2 = vehicleBody(m->geom_bodyid[con.geom2]);
+      if (v1 == v2)
+        continue;
+      const int other = v1 ? con.geom2 : con.geom1;
+      const char* name = mj_id2name(m, mjOBJ_GEOM, other);
+      if (name && *name) {
+        touched.insert(name);
+      } else {
+        const char* body = mj_id2name(m, mjOBJ_BODY, m->geom_bodyid[other]);
+        touched.insert(std::string("body:") + (body ? body : std::to_string(m->geom_bodyid[other])));
+      }
+    }
+  }
   int scenario_object = -1;
   int object_contype = 3, object_conaffinity = 3;
 
@@ -624,6 +649,7 @@ void Simulator::stepPhysics() {
   for (int k = 0; k < 3; ++k)
     s.d->xfrc_applied[6 * s.base + k] = s.wind_force[k];
   mj_step(s.m, s.d);
+  s.recordContacts();
 }
 
 void Simulator::stepTick() {
@@ -853,9 +879,7 @@ GroundTruth Simulator::groundTruth() const {
   Eigen::Vector3d first = Eigen::Vector3d::Zero();
   std::vector<int> bodies;
   for (int b = 1; b < s.m->nbody; ++b) {
-    const bool member = b == s.ee || s.m->body_rootid[b] == s.base ||
-                        (s.attached >= 0 && b == s.object_body[s.attached]);
-    if (!member)
+    if (!s.vehicleBody(b))
       continue;
     bodies.push_back(b);
     mass += s.m->body_mass[b];
@@ -890,6 +914,12 @@ double Simulator::chainViolation() const {
     worst = std::max(worst, (p1 - p2).norm());
   }
   return worst;
+}
+
+std::vector<std::string> Simulator::takeContacts() {
+  std::vector<std::string> out(impl_->touched.begin(), impl_->touched.end());
+  impl_->touched.clear();
+  return out;
 }
 
 const std::vector<ObjectInfo>& Simulator::objects() const {

@@ -225,6 +225,45 @@ TEST(SimulatorTest, DepthOfTheFloorIsExactAndPointsProjectThroughTheIntrinsics) 
   EXPECT_LT(std::abs((measured - Xc.z()) / gradient), 0.5);
 }
 
+// Flies from x = 5 m towards x = 7 m at height z through the gate scene; the gate contacts seen.
+std::vector<std::string> gateContacts(double z, double* x_end) {
+  SimConfig c = quietConfig("scene_gate.xml");
+  c.initial_position_m = Eigen::Vector3d(5.0, 0.0, z);
+  const HoverController ctl = harness(platform().mass_kg);
+  c.initial_rotor_speed_rad_s = ctl.hoverSpeed();
+  auto sim = make(c);
+  std::vector<std::string> gate;
+  if (!sim)
+    return gate;
+  sim->takeContacts();
+  while (sim->time() < 5.0) {
+    flyTick(*sim, ctl, Eigen::Vector3d(std::min(7.0, 5.0 + 0.6 * sim->time()), 0.0, z));
+    for (const std::string& n : sim->takeContacts())
+      if (n.rfind("gate", 0) == 0)
+        gate.push_back(n);
+  }
+  *x_end = sim->groundTruth().position_m.x();
+  return gate;
+}
+
+TEST(SimulatorTest, ContactsWithTheEnvironmentAreReported) {
+  // Through the middle of the 40 cm opening (z 1.0 to 1.4): the legs (22 cm below the base)
+  // and the frame clear it.
+  double x_end = 0.0;
+  EXPECT_TRUE(gateContacts(1.29, &x_end).empty());
+  EXPECT_GT(x_end, 6.5);
+  // 8 cm lower the legs catch the bottom bar.
+  const std::vector<std::string> low = gateContacts(1.21, &x_end);
+  EXPECT_NE(std::find(low.begin(), low.end(), "gate_bottom"), low.end());
+  // Resting on the floor: the floor is reported, and only once per call.
+  SimConfig c = quietConfig();
+  auto sim = make(c);
+  ASSERT_TRUE(sim);
+  sim->stepTick();
+  const std::vector<std::string> rest = sim->takeContacts();
+  EXPECT_EQ(std::count(rest.begin(), rest.end(), "floor"), 1);
+}
+
 TEST(SimulatorTest, SameSeedGivesIdenticalTrajectories) {
   const auto run = [](std::uint64_t seed) {
     SimConfig c = quietConfig();

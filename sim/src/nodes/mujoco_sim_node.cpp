@@ -298,6 +298,7 @@ class SimNode {
     toMsg(g.wind_force_n, st.wind_force_n);
     st.chain_violation_m = sim_->chainViolation();
     st.lockstep_timeouts = timeouts_;
+    st.vehicle_contacts = sim_->takeContacts();
     status_pub_.publish(st);
   }
 

@@ -139,6 +139,10 @@ class Simulator {
   GroundTruth groundTruth() const;
   /// Largest gap of the six parallelogram loop closures [m].
   double chainViolation() const;
+  /// Names of the geoms outside the vehicle (the arm and a held object count as the vehicle)
+  /// that touched it since the last call, sorted; clears the record. Unnamed geoms appear as
+  /// "body:<body name>".
+  std::vector<std::string> takeContacts();
   const std::vector<ObjectInfo>& objects() const;
   /// The renderer in use: "egl", "osmesa" or "none".
   std::string renderBackend() const;
