@@ -6,6 +6,7 @@
   <arg name="object" default="coffee_can"/>
   <arg name="seed" default="1"/>
   <arg name="output" default="/tmp/flyaware_gate.json"/>
+  <arg name="record" default=""/>                       <!-- optional: the error time series (JSON) -->
   <arg name="wind" default="true"/>
   <arg name="speed" default="1.5"/>
   <arg name="prior_mass" default="0.21"/>
@@ -13,6 +14,12 @@
   <arg name="prior_shape" default="cylinder"/>
   <arg name="initial_rotor_speed" default="1460.0"/>
   <arg name="retract" default="[0.0, 0.0, -0.077]"/>   <!-- ^M p_E with the arm folded up (theta 0.05) -->
+  <!-- The height flown through the gate (scripts/experiment centres the loaded vehicle in the
+       opening), the vehicle's extent for the clearance, and the held object's true height. -->
+  <arg name="fly_height" default="1.2"/>
+  <arg name="extent_up" default="0.03"/>
+  <arg name="half_width" default="0.1484"/>
+  <arg name="object_height" default="0.0"/>
   <include file="$(find flyaware)/launch/sim.launch">
     <arg name="scene" value="scene_gate.xml"/>
     <arg name="object" value="$(arg object)"/>
@@ -21,20 +28,25 @@
     <arg name="camera" value="false"/>
     <arg name="lockstep_servo" value="true"/>
     <arg name="wind" value="$(arg wind)"/>
-    <arg name="initial_position" value="[0.0, 0.0, 1.2]"/>
+    <arg name="initial_position" value="[0.0, 0.0, $(arg fly_height)]"/>
     <arg name="initial_rotor_speed" value="$(arg initial_rotor_speed)"/>
   </include>
   <include file="$(find flyaware)/launch/onboard.launch">
     <arg name="presensing" value="false"/>
     <arg name="lockstep" value="true"/>                   <!-- gate_probe answers every odometry sample -->
     <arg name="mode" value="$(arg mode)"/>
-    <arg name="hold_position" value="[0.0, 0.0, 1.2]"/>
+    <arg name="hold_position" value="[0.0, 0.0, $(arg fly_height)]"/>
     <arg name="prior_mass" value="$(arg prior_mass)"/>
     <arg name="prior_size" value="$(arg prior_size)"/>
     <arg name="prior_shape" value="$(arg prior_shape)"/>
   </include>
   <node name="gate_probe" pkg="flyaware" type="gate_probe.py" output="screen" required="true">
     <param name="output" value="$(arg output)"/>
+    <param name="record" value="$(arg record)"/>
+    <param name="fly_height_m" value="$(arg fly_height)"/>
+    <param name="extent_up_m" value="$(arg extent_up)"/>
+    <param name="half_width_m" value="$(arg half_width)"/>
+    <param name="object_height_m" value="$(arg object_height)"/>
     <param name="speed_m_s" value="$(arg speed)"/>
     <rosparam param="retract_m" subst_value="true">$(arg retract)</rosparam>
   </node>
