@@ -103,8 +103,8 @@ def main(results):
     for c in ("px4", "iags"):
         t = load(results, "pick_place_%s.json" % c)
         if t:
-            rows.append("| %s | %d | %.1f %% | %.4f | %.4f |" % (c, t["trials_total"], 100 * t["success_rate"], t["pos_rmse_m_mean"], t["pos_rmse_m_std"]))
-    table(out, "| controller | trials | success | pos RMSE mean [m] | std [m] |\n|---|---:|---:|---:|---:|", rows, "\nPaper: IAGS reduces the RMSE mean by 17.47 % and its std by 59.91 % against PX4.\n")
+            rows.append("| %s | %d | %.1f %% | %.4f | %.4f | %s |" % (c, t["trials_total"], 100 * t["success_rate"], t["pos_rmse_m_mean"], t["pos_rmse_m_std"], t["commit"]))
+    table(out, "| controller | trials | success | pos RMSE mean [m] | std [m] | commit |\n|---|---:|---:|---:|---:|---|", rows, "\nPaper: IAGS reduces the RMSE mean by 17.47 % and its std by 59.91 % against PX4.\n")
     runs = {c: load(results, "pick_place_%s.json" % c) for c in ("px4", "iags")}
     if all(runs.values()):
         rows = []
@@ -124,8 +124,13 @@ def main(results):
     for c in ("px4", "iags"):
         g = load(results, "gate_wind_%s.json" % c)
         if g:
-            rows.append("| %s | %.4f | %.4f | %.4f | %.4f | %s |" % (c, g["pos_rmse_m"], g["vel_rmse_m_s"], g["att_rmse_rad"], g["rate_rmse_rad_s"], g["passed_gate"]))
-    table(out, "| controller | pos RMSE [m] | vel RMSE [m/s] | att RMSE [rad] | rate RMSE [rad/s] | passed |\n|---|---:|---:|---:|---:|---|", rows, "\nrate RMSE is against the attitude target's feed-forward rates (the rate loop's own reference is internal).\n")
+            rows.append("| %s | %.4f | %.4f | %.4f | %.4f | %s | %.1f | %s | %s |" % (
+                c, g["pos_rmse_m"], g["vel_rmse_m_s"], g["att_rmse_rad"], g["rate_rmse_rad_s"], g["passed_gate"],
+                100 * g["gate_clearance_m"], ", ".join(g.get("gate_contacts", [])) or "none", g["commit"]))
+    table(out, "| controller | pos RMSE [m] | vel RMSE [m/s] | att RMSE [rad] | rate RMSE [rad/s] | passed | clearance [cm] | gate contacts | commit |\n|---|---:|---:|---:|---:|---|---:|---|---|", rows,
+          "\nrate RMSE is against the attitude target's feed-forward rates (the rate loop's own reference is internal). "
+          "passed: crossed with no contact between the gate and the vehicle, arm or held object (the simulator's contacts) "
+          "and a positive clearance of the rotor discs, legs and object to the opening.\n")
     out.append("## Table IV: ablation\n")
     paper4 = {("px4", "pre+dobm"): "0.064 / 0.141 / 0.062 / 0.298", ("px4", "pre"): "0.071 / 0.150 / 0.058 / 0.293",
               ("px4", "dobm"): "0.087 / 0.291 / 0.097 / 0.307", ("px4", "baseline"): "0.087 / 0.291 / 0.097 / 0.307",
@@ -136,9 +141,11 @@ def main(results):
         for v in ("pre+dobm", "pre", "dobm", "baseline"):
             a = load(results, "ablation_%s_%s.json" % (b, v))
             if a:
-                rows.append("| %s | %s | %.4f | %.4f | %.4f | %.4f | %d | %s |" % (
-                    b, v, a["pos_rmse_m"], a["pos_max_m"], a["att_rmse_rad"], a["att_max_rad"], len(a["trials"]), paper4[(b, v)]))
-    table(out, "| base | variant | pos RMSE [m] | pos max [m] | att RMSE [rad] | att max [rad] | trials | paper (same columns) |\n|---|---|---:|---:|---:|---:|---:|---|", rows, "")
+                rows.append("| %s | %s | %.4f | %.4f | %.4f | %.4f | %d | %.0f %% | %s | %s |" % (
+                    b, v, a["pos_rmse_m"], a["pos_max_m"], a["att_rmse_rad"], a["att_max_rad"], len(a["trials"]),
+                    100 * a["success_rate"], paper4[(b, v)], a["commit"]))
+    table(out, "| base | variant | pos RMSE [m] | pos max [m] | att RMSE [rad] | att max [rad] | trials | placed | paper (same columns) | commit |\n|---|---|---:|---:|---:|---:|---:|---:|---|---|", rows,
+          "\nBaseline: no prior, no DOBm mass; the position loop's mass from the PX4-style hover-thrust estimator.\n")
     plots = [(f, d) for f, d in (("tracking_controllers.png", "tracking error per controller, the same pick-and-place mission"),
                                  ("demo_inertia.png", "inertia estimate over time against the truth (make demo)"),
                                  ("demo_tracking.png", "tracking error of the demo mission"),
