@@ -1,5 +1,8 @@
 #!/usr/bin/env bash
 # `make bench`: benchmarks and experiments. Writes results/ (generated, not committed).
+# The issue's sizes (20 trials per object in Task 1, 16 per Table IV row) take hours on two cores:
+#   FLYAWARE_TRIALS=20 FLYAWARE_ABLATION_TRIALS=8 make bench
+# (or split a run over seed ranges and join them with scripts/merge_trials.py).
 set -eo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${FLYAWARE_BUILD_DIR:-$here/build}"
@@ -85,7 +88,7 @@ echo
 echo "== Task 2: gate with lateral wind (coffee can held, arm folded), PX4 and IAGS =="
 for c in px4 iags; do
   "$here/scripts/experiment" gate-wind --controller "$c" > "$results/gate_wind_$c.json"
-  /usr/bin/python3 -c "import json; d=json.load(open('$results/gate_wind_$c.json')); print('%-5s pos %.4f m, vel %.4f m/s, att %.4f rad, rate %.4f rad/s, passed %s' % ('$c', d['pos_rmse_m'], d['vel_rmse_m_s'], d['att_rmse_rad'], d['rate_rmse_rad_s'], d['passed_gate']))"
+  /usr/bin/python3 -c "import json; d=json.load(open('$results/gate_wind_$c.json')); print('%-5s pos %.4f m, vel %.4f m/s, att %.4f rad, rate %.4f rad/s, passed %s (clearance %.1f cm, contacts %s)' % ('$c', d['pos_rmse_m'], d['vel_rmse_m_s'], d['att_rmse_rad'], d['rate_rmse_rad_s'], d['passed_gate'], 100*d['gate_clearance_m'], d['gate_contacts'] or 'none'))"
 done
 /usr/bin/python3 "$here/scripts/make_results.py" "$results"
 
