@@ -1,7 +1,8 @@
 <launch>
   <!-- Task 2 (scripts/experiment gate-wind): carrying the object from the start (pre-sensed
        prior, adapted by the aggregator), the vehicle retracts the arm and flies through a 40 cm
-       gate 6 m ahead at 1.2 m; a 5 m/s lateral wind blows 1.5 to 2.5 m before the gate. -->
+       gate 6 m ahead (opening centred 1.2 m high) at fly_height; a 5 m/s lateral wind blows
+       1.5 to 2.5 m before the gate. -->
   <arg name="mode" default="iags"/>
   <arg name="object" default="coffee_can"/>
   <arg name="seed" default="1"/>

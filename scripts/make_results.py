@@ -104,7 +104,12 @@ def main(results):
         t = load(results, "pick_place_%s.json" % c)
         if t:
             rows.append("| %s | %d | %.1f %% | %.4f | %.4f | %s |" % (c, t["trials_total"], 100 * t["success_rate"], t["pos_rmse_m_mean"], t["pos_rmse_m_std"], t["commit"]))
-    table(out, "| controller | trials | success | pos RMSE mean [m] | std [m] | commit |\n|---|---:|---:|---:|---:|---|", rows, "\nPaper: IAGS reduces the RMSE mean by 17.47 % and its std by 59.91 % against PX4.\n")
+    merged = ["%s: runs from seeds %s joined with scripts/merge_trials.py (the same seed gives the same trial)" % (
+        c, ", ".join(str(x) for x in t["merged_from"])) for c, t in ((c, load(results, "pick_place_%s.json" % c)) for c in ("px4", "iags"))
+        if t and t.get("merged_from")]
+    table(out, "| controller | trials | success | pos RMSE mean [m] | std [m] | commit |\n|---|---:|---:|---:|---:|---|", rows,
+          "\nPaper: IAGS reduces the RMSE mean by 17.47 % and its std by 59.91 % against PX4.\n" +
+          "".join("\n%s.\n" % m for m in merged))
     runs = {c: load(results, "pick_place_%s.json" % c) for c in ("px4", "iags")}
     if all(runs.values()):
         rows = []
