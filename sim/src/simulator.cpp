@@ -114,29 +114,27 @@ struct Simulator::Impl {
   int accel_adr = 0, gyro_adr = 0;
   std::vector<ObjectInfo> objects;
   std::vector<int> object_body, object_qpos, object_weld, object_geom;
-  std::set<std::string> touched;  // environment geoms the vehicle touched (takeContacts)
+  std::set<int> touched;  // environment geoms the vehicle touched (ids; named in takeContacts)
 
   bool vehicleBody(int b) const {
     return b == ee || m->body_rootid[b] == base || (attached >= 0 && b == object_body[attached]);
   }
+  // After every physics step: cheap (ids only), the names are looked up when asked for.
   void recordContacts() {
     for (int c = 0; c < d->ncon; ++c) {
       const mjContact& con = d->contact[c];
       if (con.dist > 0.0)
         continue;  // within the margin, not touching
       const bool v1 = vehicleBody(m->geom_bodyid[con.geom1]);
-      const bool v2 = vehicleBody(m->geom_bodyid[con.geom2]);
-      if (v1 == v2)
-        continue;
-      const int other = v1 ? con.geom2 : con.geom1;
-      const char* name = mj_id2name(m, mjOBJ_GEOM, other);
-      if (name && *name) {
-        touched.insert(name);
-      } else {
-        const char* body = mj_id2name(m, mjOBJ_BODY, m->geom_bodyid[other]);
-        touched.insert(std::string("body:") + (body ? body : std::to_string(m->geom_bodyid[other])));
-      }
+      if (v1 != vehicleBody(m->geom_bodyid[con.geom2]))
+        touched.insert(v1 ? con.geom2 : con.geom1);
     }
+  }
+  std::string geomName(int g) const {
+    if (const char* name = mj_id2name(m, mjOBJ_GEOM, g); name && *name)
+      return name;
+    const char* body = mj_id2name(m, mjOBJ_BODY, m->geom_bodyid[g]);
+    return std::string("body:") + (body ? body : std::to_string(m->geom_bodyid[g]));
   }
   int scenario_object = -1;
   int object_contype = 3, object_conaffinity = 3;
@@ -917,9 +915,11 @@ double Simulator::chainViolation() const {
 }
 
 std::vector<std::string> Simulator::takeContacts() {
-  std::vector<std::string> out(impl_->touched.begin(), impl_->touched.end());
+  std::set<std::string> names;  // sorted, and two unnamed geoms of one body appear once
+  for (int g : impl_->touched)
+    names.insert(impl_->geomName(g));
   impl_->touched.clear();
-  return out;
+  return {names.begin(), names.end()};
 }
 
 const std::vector<ObjectInfo>& Simulator::objects() const {

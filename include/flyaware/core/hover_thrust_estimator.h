@@ -14,11 +14,11 @@
 namespace flyaware {
 
 struct HoverThrustParams {
-  double process_noise_kg = 0.007;   ///< random-walk std of the mass [kg / sqrt(s)]
-  double accel_noise_m_s2 = 0.5;     ///< std of the filtered vertical acceleration [m/s^2]
-  double accel_cutoff_hz = 5.0;      ///< low-pass of a_z and of the thrust
-  double gate_sigma = 3.0;           ///< innovations beyond this many std are not fused...
-  double gate_reset_s = 0.3;  ///< ...unless they persist this long: a load changed, P reopens
+  double process_noise_kg = 0.007;  ///< random-walk std of the mass [kg / sqrt(s)]
+  double accel_noise_m_s2 = 0.5;    ///< std of the filtered vertical acceleration [m/s^2]
+  double accel_cutoff_hz = 5.0;     ///< low-pass of a_z and of the thrust
+  double gate_sigma = 3.0;          ///< innovations beyond this many std are not fused...
+  double gate_reset_s = 0.3;        ///< ...unless they persist this long: a load changed, P reopens
   double max_vertical_speed_m_s = 2.0;  ///< fuse only while |v_z| is below this (PX4 HTE_VZ_THR)
   double min_mass_kg = 0.3, max_mass_kg = 10.0;
   double initial_std_kg = 0.2;
@@ -34,8 +34,7 @@ class HoverThrustEstimator {
   /// One sample: the world velocity now and dt since the last, the thrust commanded at the last
   /// sample and the body z axis's vertical component (b3 . e3) then. Non-finite input is
   /// ignored (the estimate holds). Returns the mass estimate.
-  double update(const Eigen::Vector3d& velocity_world, double dt_s, double thrust_n,
-                double b3_z);
+  double update(const Eigen::Vector3d& velocity_world, double dt_s, double thrust_n, double b3_z);
   double mass() const { return mass_; }
   double stddev() const;
   int rejected() const { return rejected_; }

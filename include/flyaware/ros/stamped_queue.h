@@ -5,7 +5,6 @@
 #include <ros/time.h>
 
 #include <deque>
-#include <map>
 #include <optional>
 
 namespace flyaware {
