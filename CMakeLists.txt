@@ -96,7 +96,7 @@ target_compile_definitions(flyaware_sim PRIVATE FLYAWARE_SOURCE_DIR="${PROJECT_S
 target_link_libraries(flyaware_sim PUBLIC flyaware_config flyaware_perception PRIVATE mujoco::mujoco yaml-cpp ${CMAKE_DL_LIBS})
 
 # --- ROS glue shared by the nodes -------------------------------------------------------------
-add_library(flyaware_ros src/ros/params_ros.cpp)
+add_library(flyaware_ros src/ros/params_ros.cpp src/ros/tf_wait.cpp)
 target_link_libraries(flyaware_ros PUBLIC flyaware_config ${catkin_LIBRARIES})
 add_dependencies(flyaware_ros ${PROJECT_NAME}_generate_messages_cpp)
 
@@ -187,6 +187,8 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_urdf sim/test/test_urdf.cpp)
   target_link_libraries(test_urdf flyaware_sim ${catkin_LIBRARIES} gtest_main)
   target_compile_definitions(test_urdf PRIVATE FLYAWARE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  catkin_add_gtest(test_tf_wait test/ros/test_tf_wait.cpp)
+  target_link_libraries(test_tf_wait flyaware_ros ${catkin_LIBRARIES} gtest_main)
   add_rostest_gtest(test_platform_ros test/ros/platform_ros.test test/ros/test_platform_ros.cpp)
   target_link_libraries(test_platform_ros flyaware_ros)
   add_rostest_gtest(test_sim_node test/ros/sim_node.test test/ros/test_sim_node.cpp)

@@ -21,6 +21,7 @@ import rospy
 from flyaware.msg import AttitudeTarget, EndEffectorSetpoint, SimStatus, SystemInertia, TrajectorySetpoint
 from geometry_msgs.msg import PoseStamped
 from nav_msgs.msg import Odometry
+from probe_util import StallWatch
 
 GATE_X, HALF_OPENING, GATE_Z = 6.0, 0.20, 1.2
 LEGS_DOWN_M = 0.22  # the landing legs' lowest point below the base (aerial_manipulator.xml)
@@ -41,6 +42,7 @@ class Probe:
 
     def __init__(self):
         self.output = rospy.get_param("~output")
+        self.stalls = StallWatch()
         self.speed = rospy.get_param("~speed_m_s", 1.5)
         self.retract = rospy.get_param("~retract_m", [0.0, 0.0, -0.077])
         self.record = rospy.get_param("~record", "")  # optional time series (JSON) of the errors
@@ -177,7 +179,8 @@ class Probe:
                "rate_rmse_rad_s": rms["rate"], "passed_gate": passed, "gate_clearance_m": clearance,
                "gate_contacts": touched, "first_contact_s": self.contacts[0][0] if self.contacts else None,
                "fly_height_m": self.fly_z, "gate_crossing_m": cross[:3] if cross else None,
-               "pos_max_m": float(max(err["pos"])) if err["pos"] else float("nan")}
+               "pos_max_m": float(max(err["pos"])) if err["pos"] else float("nan"),
+               "lockstep_stalls": self.stalls.result()}
         with open(self.output, "w") as f:
             json.dump(out, f)
 

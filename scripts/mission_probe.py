@@ -23,6 +23,7 @@ from geometry_msgs.msg import PoseStamped
 from nav_msgs.msg import Odometry
 from rosgraph_msgs.msg import Clock
 from std_msgs.msg import Bool
+from probe_util import StallWatch
 
 
 def principal(msg):
@@ -33,6 +34,7 @@ class Probe:
     def __init__(self):
         self.output = rospy.get_param("~output")
         self.timeout = rospy.get_param("~timeout_s", 120.0)
+        self.stalls = StallWatch()
         self.place = np.array(rospy.get_param("~place_position", [8.0, 0.0, 0.75]))
         self.object_h = rospy.get_param("~object_height_m", 0.1)
         self.record = rospy.get_param("~record", "")  # a JSON path for the time series (plots)
@@ -209,7 +211,7 @@ class Probe:
                   "reason": st.reason if st else "no mission status",
                   "estimate_ready_s": min(ready) if ready else float("nan"),
                   "contact_s": self.contact if self.contact is not None else float("nan"),
-                  "duration_s": end}
+                  "duration_s": end, "lockstep_stalls": self.stalls.result()}
         result.update(self.tracking(end))
         if self.estimate is not None:
             result["presensed"] = {"label": self.estimate.label, "mass_kg": self.estimate.mass_kg,

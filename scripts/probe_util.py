@@ -1,8 +1,34 @@
 """Shared by the experiment probes (run by roslaunch from this directory)."""
 import json
+import threading
 import time
 
 import rospy
+from rosgraph_msgs.msg import Log
+
+# What a node logs when a lockstep wait gave up and it went on with older data (the
+# simulator's tick, the rate and flight loops, the mission, pre-sensing's frame and tf), or a
+# stamped command reached it after its time.
+STALL_MARKS = ("using the latest", "not answered within", "came in late")
+
+
+class StallWatch:
+    """Collects, from /rosout_agg, the lockstep waits that gave up. A run with any is not the
+    run its seed stands for: the same seed on an idle machine may give other numbers."""
+
+    def __init__(self):
+        self.lock = threading.Lock()
+        self.stalls = []
+        self.sub = rospy.Subscriber("/rosout_agg", Log, self.on_log, queue_size=100)
+
+    def on_log(self, m):
+        if m.level >= Log.WARN and any(k in m.msg for k in STALL_MARKS):
+            with self.lock:
+                self.stalls.append("%s at %.3f s: %s" % (m.name, m.header.stamp.to_sec(), m.msg))
+
+    def result(self):
+        with self.lock:
+            return list(self.stalls[:20])
 
 
 def finish_after(sim_time, end_s, finish, output, margin_s=0.1):

@@ -85,10 +85,16 @@ class Aggregator {
     // The same stamped: switched at the first sample at or after its stamp (repeatable runs).
     calibrate_cmd_sub_ = pnh.subscribe<SwitchCommand>(
         "calibrate_thrust_command", 5, [this](const SwitchCommandConstPtr& m) {
-          if (m->header.stamp.isZero() || m->header.stamp <= last_t_)
+          if (m->header.stamp.isZero() || m->header.stamp <= last_t_) {
+            if (!m->header.stamp.isZero())
+              ROS_WARN(
+                  "inertia_aggregator: calibrate command for t = %.3f s came in late "
+                  "(t = %.3f s); switched now",
+                  m->header.stamp.toSec(), last_t_.toSec());
             calibrate_thrust_ = m->on;
-          else
+          } else {
             pending_calibrate_[m->header.stamp] = m->on;
+          }
         });
     ThrustCalibrationParams cp;
     cp.mass_kg = platform.mass_kg;
@@ -113,10 +119,16 @@ class Aggregator {
     object_sub_ =
         nh.subscribe<ObjectEstimate>("object_estimate", 2, [this](const ObjectEstimateConstPtr& o) {
           const ros::Time at = o->header.stamp + ros::Duration(prior_delay_s_);
-          if (prior_delay_s_ <= 0.0 || at <= last_t_)
+          if (prior_delay_s_ <= 0.0 || at <= last_t_) {
+            if (prior_delay_s_ > 0.0)
+              ROS_WARN(
+                  "inertia_aggregator: ObjectEstimate due at t = %.3f s came in late "
+                  "(t = %.3f s); taken now",
+                  at.toSec(), last_t_.toSec());
             onObject(*o);
-          else
+          } else {
             pending_objects_.emplace(at, *o);
+          }
         });
     odom_sub_ = nh.subscribe("mocap/odom", 20, &Aggregator::onOdom, this, nodelay);
   }

@@ -38,6 +38,7 @@
 #include "flyaware/core/min_jerk.h"
 #include "flyaware/ros/params_ros.h"
 #include "flyaware/ros/stamped_queue.h"
+#include "flyaware/ros/tf_wait.h"
 
 namespace flyaware {
 namespace {
@@ -86,12 +87,13 @@ class Mission {
     pnh.param("presense_wait_s", presense_wait_s_, presense_wait_s_);
     pnh.param("presense_timeout_s", presense_timeout_s_, presense_timeout_s_);
     pnh.param("input_timeout_s", input_timeout_s_, input_timeout_s_);
+    pnh.param("tf_timeout_s", tf_timeout_s_, tf_timeout_s_);
     if (!(cruise_v_ > 0.0 && transport_v_ > 0.0 && a_max_ > 0.0 && descend_v_ > 0.0 &&
           phase_timeout_s_ > 0.0 && hover_s_ >= 0.0 && presense_wait_s_ >= 0.0 &&
-          presense_timeout_s_ > 0.0 && input_timeout_s_ > 0.0)) {
+          presense_timeout_s_ > 0.0 && input_timeout_s_ > 0.0 && tf_timeout_s_ > 0.0)) {
       ROS_FATAL(
-          "mission: speeds, max_accel_m_s2, phase_timeout_s, presense_timeout_s and "
-          "input_timeout_s must be positive, presense_wait_s not negative");
+          "mission: speeds, max_accel_m_s2, phase_timeout_s, presense_timeout_s, "
+          "input_timeout_s and tf_timeout_s must be positive, presense_wait_s not negative");
       ros::shutdown();
       return;
     }
@@ -265,16 +267,19 @@ class Mission {
     }
     label_ = e.label;
     object_mass_ = e.mass_kg;
-    try {
-      const auto t = tf_.lookupTransform("world", "object", ros::Time(0), ros::Duration(1.0));
-      object_top_ = Eigen::Vector3d(t.transform.translation.x, t.transform.translation.y,
-                                    t.transform.translation.z + 0.5 * e.size.z) +
-                    grasp_offset_;
-      object_h_ = e.size.z;
-    } catch (const tf2::TransformException& ex) {
-      abort(std::string("no tf world -> object: ") + ex.what());
+    // presensing broadcast `object` before it answered, but on another connection: wait for it
+    // in wall time (in lockstep this node holds the simulator, so ROS time stands still).
+    std::string tf_error;
+    const std::optional<geometry_msgs::TransformStamped> t =
+        lookupTransformWall(tf_, "world", "object", ros::Time(0), tf_timeout_s_, &tf_error);
+    if (!t) {
+      abort(tf_error);
       return;
     }
+    object_top_ = Eigen::Vector3d(t->transform.translation.x, t->transform.translation.y,
+                                  t->transform.translation.z + 0.5 * e.size.z) +
+                  grasp_offset_;
+    object_h_ = e.size.z;
     const std::optional<Eigen::Vector3d> off = eeOffset();
     if (!off) {
       abort("no end-effector position (no joint state, or its forward kinematics failed)");
@@ -421,7 +426,8 @@ class Mission {
   bool transport_ = true, land_ = true, failed_ = false, calibrate_thrust_ = true,
        lockstep_ = false;
   bool wait_for_start_ = false, started_ = false, have_odom_ = false;
-  double presense_wait_s_ = 0.5, presense_timeout_s_ = 10.0, input_timeout_s_ = 1.0;
+  double presense_wait_s_ = 0.5, presense_timeout_s_ = 10.0, input_timeout_s_ = 1.0,
+         tf_timeout_s_ = 5.0;
   double now_ = 0.0, presense_request_t_ = 0.0;
   ros::Time last_odom_;
   std::future<std::optional<ObjectEstimate>> presense_answer_;

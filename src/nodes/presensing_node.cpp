@@ -32,6 +32,7 @@
 #include "flyaware/perception/mask_client.h"
 #include "flyaware/perception/physical_prior.h"
 #include "flyaware/perception/presense.h"
+#include "flyaware/ros/tf_wait.h"
 
 namespace flyaware {
 namespace {
@@ -162,6 +163,8 @@ class PresensingNode {
       };
       if (frame_cv_.wait_for(l, std::chrono::duration<double>(frame_timeout_s_), first_after))
         return found;
+      ROS_WARN("presensing: no RGB-D pair at or after t = %.3f s within %.1f s; using the latest",
+               t.toSec(), frame_timeout_s_);
     }
     return {color_, depth_};
   }
@@ -233,18 +236,20 @@ class PresensingNode {
                      "depth encoding " + d.encoding + " (need 16UC1 or 32FC1)");
   }
 
-  // T_world_camera at the frame's stamp (or the latest), when tf has it.
+  // T_world_camera at the frame's stamp, waited for up to ~tf_timeout_s of wall time (the same
+  // transform in every run however late tf's samples come in); else the latest, with a warning.
   std::optional<Eigen::Isometry3d> worldFromCamera(const std_msgs::Header& h) const {
-    for (const ros::Time t : {h.stamp, ros::Time(0)}) {
-      try {
-        return toEigen(tf_buffer_
-                           .lookupTransform(world_frame_, h.frame_id, t,
-                                            ros::Duration(t.isZero() ? 0.0 : tf_timeout_s_))
-                           .transform);
-      } catch (const tf2::TransformException&) {
-      }
+    std::string error;
+    std::optional<geometry_msgs::TransformStamped> t =
+        lookupTransformWall(tf_buffer_, world_frame_, h.frame_id, h.stamp, tf_timeout_s_, &error);
+    if (!t) {
+      t = lookupTransformWall(tf_buffer_, world_frame_, h.frame_id, ros::Time(0), 0.0);
+      if (t)
+        ROS_WARN("presensing: %s; using the latest", error.c_str());
     }
-    return std::nullopt;
+    if (!t)
+      return std::nullopt;
+    return toEigen(t->transform);
   }
 
   PhysicalPrior prior(const PriorQuery& q) {
@@ -421,7 +426,7 @@ class PresensingNode {
   std::atomic<bool> auto_done_{false};
   double depth_scale_ = 0.001;
   double max_pair_skew_s_ = 0.02;
-  double tf_timeout_s_ = 0.2, frame_timeout_s_ = 2.0;
+  double tf_timeout_s_ = 1.0, frame_timeout_s_ = 2.0;
   bool wait_for_new_frame_ = true;
   std::mutex frame_mutex_;
   std::condition_variable frame_cv_;

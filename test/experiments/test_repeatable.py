@@ -26,14 +26,22 @@ def run_twice(*args):
 
 
 class RepeatableTest(unittest.TestCase):
+    maxDiff = None  # a difference is shown whole: where it starts tells which input raced
+
+    def assertSameRun(self, a, b):
+        # A wait that gave up (a node went on with older data) is the usual cause: name it first.
+        for r in (a, b):
+            self.assertEqual(r.get("lockstep_stalls"), [], "a lockstep wait gave up")
+        self.assertEqual(a, b)
+
     def test_grasp_mission_is_repeatable(self):
         a, b = run_twice("inertia", "--object", "coffee_can", "--seed", "3")
-        self.assertEqual(a, b)
+        self.assertSameRun(a, b)
         self.assertLess(abs(a["final"]["mass"]), 0.01)  # it did adapt: a real run, not an empty one
 
     def test_gate_wind_is_repeatable(self):
         a, b = run_twice("gate-wind", "--controller", "iags", "--seed", "2")
-        self.assertEqual(a, b)
+        self.assertSameRun(a, b)
         self.assertTrue(a["passed_gate"])
 
 

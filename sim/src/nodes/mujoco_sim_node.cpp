@@ -155,10 +155,16 @@ class SimNode {
   void onSuction(const std_msgs::Bool& msg) { setSuction(msg.data); }
   // Stamped: switched at the first tick at or after its stamp (see applyDueSuction).
   void onSuctionCommand(const SwitchCommand& msg) {
-    if (msg.header.stamp.isZero() || msg.header.stamp <= stamp_)
+    if (msg.header.stamp.isZero() || msg.header.stamp <= stamp_) {
+      if (!msg.header.stamp.isZero() && msg.header.stamp < stamp_)
+        ROS_WARN(
+            "mujoco_sim: suction command for t = %.4f s came in late (t = %.4f s); switched "
+            "now",
+            msg.header.stamp.toSec(), stamp_.toSec());
       setSuction(msg.on);
-    else
+    } else {
       pending_suction_[msg.header.stamp] = msg.on;
+    }
   }
   void applyDueSuction() {
     applyDue(pending_suction_, stamp_, [this](bool on) { setSuction(on); });

@@ -1,0 +1,25 @@
+// tf lookups that wait in wall time. tf2_ros::Buffer's own timeout counts ROS time, which stands
+// still while the lockstep simulator is held, perhaps by the node that is waiting: the wait would
+// then last until some other loop gives up on its input, and the run would no longer repeat.
+#pragma once
+
+#include <geometry_msgs/TransformStamped.h>
+#include <ros/time.h>
+
+#include <optional>
+#include <string>
+
+namespace tf2_ros {
+class Buffer;
+}
+
+namespace flyaware {
+
+/// The transform taking `source` coordinates into `target` at `stamp` (zero: the latest), once
+/// `buffer` has it, polling for at most `timeout_s` of wall time. Without it, `error` (if given)
+/// names both frames and says what tf answered last.
+std::optional<geometry_msgs::TransformStamped> lookupTransformWall(
+    const tf2_ros::Buffer& buffer, const std::string& target, const std::string& source,
+    const ros::Time& stamp, double timeout_s, std::string* error = nullptr);
+
+}  // namespace flyaware
