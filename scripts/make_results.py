@@ -146,11 +146,17 @@ def main(results):
         for v in ("pre+dobm", "pre", "dobm", "baseline"):
             a = load(results, "ablation_%s_%s.json" % (b, v))
             if a:
-                rows.append("| %s | %s | %.4f | %.4f | %.4f | %.4f | %d | %.0f %% | %s | %s |" % (
-                    b, v, a["pos_rmse_m"], a["pos_max_m"], a["att_rmse_rad"], a["att_max_rad"], len(a["trials"]),
-                    100 * a["success_rate"], paper4[(b, v)], a["commit"]))
-    table(out, "| base | variant | pos RMSE [m] | pos max [m] | att RMSE [rad] | att max [rad] | trials | placed | paper (same columns) | commit |\n|---|---|---:|---:|---:|---:|---:|---:|---|---|", rows,
-          "\nBaseline: no prior, no DOBm mass; the position loop's mass from the PX4-style hover-thrust estimator.\n")
+                m = a.get("moving")
+                rows.append("| %s | %s | %.4f | %.4f | %.4f | %.4f | %s | %d | %.0f %% | %s | %s |" % (
+                    b, v, a["pos_rmse_m"], a["pos_max_m"], a["att_rmse_rad"], a["att_max_rad"],
+                    "%.4f / %.4f (%.0f)" % (m["pos_rmse_m"], m["att_rmse_rad"], m["samples"]) if m else "n/a",
+                    len(a["trials"]), 100 * a["success_rate"], paper4[(b, v)], a["commit"]))
+    table(out, "| base | variant | pos RMSE [m] | pos max [m] | att RMSE [rad] | att max [rad] | equal windows: pos / att RMSE (samples) | trials | placed | paper (same columns) | commit |\n|---|---|---:|---:|---:|---:|---:|---:|---:|---|---|", rows,
+          "\nBaseline: no prior, no DOBm mass; the position loop's mass from the PX4-style hover-thrust estimator. "
+          "The RMSE columns cover the whole flight, so a variant that takes longer to arrive within the mission's "
+          "tolerances also counts more calm hover; the equal-windows column takes the errors only while the reference "
+          "moves and for 1 s after each segment, windows of the same length in every variant (samples at 100 Hz, "
+          "mean per trial).\n")
     plots = [(f, d) for f, d in (("tracking_controllers.png", "tracking error per controller, the same pick-and-place mission"),
                                  ("demo_inertia.png", "inertia estimate over time against the truth (make demo)"),
                                  ("demo_tracking.png", "tracking error of the demo mission"),

@@ -26,6 +26,9 @@ from std_msgs.msg import Bool
 from probe_util import StallWatch
 
 
+MOVING_TAIL_S = 1.0  # the settling after a reference segment that the "moving" errors include
+
+
 def principal(msg):
     return np.linalg.eigvalsh(np.array(msg.inertia_kg_m2).reshape(3, 3))
 
@@ -38,7 +41,8 @@ class Probe:
         self.place = np.array(rospy.get_param("~place_position", [8.0, 0.0, 0.75]))
         self.object_h = rospy.get_param("~object_height_m", 0.1)
         self.record = rospy.get_param("~record", "")  # a JSON path for the time series (plots)
-        self.track = []  # (t, position, reference, phase)
+        self.track = []  # (t, position, reference, phase, attitude error)
+        self.phase_errors = {}  # phase -> [samples, sum pos^2, sum att^2, att samples]
         self.odom = []  # (stamp, position, orientation) of the ground truth
         self.setpoints, self.att_targets, self.phases = {}, {}, []  # by stamp
         self.now = 0.0
@@ -149,22 +153,48 @@ class Probe:
         ph = sorted(self.phases, key=lambda x: x[0])
         ph_t, ph_v = [x[0] for x in ph], [x[1] for x in ph]
         e_pos, e_att = [], []
+        # The same errors while the reference moves and for MOVING_TAIL_S after each segment:
+        # windows as long for every controller (the segments are the same), where the whole
+        # flight also counts the hover a controller spends waiting to arrive within tolerance.
+        m_pos, m_att = [], []
+        moved_t = -1e9
         for t, p, q in sorted(self.odom, key=lambda x: x[0]):
             phase, ref = self.at(ph_t, ph_v, t), self.at(sp_t, sp_v, t)
             if t > end or ref is None or phase in (None, "idle", "done", "abort"):
                 continue
             r = ref.position_m
             e_pos.append(math.sqrt((p.x - r.x) ** 2 + (p.y - r.y) ** 2 + (p.z - r.z) ** 2))
+            v = ref.velocity_m_s
+            if abs(v.x) + abs(v.y) + abs(v.z) > 1e-9:
+                moved_t = t
+            moving = t - moved_t <= MOVING_TAIL_S
+            if moving:
+                m_pos.append(e_pos[-1])
             tgt = self.at(at_t, at_v, t)
+            a = None
             if tgt is not None:
                 o = tgt.orientation
                 dot = abs(q.w * o.w + q.x * o.x + q.y * o.y + q.z * o.z)
-                e_att.append(2.0 * math.acos(min(1.0, dot)))
-            if self.record and round(t * 100) % 5 == 0:  # 20 Hz, on the same stamps in every run
-                self.track.append((t, [p.x, p.y, p.z], [r.x, r.y, r.z], phase))
+                a = 2.0 * math.acos(min(1.0, dot))
+                e_att.append(a)
+                if moving:
+                    m_att.append(a)
+            if self.record:
+                # Squared errors per phase (where a variant wins or loses), and a 20 Hz series on
+                # the same stamps in every run.
+                acc = self.phase_errors.setdefault(phase, [0, 0.0, 0.0, 0])
+                acc[0] += 1
+                acc[1] += e_pos[-1] ** 2
+                if a is not None:
+                    acc[2] += a * a
+                    acc[3] += 1
+                if round(t * 100) % 5 == 0:
+                    self.track.append((t, [p.x, p.y, p.z], [r.x, r.y, r.z], phase, a))
         rms = lambda e: math.sqrt(sum(x * x for x in e) / len(e)) if e else float("nan")
         return {"pos_rmse_m": rms(e_pos), "pos_max_m": max(e_pos, default=float("nan")),
-                "att_rmse_rad": rms(e_att), "att_max_rad": max(e_att, default=float("nan"))}
+                "att_rmse_rad": rms(e_att), "att_max_rad": max(e_att, default=float("nan")),
+                "moving": {"pos_rmse_m": rms(m_pos), "att_rmse_rad": rms(m_att), "samples": len(m_pos),
+                           "tail_s": MOVING_TAIL_S}}
 
     def errors(self, stamp):
         e = self.est[stamp]
@@ -241,7 +271,9 @@ class Probe:
                   "inertia_true": [principal(self.truth[s]).tolist() for s in stamps],
                   "stage": [int(self.est[s].stage) for s in stamps],
                   "com_error_m": [float(np.linalg.norm(self.errors(s)[2])) for s in stamps],
-                  "track": self.track, "contact_s": result.get("contact_s"), "result": result}
+                  "track": self.track, "contact_s": result.get("contact_s"), "result": result,
+                  "phase_errors": {ph: {"samples": n, "pos_sq_sum": sp, "att_sq_sum": sa, "att_samples": na}
+                                   for ph, (n, sp, sa, na) in self.phase_errors.items()}}
         with open(self.record, "w") as f:
             json.dump(series, f)
 

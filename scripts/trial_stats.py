@@ -29,5 +29,9 @@ def ablation_summary(trials, variant, base, controller):
     out["pos_max_m"] = max(t["pos_max_m"] for t in trials)
     out["att_max_rad"] = max(t["att_max_rad"] for t in trials)
     out["success_rate"] = sum(1 for t in trials if t.get("success")) / len(trials)
+    # The same errors on the windows of equal length (reference moving + 1 s), when recorded.
+    if all("moving" in t for t in trials):
+        out["moving"] = {k: statistics.mean(t["moving"][k] for t in trials) for k in ("pos_rmse_m", "att_rmse_rad")}
+        out["moving"]["samples"] = statistics.mean(t["moving"]["samples"] for t in trials)
     out.update({"variant": variant, "base": base, "controller": controller, "trials": trials})
     return out
