@@ -31,6 +31,28 @@ def pct(v):
     return "%+.2f %%" % (100.0 * v)
 
 
+def paired_line(base, ours, baseline):
+    """Table IV's Pre + DOBm and Baseline rows compared per trial, paired by object and seed."""
+    if not ours or not baseline:
+        return ""
+    theirs = {(t.get("object"), t["seed"]): t for t in baseline["trials"]}
+    pairs = [(t, theirs[(t.get("object"), t["seed"])]) for t in ours["trials"]
+             if (t.get("object"), t["seed"]) in theirs and t.get("success") and theirs[(t.get("object"), t["seed"])].get("success")]
+    if not pairs:
+        return ""
+    def wins(get):
+        return "%d/%d" % (sum(1 for a, b in pairs if get(a) < get(b)), len(pairs))
+    mean = lambda xs: sum(xs) / len(xs)
+    equal = ""
+    if all("moving" in a and "moving" in b for a, b in pairs):
+        equal = "; equal windows: pos %s, att %s" % (wins(lambda t: t["moving"]["pos_rmse_m"]),
+                                                    wins(lambda t: t["moving"]["att_rmse_rad"]))
+    return "- %s base: pos RMSE %s, pos max %s, att RMSE %s, att max %s%s; flight %.2f s against %.2f s" % (
+        base, wins(lambda t: t["pos_rmse_m"]), wins(lambda t: t["pos_max_m"]), wins(lambda t: t["att_rmse_rad"]),
+        wins(lambda t: t["att_max_rad"]), equal, mean([a["duration_s"] for a, _ in pairs]),
+        mean([b["duration_s"] for _, b in pairs]))
+
+
 def main(results):
     out = []
     commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True, text=True).stdout.strip()
@@ -157,6 +179,13 @@ def main(results):
           "tolerances also counts more calm hover; the equal-windows column takes the errors only while the reference "
           "moves and for 1 s after each segment, windows of the same length in every variant (samples at 100 Hz, "
           "mean per trial).\n")
+    paired = [paired_line(b, load(results, "ablation_%s_pre+dobm.json" % b), load(results, "ablation_%s_baseline.json" % b))
+              for b in ("px4", "dob")]
+    if any(paired):
+        out.append("Pre + DOBm against the Baseline, trial by trial (the same object and seed): in how many trials "
+                   "Pre + DOBm has the lower error, and the mean flight duration of each.\n")
+        out.extend(line for line in paired if line)
+        out.append("")
     plots = [(f, d) for f, d in (("tracking_controllers.png", "tracking error per controller, the same pick-and-place mission"),
                                  ("demo_inertia.png", "inertia estimate over time against the truth (make demo)"),
                                  ("demo_tracking.png", "tracking error of the demo mission"),
