@@ -53,6 +53,38 @@ def paired_line(base, ours, baseline):
         mean([b["duration_s"] for _, b in pairs]))
 
 
+def robustness(out, m, sysid):
+    """Sec. V: the rate loop's margins and mu over the inertia bounds (scripts/flyaware margins),
+    and the identified G_m (experiment sysid) beside the model the analysis uses."""
+    out.append("## Rate-loop robustness and identification (Sec. V)\n")
+    if not m:
+        out.append("not run\n")
+        return
+    rows = []
+    for axis in ("roll", "pitch", "yaw"):
+        a = m["axes"].get(axis)
+        if a:
+            gm = "inf" if a["gain_margin_db"] >= 1e8 else "%.1f" % a["gain_margin_db"]
+            rows.append("| %s | %.1f | %.1f | %s | %.2f | %.3f at %.1f | %.1f at %.1f |" % (
+                axis, a["crossover_rad_s"], a["phase_margin_deg"], gm, a["bound"], a["mu_peak"], a["mu_peak_freq"],
+                a["critical_phase_margin_deg"], a["critical_crossover_rad_s"]))
+    p = m.get("plant", {})
+    table(out, "| axis | crossover [rad/s] | phase margin [deg] | gain margin [dB] | inertia bound | mu peak at [rad/s] "
+               "| mu-critical case: phase margin [deg] at crossover [rad/s] |\n|---|---:|---:|---:|---:|---:|---:|", rows,
+          "\nmu over %g-%g rad/s with J_t / J_a and K_k co-varying in [1, bound] per axis (the bounds of "
+          "platform.yaml): largest mu peak %.3f (robust if < 1); least mu-critical phase margin %.1f deg at %.1f "
+          "rad/s (%s). Paper: mu < 1 over [1, 600] rad/s, 52.4 deg at 41.5 rad/s. Plant of the analysis: K_m %.3f, "
+          "tau_m %.1f ms, delay %.1f ms.\n" % (
+              m["frequency_range_rad_s"][0], m["frequency_range_rad_s"][1], m["mu_peak"],
+              m["phase_margin_deg"], m["crossover_rad_s"], m["axis"], p.get("K_m", float("nan")),
+              1e3 * p.get("tau_m_s", float("nan")), 1e3 * p.get("delay_s", float("nan"))))
+    if sysid:
+        out.append("Identified from a torque chirp per axis in the simulator (`scripts/experiment sysid`, commit %s): "
+                   "K_m %.3f, tau_m %.1f ms (mean of %s).\n" % (
+                       sysid.get("commit"), sysid["K_m"], 1e3 * sysid["tau_m_s"],
+                       ", ".join("%s %.3f / %.1f ms" % (k, v["K_m"], 1e3 * v["tau_m_s"]) for k, v in sysid["axes"].items())))
+
+
 def main(results):
     out = []
     commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True, text=True).stdout.strip()
@@ -109,6 +141,8 @@ def main(results):
                                                                 1000 * inertia["final_com_error_m_max"], inertia["convergence_s_max"]))
     else:
         out.append("not run\n")
+
+    robustness(out, load(results, "margins.json"), load(results, "sysid.json"))
 
     out.append("## Table II: hover with arm motion\n")
     rows = []
@@ -186,10 +220,18 @@ def main(results):
                    "Pre + DOBm has the lower error, and the mean flight duration of each.\n")
         out.extend(line for line in paired if line)
         out.append("")
+    sb = load(results, "sim_bench.json")
+    if sb:
+        out.append("## Simulator (this machine)\n")
+        out.append("Medians of %d runs of %.0f s of lockstep hover (`flyaware_sim_bench`): real-time factor %.2f with "
+                   "the RGB-D camera rendering (%.2f ms per frame), %.2f without it (the baseline of the same run; "
+                   "ratio %.2f); physics %.1f us per step.\n" % (
+                       sb["repetitions"], sb["sim_seconds"], sb["rtf"], sb["render_ms_per_frame"],
+                       sb["baseline_rtf_camera_off"], sb["rtf_ratio_to_baseline"], sb["physics_us_per_step"]))
     plots = [(f, d) for f, d in (("tracking_controllers.png", "tracking error per controller, the same pick-and-place mission"),
                                  ("demo_inertia.png", "inertia estimate over time against the truth (make demo)"),
                                  ("demo_tracking.png", "tracking error of the demo mission"),
-                                 ("bode.png", "Bode plot of the rate loop with its margins"))
+                                 ("bode.png", "Bode plot of the rate loop with its margins (the mu-critical case per axis)"))
              if os.path.exists(os.path.join(results, f))]
     if plots:
         out.append("## Plots\n")

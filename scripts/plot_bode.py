@@ -14,7 +14,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 def main(src, out):
     data = json.load(open(src))
     fig, ax = plt.subplots(3, 1, figsize=(8, 9), sharex=True)
-    for name, a in data["axes"].items():
+    for i, (name, a) in enumerate(data["axes"].items()):
         b = a["bode"]
         line, = ax[0].semilogx(b["freq_rad_s"], b["magnitude_db"], label="%s (K_k/J ratio %.2f)" % (name, a["critical_gain_ratio"]))
         phase = np.degrees(np.unwrap(np.radians(b["phase_deg"])))
@@ -24,7 +24,7 @@ def main(src, out):
         if 1.0 <= wc <= 600.0:
             ax[0].axvline(wc, color=line.get_color(), ls=":", lw=1)
             ax[1].annotate("PM %.1f deg @ %.1f rad/s" % (pm, wc), (wc, pm - 180.0), color=line.get_color(),
-                           textcoords="offset points", xytext=(5, 8), fontsize=8)
+                           textcoords="offset points", xytext=(6, -12 - 12 * i), fontsize=8)  # below the point, a line each
             ax[1].plot([wc, wc], [-180.0, pm - 180.0], color=line.get_color(), lw=2)
     ax[0].axhline(0.0, color="k", lw=0.8)
     ax[1].axhline(-180.0, color="k", lw=0.8)
