@@ -215,6 +215,7 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_nosetests(test/cli/test_cli.py DEPENDENCIES flyaware_cli flyaware_presense_eval)
   catkin_add_nosetests(test/cli/test_render_fallback.py DEPENDENCIES test_simulator)
   catkin_add_nosetests(test/rviz/test_rviz_screenshot.py)
+  catkin_add_nosetests(test/experiments/test_results_scripts.py)
   catkin_add_nosetests(test/experiments/test_repeatable.py DEPENDENCIES mujoco_sim rate_controller
     flight_controller delta_arm inertia_aggregator presensing physical_prior_server mission)
 endif()

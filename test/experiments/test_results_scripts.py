@@ -1,0 +1,155 @@
+#!/usr/bin/env python3
+"""The scripts that turn experiment JSON into the tables (no simulator): merge_trials.py joins
+runs over seed ranges into the row one run would give, and refuses what cannot be joined;
+make_results.py writes the rows it is given, the Table IV trial-by-trial comparison and the
+rate-loop margins, and "not run" where a JSON is missing."""
+import json
+import os
+import subprocess
+import sys
+import tempfile
+import unittest
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+REPO = os.path.abspath(os.path.join(HERE, "..", ".."))
+SCRIPTS = os.path.join(REPO, "scripts")
+sys.path.insert(0, SCRIPTS)
+from trial_stats import pick_place_summary  # noqa: E402
+
+
+def trial(seed, pos, att=0.03, success=True, obj=None, duration=24.5, moving=None):
+    t = {"seed": seed, "pos_rmse_m": pos, "pos_max_m": 3 * pos, "att_rmse_rad": att, "att_max_rad": 4 * att,
+         "success": success, "duration_s": duration}
+    if obj:
+        t["object"] = obj
+    if moving:
+        t["moving"] = {"pos_rmse_m": moving[0], "att_rmse_rad": moving[1], "samples": 2301, "tail_s": 1.0}
+    return t
+
+
+def pick_place_run(seed, per_object, controller="iags", commit="abc1234"):
+    out = {"experiment": "pick-place", "commit": commit, "seed": seed, "controller": controller, "object": None}
+    out.update(pick_place_summary(per_object, controller))
+    return out
+
+
+def run(script, *args):
+    return subprocess.run([sys.executable, os.path.join(SCRIPTS, script)] + list(args), cwd=REPO,
+                          capture_output=True, text=True, timeout=60)
+
+
+class MergeTrials(unittest.TestCase):
+    def setUp(self):
+        self.tmp = tempfile.TemporaryDirectory()
+        self.dir = self.tmp.name
+
+    def tearDown(self):
+        self.tmp.cleanup()
+
+    def write(self, name, data):
+        path = os.path.join(self.dir, name)
+        with open(path, "w") as f:
+            json.dump(data, f)
+        return path
+
+    def test_two_seed_ranges_give_the_row_of_one_run(self):
+        first = {"coffee_can": [trial(1, 0.05), trial(2, 0.04)], "coke_can": [trial(1, 0.06), trial(2, 0.07, success=False)]}
+        second = {"coffee_can": [trial(4, 0.03), trial(3, 0.045)], "coke_can": [trial(3, 0.05), trial(4, 0.055)]}
+        a = self.write("a.json", pick_place_run(1, first))
+        b = self.write("b.json", pick_place_run(3, second, commit="def5678"))
+        out = os.path.join(self.dir, "merged.json")
+        proc = run("merge_trials.py", out, a, b)
+        self.assertEqual(proc.returncode, 0, proc.stderr)
+        with open(out) as f:
+            merged = json.load(f)
+        whole = pick_place_summary({k: first[k] + second[k] for k in first}, "iags")
+        self.assertEqual(merged["trials_total"], 8)
+        self.assertAlmostEqual(merged["success_rate"], 7 / 8)
+        self.assertAlmostEqual(merged["pos_rmse_m_mean"], whole["pos_rmse_m_mean"])
+        self.assertAlmostEqual(merged["pos_rmse_m_std"], whole["pos_rmse_m_std"])
+        self.assertEqual([t["seed"] for t in merged["per_object"]["coffee_can"]["trials"]], [1, 2, 3, 4])
+        self.assertEqual(merged["commit"], "abc1234,def5678")
+        self.assertEqual(merged["merged_from"], [1, 3])
+
+    def test_a_seed_twice_is_refused(self):
+        a = self.write("a.json", pick_place_run(1, {"coffee_can": [trial(1, 0.05), trial(2, 0.04)]}))
+        b = self.write("b.json", pick_place_run(2, {"coffee_can": [trial(2, 0.04)]}))
+        out = os.path.join(self.dir, "merged.json")
+        proc = run("merge_trials.py", out, a, b)
+        self.assertNotEqual(proc.returncode, 0)
+        self.assertIn("seed twice", proc.stderr)
+        self.assertFalse(os.path.exists(out))
+
+    def test_different_controllers_are_refused(self):
+        a = self.write("a.json", pick_place_run(1, {"coffee_can": [trial(1, 0.05)]}, controller="iags"))
+        b = self.write("b.json", pick_place_run(2, {"coffee_can": [trial(2, 0.04)]}, controller="px4"))
+        proc = run("merge_trials.py", os.path.join(self.dir, "merged.json"), a, b)
+        self.assertNotEqual(proc.returncode, 0)
+        self.assertIn("controller", proc.stderr)
+
+
+class MakeResults(unittest.TestCase):
+    def setUp(self):
+        self.tmp = tempfile.TemporaryDirectory()
+        self.dir = self.tmp.name
+
+    def tearDown(self):
+        self.tmp.cleanup()
+
+    def results(self):
+        proc = run("make_results.py", self.dir)
+        self.assertEqual(proc.returncode, 0, proc.stderr)
+        with open(os.path.join(self.dir, "RESULTS.md")) as f:
+            return f.read()
+
+    def ablation(self, base, variant, trials):
+        row = {"experiment": "ablation", "commit": "abc1234", "variant": variant, "base": base,
+               "pos_rmse_m": sum(t["pos_rmse_m"] for t in trials) / len(trials),
+               "att_rmse_rad": sum(t["att_rmse_rad"] for t in trials) / len(trials),
+               "pos_max_m": max(t["pos_max_m"] for t in trials), "att_max_rad": max(t["att_max_rad"] for t in trials),
+               "success_rate": 1.0, "trials": trials}
+        with open(os.path.join(self.dir, "ablation_%s_%s.json" % (base, variant)), "w") as f:
+            json.dump(row, f)
+
+    def test_missing_experiments_are_listed_as_not_run(self):
+        text = self.results()
+        for section in ("## Table II", "## Table IV", "## Rate-loop robustness"):
+            self.assertIn(section, text)
+            after = text.split(section, 1)[1]
+            self.assertIn("not run", after.split("\n## ", 1)[0])
+
+    def test_table4_compares_pre_dobm_with_the_baseline_trial_by_trial(self):
+        # Pre + DOBm is better on position in both trials; on whole-flight attitude only on the
+        # coffee can, because the baseline's coke-can flight is longer; on equal windows in both.
+        self.ablation("dob", "pre+dobm", [
+            trial(1, 0.05, att=0.036, obj="coffee_can", duration=24.5, moving=(0.051, 0.037)),
+            trial(1, 0.05, att=0.036, obj="coke_can", duration=24.5, moving=(0.051, 0.037))])
+        self.ablation("dob", "baseline", [
+            trial(1, 0.10, att=0.037, obj="coffee_can", duration=24.6, moving=(0.100, 0.038)),
+            trial(1, 0.10, att=0.035, obj="coke_can", duration=26.0, moving=(0.100, 0.038))])
+        text = self.results()
+        self.assertIn("| dob | pre+dobm | 0.0500 | 0.1500 | 0.0360 | 0.1440 |", text)
+        line = [x for x in text.splitlines() if x.startswith("- dob base:")]
+        self.assertEqual(len(line), 1, text)
+        self.assertIn("pos RMSE 2/2", line[0])
+        self.assertIn("att RMSE 1/2", line[0])
+        self.assertIn("equal windows: pos 2/2, att 2/2", line[0])
+        self.assertIn("flight 24.50 s against 25.30 s", line[0])
+        self.assertFalse([x for x in text.splitlines() if x.startswith("- px4 base:")])
+
+    def test_margins_per_axis_beside_the_paper(self):
+        axis = {"bound": 3.5, "crossover_rad_s": 28.7, "phase_margin_deg": 71.9, "gain_margin_db": 1e9, "mu_peak": 0.877,
+                "mu_peak_freq": 20.0, "critical_gain_ratio": 3.5, "critical_phase_margin_deg": 51.7,
+                "critical_crossover_rad_s": 87.5}
+        margins = {"axis": "roll", "mu_peak": 0.877, "phase_margin_deg": 51.7, "crossover_rad_s": 87.5,
+                   "frequency_range_rad_s": [1.0, 600.0], "axes": {"roll": axis},
+                   "plant": {"K_m": 0.994, "tau_m_s": 0.0294, "delay_s": 0.002}}
+        with open(os.path.join(self.dir, "margins.json"), "w") as f:
+            json.dump(margins, f)
+        text = self.results()
+        self.assertIn("| roll | 28.7 | 71.9 | inf | 3.50 | 0.877 at 20.0 | 51.7 at 87.5 |", text)
+        self.assertIn("52.4 deg at 41.5 rad/s", text)
+
+
+if __name__ == "__main__":
+    unittest.main()
