@@ -159,12 +159,18 @@ def main(results):
     for c in ("px4", "iags"):
         t = load(results, "pick_place_%s.json" % c)
         if t:
-            rows.append("| %s | %d | %.1f %% | %.4f | %.4f | %s |" % (c, t["trials_total"], 100 * t["success_rate"], t["pos_rmse_m_mean"], t["pos_rmse_m_std"], t["commit"]))
-    merged = ["%s: runs from seeds %s joined with scripts/merge_trials.py (the same seed gives the same trial)" % (
-        c, ", ".join(str(x) for x in t["merged_from"])) for c, t in ((c, load(results, "pick_place_%s.json" % c)) for c in ("px4", "iags"))
+            done = [x for o in t["per_object"].values() for x in o["trials"] if x.get("success")]
+            mean = lambda k: sum(x[k] for x in done) / len(done) if done and all(k in x for x in done) else float("nan")
+            rows.append("| %s | %d | %.1f %% | %.4f | %.4f | %.4f | %.4f | %.4f | %s |" % (
+                c, t["trials_total"], 100 * t["success_rate"], t["pos_rmse_m_mean"], t["pos_rmse_m_std"],
+                mean("pos_max_m"), mean("att_rmse_rad"), mean("att_max_rad"), t["commit"]))
+    merged = ["%s: runs over seed ranges starting at %s joined with scripts/merge_trials.py (the same seed gives the same trial)" % (
+        c, ", ".join(str(x) for x in sorted(set(t["merged_from"])))) for c, t in ((c, load(results, "pick_place_%s.json" % c)) for c in ("px4", "iags"))
         if t and t.get("merged_from")]
-    table(out, "| controller | trials | success | pos RMSE mean [m] | std [m] | commit |\n|---|---:|---:|---:|---:|---|", rows,
-          "\nPaper: IAGS reduces the RMSE mean by 17.47 % and its std by 59.91 % against PX4.\n" +
+    table(out, "| controller | trials | success | pos RMSE mean [m] | std [m] | pos max [m] | att RMSE [rad] | att max [rad] | commit |\n"
+               "|---|---:|---:|---:|---:|---:|---:|---:|---|", rows,
+          "\nPaper: IAGS reduces the RMSE mean by 17.47 % and its std by 59.91 % against PX4. pos max, att RMSE and "
+          "att max: means over the placed trials.\n" +
           "".join("\n%s.\n" % m for m in merged))
     runs = {c: load(results, "pick_place_%s.json" % c) for c in ("px4", "iags")}
     if all(runs.values()):
