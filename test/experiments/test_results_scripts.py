@@ -80,6 +80,21 @@ class MergeTrials(unittest.TestCase):
         self.assertIn("seed twice", proc.stderr)
         self.assertFalse(os.path.exists(out))
 
+    def test_replace_lets_a_later_run_of_a_seed_range_win(self):
+        old = self.write("old.json", pick_place_run(1, {"coffee_can": [trial(1, 0.05), trial(2, 0.06), trial(3, 0.04)]},
+                                                    commit="old1111"))
+        new = self.write("new.json", pick_place_run(2, {"coffee_can": [trial(2, 0.03)]}, commit="new2222"))
+        out = os.path.join(self.dir, "merged.json")
+        proc = run("merge_trials.py", "--replace", out, old, new)
+        self.assertEqual(proc.returncode, 0, proc.stderr)
+        with open(out) as f:
+            merged = json.load(f)
+        trials = merged["per_object"]["coffee_can"]["trials"]
+        self.assertEqual([(t["seed"], t["pos_rmse_m"], t["commit"]) for t in trials],
+                         [(1, 0.05, "old1111"), (2, 0.03, "new2222"), (3, 0.04, "old1111")])
+        self.assertAlmostEqual(merged["pos_rmse_m_mean"], 0.04)
+        self.assertEqual(merged["commit"], "new2222,old1111")
+
     def test_different_controllers_are_refused(self):
         a = self.write("a.json", pick_place_run(1, {"coffee_can": [trial(1, 0.05)]}, controller="iags"))
         b = self.write("b.json", pick_place_run(2, {"coffee_can": [trial(2, 0.04)]}, controller="px4"))
