@@ -229,8 +229,8 @@ def main(results):
     sb = load(results, "sim_bench.json")
     if sb:
         out.append("## Simulator (this machine)\n")
-        out.append("Medians of %d runs of %.0f s of lockstep hover (`flyaware_sim_bench`): real-time factor %.2f with "
-                   "the RGB-D camera rendering (%.2f ms per frame), %.2f without it (the baseline of the same run; "
+        out.append("Medians of %d runs of %.0f s of hover in process, 1 kHz physics (`flyaware_sim_bench`): real-time factor "
+                   "%.2f with the 30 Hz 640x480 RGB-D camera rendering headless (%.2f ms per frame), %.2f without it (the baseline of the same run; "
                    "ratio %.2f); physics %.1f us per step.\n" % (
                        sb["repetitions"], sb["sim_seconds"], sb["rtf"], sb["render_ms_per_frame"],
                        sb["baseline_rtf_camera_off"], sb["rtf_ratio_to_baseline"], sb["physics_us_per_step"]))
