@@ -35,9 +35,9 @@ def paired_line(base, ours, baseline):
     """Table IV's Pre + DOBm and Baseline rows compared per trial, paired by object and seed."""
     if not ours or not baseline:
         return ""
-    theirs = {(t.get("object"), t["seed"]): t for t in baseline["trials"]}
-    pairs = [(t, theirs[(t.get("object"), t["seed"])]) for t in ours["trials"]
-             if (t.get("object"), t["seed"]) in theirs and t.get("success") and theirs[(t.get("object"), t["seed"])].get("success")]
+    key = lambda t: (t.get("object"), t["seed"])
+    theirs = {key(t): t for t in baseline["trials"] if t.get("success")}
+    pairs = [(t, theirs[key(t)]) for t in ours["trials"] if t.get("success") and key(t) in theirs]
     if not pairs:
         return ""
     def wins(get):

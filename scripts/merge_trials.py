@@ -12,16 +12,16 @@ from trial_stats import ablation_summary, pick_place_summary
 
 
 def collect(runs, trials_of, replace):
-    """{(object, seed): trial} over the runs in order, each trial stamped with its run's commit;
-    None if a key comes twice without replace."""
+    """{(object, seed): trial} over the runs in input order, each trial stamped with its run's
+    commit; a later trial of a key takes the earlier one's place with replace, else it is an error."""
     kept = {}
     for r in runs:
         for obj, t in trials_of(r):
             if t.get("seed") is None:
-                return None
+                sys.exit("error: a trial of %s has no seed" % obj)
             key = (obj, t["seed"])
             if key in kept and not replace:
-                return None
+                sys.exit("error: %s has a seed twice: %d (--replace lets the later run win)" % key)
             kept[key] = dict(t, commit=t.get("commit", r["commit"]))
     return kept
 
@@ -42,19 +42,14 @@ def main(out_path, paths, replace=False):
               "merged_from": [r["seed"] for r in runs]}
     if first["experiment"] == "pick-place":
         kept = collect(runs, lambda r: ((name, t) for name, o in r["per_object"].items() for t in o["trials"]), replace)
-        if kept is None:
-            sys.exit("error: a trial without a seed, or an object with a seed twice (--replace to let later runs win)")
         per_object = {}
-        for (name, _), t in sorted(kept.items(), key=lambda kv: kv[0][1]):
+        for (name, _), t in kept.items():
             per_object.setdefault(name, []).append(t)
-        order = [n for r in runs for n in r["per_object"]]
-        per_object = {n: per_object[n] for n in dict.fromkeys(order) if n in per_object}
+        for trials in per_object.values():
+            trials.sort(key=lambda t: t["seed"])
         merged.update(pick_place_summary(per_object, first["controller"]))
     elif first["experiment"] == "ablation":
-        kept = collect(runs, lambda r: ((t.get("object"), t) for t in r["trials"]), replace)
-        if kept is None:
-            sys.exit("error: trials without a seed or with one twice (--replace to let later runs win)")
-        trials = [t for _, t in sorted(kept.items(), key=lambda kv: (str(kv[0][0]), kv[0][1]))]
+        trials = list(collect(runs, lambda r: ((t.get("object"), t) for t in r["trials"]), replace).values())
         merged.update(ablation_summary(trials, first["variant"], first["base"], first["controller"]))
     else:
         sys.exit("error: merge_trials.py merges pick-place and ablation results, not %s" % first["experiment"])

@@ -38,7 +38,9 @@ def run(script, *args):
                           capture_output=True, text=True, timeout=60)
 
 
-class MergeTrials(unittest.TestCase):
+class InTempDir(unittest.TestCase):
+    """Each test in a fresh directory of JSON inputs."""
+
     def setUp(self):
         self.tmp = tempfile.TemporaryDirectory()
         self.dir = self.tmp.name
@@ -51,6 +53,9 @@ class MergeTrials(unittest.TestCase):
         with open(path, "w") as f:
             json.dump(data, f)
         return path
+
+
+class MergeTrials(InTempDir):
 
     def test_two_seed_ranges_give_the_row_of_one_run(self):
         first = {"coffee_can": [trial(1, 0.05), trial(2, 0.04)], "coke_can": [trial(1, 0.06), trial(2, 0.07, success=False)]}
@@ -103,14 +108,7 @@ class MergeTrials(unittest.TestCase):
         self.assertIn("controller", proc.stderr)
 
 
-class MakeResults(unittest.TestCase):
-    def setUp(self):
-        self.tmp = tempfile.TemporaryDirectory()
-        self.dir = self.tmp.name
-
-    def tearDown(self):
-        self.tmp.cleanup()
-
+class MakeResults(InTempDir):
     def results(self):
         proc = run("make_results.py", self.dir)
         self.assertEqual(proc.returncode, 0, proc.stderr)
@@ -123,8 +121,7 @@ class MakeResults(unittest.TestCase):
                "att_rmse_rad": sum(t["att_rmse_rad"] for t in trials) / len(trials),
                "pos_max_m": max(t["pos_max_m"] for t in trials), "att_max_rad": max(t["att_max_rad"] for t in trials),
                "success_rate": 1.0, "trials": trials}
-        with open(os.path.join(self.dir, "ablation_%s_%s.json" % (base, variant)), "w") as f:
-            json.dump(row, f)
+        self.write("ablation_%s_%s.json" % (base, variant), row)
 
     def test_missing_experiments_are_listed_as_not_run(self):
         text = self.results()
@@ -159,8 +156,7 @@ class MakeResults(unittest.TestCase):
         margins = {"axis": "roll", "mu_peak": 0.877, "phase_margin_deg": 51.7, "crossover_rad_s": 87.5,
                    "frequency_range_rad_s": [1.0, 600.0], "axes": {"roll": axis},
                    "plant": {"K_m": 0.994, "tau_m_s": 0.0294, "delay_s": 0.002}}
-        with open(os.path.join(self.dir, "margins.json"), "w") as f:
-            json.dump(margins, f)
+        self.write("margins.json", margins)
         text = self.results()
         self.assertIn("| roll | 28.7 | 71.9 | inf | 3.50 | 0.877 at 20.0 | 51.7 at 87.5 |", text)
         self.assertIn("52.4 deg at 41.5 rad/s", text)
