@@ -20,6 +20,7 @@
     <arg name="initial_rotor_speed" value="$(arg initial_rotor_speed)"/>
   </include>
   <include file="$(find flyaware)/launch/onboard.launch">
+    <arg name="sim_lockstep" value="true"/>
     <arg name="presensing" value="false"/>
     <arg name="mode" value="iags"/>
     <arg name="prior_mass" value="$(arg prior_mass)"/>

@@ -21,6 +21,7 @@
   <arg name="extent_up" default="0.03"/>
   <arg name="half_width" default="0.1484"/>
   <arg name="object_height" default="0.0"/>
+  <arg name="aggregator_start_delay" default="0"/>  <!-- s: start the inertia aggregator this late (the repeatability test) -->
   <include file="$(find flyaware)/launch/sim.launch">
     <arg name="scene" value="scene_gate.xml"/>
     <arg name="object" value="$(arg object)"/>
@@ -33,6 +34,8 @@
     <arg name="initial_rotor_speed" value="$(arg initial_rotor_speed)"/>
   </include>
   <include file="$(find flyaware)/launch/onboard.launch">
+    <arg name="sim_lockstep" value="true"/>
+    <arg name="aggregator_launch_prefix" value="$(find flyaware)/scripts/start_after $(arg aggregator_start_delay)"/>
     <arg name="presensing" value="false"/>
     <arg name="lockstep" value="true"/>                   <!-- gate_probe answers every odometry sample -->
     <arg name="mode" value="$(arg mode)"/>

@@ -21,6 +21,7 @@
     <arg name="initial_rotor_speed" value="$(arg initial_rotor_speed)"/>
   </include>
   <include file="$(find flyaware)/launch/onboard.launch">
+    <arg name="sim_lockstep" value="true"/>
     <arg name="presensing" value="false"/>
     <arg name="mode" value="$(arg mode)"/>
     <arg name="inertia_topic" value="$(arg inertia_topic)"/>

@@ -27,6 +27,11 @@
        sample (from the mission, or another node that answers every sample) and the mission takes
        the pre-sensing answer at a fixed sim time; the same seed then gives the same run. -->
   <arg name="lockstep" default="false"/>
+  <!-- Under the simulator's lockstep (every simulated launch): the inertia aggregator waits for
+       the IMU, ESC and joint samples stamped before each odometry sample (they come on other
+       connections, so a loaded machine may deliver them after it). Off on the vehicle. -->
+  <arg name="sim_lockstep" default="false"/>
+  <arg name="aggregator_launch_prefix" default=""/>           <!-- e.g. a start delay (scripts/start_after), for tests -->
   <arg name="prior_delay" default="0.0"/>
   <arg name="input_timeout" default="1.0"/>               <!-- wall seconds the loops wait for an input of a sample -->                 <!-- take the ObjectEstimate this long after its frame (lockstep: the mission's presense_wait_s) -->
   <arg name="prompt" default="the red can of coffee beans"/>
@@ -64,7 +69,8 @@
     <param name="start_time_s" value="$(arg arm_start_time)"/>
     <param name="cycles" value="$(arg arm_cycles)"/>
   </node>
-  <node if="$(arg aggregator)" name="inertia_aggregator" pkg="flyaware" type="inertia_aggregator" output="screen" required="true">
+  <node if="$(arg aggregator)" name="inertia_aggregator" pkg="flyaware" type="inertia_aggregator" output="screen" required="true"
+        launch-prefix="$(arg aggregator_launch_prefix)">
     <param name="platform_file" value="$(arg platform_file)"/>
     <param name="prior_mass_kg" value="$(arg prior_mass)"/>
     <rosparam param="prior_size_m" subst_value="true">$(arg prior_size)</rosparam>
@@ -75,6 +81,8 @@
     <param name="thrust_coefficient" value="$(arg thrust_coefficient)"/>
     <param name="estimate_com_offset" value="$(arg estimate_com_offset)"/>
     <param name="prior_delay_s" value="$(arg prior_delay)"/>
+    <param name="wait_for_inputs" value="$(arg sim_lockstep)"/>
+    <param name="input_timeout_s" value="$(arg input_timeout)"/>
     <remap from="imu/data_raw" to="$(arg imu_topic)"/>
     <remap from="mocap/odom" to="$(arg odom_topic)"/>
   </node>

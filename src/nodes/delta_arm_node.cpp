@@ -55,12 +55,17 @@ class ArmNode {
 
  private:
   // A setpoint stamped ahead of the joint states takes effect at the first sample at or after
-  // its stamp (the same tick in every run); one stamped zero or in the past, at once.
+  // its stamp (the same tick in every run); one stamped zero at once, and one stamped at or before
+  // a sample already answered at once with a warning (a run that depends on when it came).
   void onSetpoint(const EndEffectorSetpoint& s) {
-    if (!s.header.stamp.isZero() && s.header.stamp > last_joint_stamp_)
+    if (!s.header.stamp.isZero() && s.header.stamp > last_joint_stamp_) {
       pending_[s.header.stamp] = s;
-    else
-      useSetpoint(s);
+      return;
+    }
+    if (!s.header.stamp.isZero())
+      ROS_WARN("delta_arm: setpoint for t = %.4f s came in late (t = %.4f s); used now",
+               s.header.stamp.toSec(), last_joint_stamp_.toSec());
+    useSetpoint(s);
   }
   void useSetpoint(const EndEffectorSetpoint& s) {
     external_p_ = Eigen::Vector3d(s.position_m.x, s.position_m.y, s.position_m.z);

@@ -117,6 +117,13 @@ class FlightNode {
 
   void onOdom(const nav_msgs::Odometry& m) {
     const ros::Time t = m.header.stamp;
+    if (answered_ && t <= last_t_) {
+      // A sample answered already (the simulator repeats its first tick until every node is
+      // up): the same answer again, the state untouched, so the number of repeats is no input.
+      if (t == last_t_)
+        pub_.publish(last_target_);
+      return;
+    }
     if (!readInputs(t))
       return;
     const auto& pp = m.pose.pose.position;
@@ -148,6 +155,7 @@ class FlightNode {
     target.orientation.z = out.q_des.z();
     target.thrust_n = out.thrust_n;
     pub_.publish(target);
+    last_target_ = target;
   }
 
   double mass_;
@@ -155,6 +163,7 @@ class FlightNode {
   HoverThrustEstimator hte_;
   bool use_hte_ = false;
   double last_thrust_n_ = 0.0;
+  AttitudeTarget last_target_;
   FlatReference ref_;
   bool have_ref_ = false;
   ros::Time last_t_, last_setpoint_;

@@ -2,9 +2,11 @@
 // On every odometry sample (100 Hz) it runs the DOB external force, grasp/release detection and
 // the DOBm mass observer (Eq. 4, started from the object prior, MoI scaled by Eq. 5), then
 // publishes MassEstimate and SystemInertia (Eq. 6-8, K_k of Eq. 14) stamped with that sample's
-// time. It uses IMU, ESC and joint data stamped before the sample, so runs are repeatable.
+// time. It uses IMU, ESC and joint data stamped before the sample; with ~wait_for_inputs (the
+// simulator's lockstep) it waits for all of them to have arrived, so runs are repeatable.
 // The prior comes from ~prior_* parameters or the latest ObjectEstimate on object_estimate.
 #include <nav_msgs/Odometry.h>
+#include <ros/callback_queue.h>
 #include <ros/ros.h>
 #include <sensor_msgs/Imu.h>
 #include <sensor_msgs/JointState.h>
@@ -100,19 +102,22 @@ class Aggregator {
     cp.mass_kg = platform.mass_kg;
     calibrator_.emplace(cp, fp.thrust_coefficient);
     readPrior(pnh);
+    pnh.param("wait_for_inputs", wait_for_inputs_, false);
+    pnh.param("input_timeout_s", input_timeout_s_, 1.0);
+    if (!(input_timeout_s_ > 0.0)) {
+      ROS_FATAL("inertia_aggregator: ~input_timeout_s must be positive");
+      ros::shutdown();
+    }
     const auto nodelay = ros::TransportHints().tcpNoDelay();
     mass_pub_ = nh.advertise<MassEstimate>("mass_estimate", 20);
     inertia_pub_ = nh.advertise<SystemInertia>("system_inertia", 20);
     marker_pub_ = nh.advertise<visualization_msgs::Marker>("system_inertia/com_marker", 5);
-    imu_sub_ = nh.subscribe<sensor_msgs::Imu>(
-        "imu/data_raw", 50, [this](const sensor_msgs::ImuConstPtr& m) { imu_q_.push_back(*m); }, {},
-        nodelay);
-    esc_sub_ = nh.subscribe<MotorSpeeds>(
-        "esc/rotor_speeds", 50, [this](const MotorSpeedsConstPtr& m) { esc_q_.push_back(*m); }, {},
-        nodelay);
-    joint_sub_ = nh.subscribe<sensor_msgs::JointState>(
-        "joint_states", 20,
-        [this](const sensor_msgs::JointStateConstPtr& m) { joint_q_.push_back(*m); }, {}, nodelay);
+    // The sensor streams on a queue of their own, read when an odometry sample is answered (and
+    // waited for there with ~wait_for_inputs).
+    imu_sub_ = subscribeInput<sensor_msgs::Imu>(nh, "imu/data_raw", 50, &imu_q_, &imu_watch_);
+    esc_sub_ = subscribeInput<MotorSpeeds>(nh, "esc/rotor_speeds", 50, &esc_q_, &esc_watch_);
+    joint_sub_ =
+        subscribeInput<sensor_msgs::JointState>(nh, "joint_states", 20, &joint_q_, &joint_watch_);
     // ~prior_delay_s > 0: the estimate is taken that long after its frame's stamp, not on arrival
     // (the mission takes it presense_wait_s after its request: the same sample in every run).
     pnh.param("prior_delay_s", prior_delay_s_, 0.0);
@@ -134,6 +139,40 @@ class Aggregator {
   }
 
  private:
+  template <typename Msg>
+  ros::Subscriber subscribeInput(ros::NodeHandle& nh, const std::string& topic, int queue,
+                                 std::deque<Msg>* q, StreamWatch* watch) {
+    ros::SubscribeOptions o = ros::SubscribeOptions::create<Msg>(
+        topic, queue,
+        [q, watch](const boost::shared_ptr<const Msg>& m) {
+          q->push_back(*m);
+          watch->saw(m->header.stamp);
+        },
+        ros::VoidPtr(), &input_queue_);
+    o.transport_hints = ros::TransportHints().tcpNoDelay();
+    return nh.subscribe(o);
+  }
+
+  // The sensor samples that came in; with ~wait_for_inputs, once all of those stamped before t
+  // have (nothing comes before the first odometry sample, the simulator's first tick).
+  void readInputs(const ros::Time& t) {
+    input_queue_.callAvailable();
+    if (!wait_for_inputs_ || !have_odom_)
+      return;
+    const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(input_timeout_s_);
+    while (ros::ok() && !(imu_watch_.completeBefore(t) && esc_watch_.completeBefore(t) &&
+                          joint_watch_.completeBefore(t))) {
+      if (ros::WallTime::now() > deadline) {
+        ROS_WARN_THROTTLE(1.0,
+                          "inertia_aggregator: IMU, ESC or joint samples before t = %.3f s "
+                          "missing; using the latest",
+                          t.toSec());
+        return;
+      }
+      input_queue_.callAvailable(ros::WallDuration(0.0005));
+    }
+  }
+
   void readPrior(ros::NodeHandle& pnh) {
     double m = 0.0;
     if (!pnh.getParam("prior_mass_kg", m) || !(m > 0.0))
@@ -183,8 +222,18 @@ class Aggregator {
 
   void onOdom(const nav_msgs::Odometry& odom) {
     const ros::Time t = odom.header.stamp;
+    if (have_odom_ && t <= last_t_) {
+      // A sample answered already (the simulator repeats its first tick until every node is
+      // up): the same answer again, the state untouched, so the number of repeats is no input.
+      if (t == last_t_ && have_last_) {
+        mass_pub_.publish(last_mass_);
+        inertia_pub_.publish(last_);
+      }
+      return;
+    }
     applyDue(pending_calibrate_, t, [this](bool on) { calibrate_thrust_ = on; });
     applyDue(pending_objects_, t, [this](const ObjectEstimate& o) { onObject(o); });
+    readInputs(t);
     absorbBefore(imu_q_, t, &imu_);
     absorbBefore(esc_q_, t, &esc_);
     absorbBefore(joint_q_, t, &joints_);
@@ -238,6 +287,7 @@ class Aggregator {
     if (!inputs_valid)
       ROS_WARN_THROTTLE(1.0, "inertia_aggregator: missing or invalid input; holding the estimate");
     last_t_ = t;
+    have_odom_ = true;
     publish(t, inputs_valid);
   }
 
@@ -264,6 +314,7 @@ class Aggregator {
     me.converged = holding && t.toSec() - adapt_start_ > 5.0 * platform_.mass_kg / 10.0;
     me.inputs_valid = inputs_valid;
     mass_pub_.publish(me);
+    last_mass_ = me;
 
     Eigen::Vector3d theta = Eigen::Vector3d::Constant(0.5);
     if (joints_ && joints_->position.size() >= 3)
@@ -363,8 +414,13 @@ class Aggregator {
   std::optional<sensor_msgs::Imu> imu_;
   std::optional<MotorSpeeds> esc_;
   std::optional<sensor_msgs::JointState> joints_;
+  StreamWatch imu_watch_, esc_watch_, joint_watch_;
+  ros::CallbackQueue input_queue_;
+  bool wait_for_inputs_ = false, have_odom_ = false;
+  double input_timeout_s_ = 1.0;
   ros::Time last_t_;
   SystemInertia last_;
+  MassEstimate last_mass_;
   ros::Publisher mass_pub_, inertia_pub_, marker_pub_;
   ros::Subscriber imu_sub_, esc_sub_, joint_sub_, object_sub_, odom_sub_, calibrate_sub_,
       calibrate_cmd_sub_;

@@ -116,14 +116,17 @@ class Mission {
         ros::VoidPtr(), &input_queue_);
     mo.transport_hints = nodelay;
     mass_sub_ = nh.subscribe(mo);
-    joint_sub_ = nh.subscribe<sensor_msgs::JointState>(
+    ros::SubscribeOptions jo = ros::SubscribeOptions::create<sensor_msgs::JointState>(
         "joint_states", 20,
         [this](const sensor_msgs::JointStateConstPtr& m) {
           joint_q_.push_back(*m);
+          joint_watch_.saw(m->header.stamp);
           while (joint_q_.size() > 50)
             joint_q_.pop_front();
         },
-        {}, nodelay);
+        ros::VoidPtr(), &input_queue_);
+    jo.transport_hints = nodelay;
+    joint_sub_ = nh.subscribe(jo);
     odom_sub_ = nh.subscribe("mocap/odom", 20, &Mission::onOdom, this, nodelay);
   }
 
@@ -133,8 +136,15 @@ class Mission {
     const ros::Time t = m.header.stamp;
     if ((have_odom_ && t < last_odom_) || (wait_for_start_ && !started_))
       return;
+    if (have_odom_ && t == last_odom_) {
+      // A sample stepped already (the simulator repeats its first tick until every node is up):
+      // the same setpoint again, the state untouched, so the number of repeats is no input.
+      if (last_sp_.header.stamp == t)
+        setpoint_pub_.publish(last_sp_);
+      return;
+    }
     readMassEstimates(t);
-    absorbBefore(joint_q_, t, &joints_);
+    readJoints(t);
     p_ = Eigen::Vector3d(m.pose.pose.position.x, m.pose.pose.position.y, m.pose.pose.position.z);
     const auto& q = m.pose.pose.orientation;
     q_ = Eigen::Quaterniond(q.w, q.x, q.y, q.z);
@@ -166,6 +176,23 @@ class Mission {
       grasp_state_ = mass_->grasp_state;
       external_force_z_ = mass_->external_force_n.z;
     }
+  }
+
+  // The joint states stamped before t; in lockstep all of them (they come on another connection
+  // than the odometry, so may be read after it: see StreamWatch).
+  void readJoints(const ros::Time& t) {
+    const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(input_timeout_s_);
+    input_queue_.callAvailable();
+    while (lockstep_ && have_odom_ && last_odom_ < t && !joint_watch_.completeBefore(t) &&
+           ros::ok()) {
+      if (ros::WallTime::now() > deadline) {
+        ROS_WARN_THROTTLE(1.0, "mission: no joint state before t = %.3f s; using the latest",
+                          t.toSec());
+        break;
+      }
+      input_queue_.callAvailable(ros::WallDuration(0.0005));
+    }
+    absorbBefore(joint_q_, t, &joints_);
   }
 
   double now() const { return now_; }
@@ -388,6 +415,7 @@ class Mission {
     sp.acceleration_m_s2.y = s.a.y();
     sp.acceleration_m_s2.z = s.a.z();
     setpoint_pub_.publish(sp);
+    last_sp_ = sp;
     if (++ticks_ % 10 == 0) {
       publishStatus();
       // The flown trajectory, for rviz.
@@ -453,6 +481,8 @@ class Mission {
   Eigen::Quaterniond q_ = Eigen::Quaterniond::Identity();
   std::deque<sensor_msgs::JointState> joint_q_;
   std::optional<sensor_msgs::JointState> joints_;
+  StreamWatch joint_watch_;
+  TrajectorySetpoint last_sp_;
 };
 
 }  // namespace

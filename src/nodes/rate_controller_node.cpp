@@ -59,6 +59,13 @@ class RateNode {
  private:
   void onImu(const sensor_msgs::Imu& imu) {
     const ros::Time t = imu.header.stamp;
+    if (have_answered_ && t <= last_t_) {
+      // A sample answered already (the simulator repeats its first tick until every node is
+      // up): the same answer again, the state untouched, so the number of repeats is no input.
+      if (t == last_t_)
+        motor_pub_.publish(last_cmd_);
+      return;
+    }
     // The first tick may use odometry stamped at it (the simulator holds tick 0 until answered).
     have_odom_ |= absorbBefore(odom_q_, t, &odom_, !have_answered_);
     if (!have_odom_)
@@ -73,21 +80,24 @@ class RateNode {
       const bool target_ok = have_target_ && target_.header.stamp >= expected;
       const bool inertia_ok =
           !wait_for_inertia_ || (have_inertia_ && inertia_.header.stamp >= expected);
-      if ((target_ok && inertia_ok) || ros::WallTime::now() > deadline)
+      if (target_ok && inertia_ok)
         break;
-      // Before the first target the flight loop is not up: leave the tick unanswered (lockstep
-      // repeats it) rather than wait here and fall behind the repeats.
-      if (!have_target_ && ros::WallTime::now() > deadline - ros::WallDuration(target_timeout_s_) +
-                                                      ros::WallDuration(0.01))
+      // Before the first answer the flight loop or the aggregator is not up: leave the tick
+      // unanswered (lockstep repeats it) rather than wait here and fall behind the repeats, or
+      // answer it without an input that every later run would have.
+      if (!have_answered_ && ros::WallTime::now() > deadline -
+                                                        ros::WallDuration(target_timeout_s_) +
+                                                        ros::WallDuration(0.01))
+        return;
+      if (ros::WallTime::now() > deadline) {
+        ROS_WARN_THROTTLE(1.0, "rate_controller: no %s for t = %.3f s; using the latest",
+                          target_ok ? "SystemInertia" : "attitude target", expected.toSec());
         break;
+      }
       target_queue_.callAvailable(ros::WallDuration(0.0005));
     }
     if (!have_target_)
       return;
-    if (target_.header.stamp < expected) {
-      ROS_WARN_THROTTLE(1.0, "rate_controller: no attitude target for t = %.3f s; using the latest",
-                        expected.toSec());
-    }
     const double dt = have_answered_ ? (t - last_t_).toSec() : 0.002;
     last_t_ = t;
     const auto& o = odom_.pose.pose.orientation;
@@ -107,6 +117,7 @@ class RateNode {
     cmd.header.stamp = t;
     cmd.speed_rad_s.assign(out.speed_rad_s.begin(), out.speed_rad_s.end());
     motor_pub_.publish(cmd);
+    last_cmd_ = cmd;
     have_answered_ = true;
 
     RateControllerStatus st;
@@ -137,6 +148,7 @@ class RateNode {
   nav_msgs::Odometry odom_;
   SystemInertia inertia_;
   AttitudeTarget target_;
+  MotorCommand last_cmd_;
   bool have_answered_ = false, have_target_ = false, have_odom_ = false, have_inertia_ = false;
   bool wait_for_inertia_ = false;
   ros::Time last_t_;

@@ -43,4 +43,36 @@ void applyDue(Map& pending, const ros::Time& t, Use use) {
   }
 }
 
+/// The arrival of a periodic stream (IMU, ESC, joint states) that a lockstep node reads by
+/// stamp beside the sample it answers. Messages of one connection arrive in order, but those of
+/// two connections need not: the odometry of tick k can be read before the IMU sample of tick
+/// k-1 when the node was not scheduled in between. So before using "the stream's data stamped
+/// before t" a node waits until completeBefore(t): one message stamped at or after t has come,
+/// or the last one has and the next (the last spacing on) is not due before t.
+class StreamWatch {
+ public:
+  void saw(const ros::Time& stamp) {
+    if (any_ && stamp > last_)
+      period_ = stamp - last_;
+    if (!any_ || stamp > last_)
+      last_ = stamp;
+    any_ = true;
+  }
+  bool completeBefore(const ros::Time& t) const {
+    if (!any_)
+      return false;
+    if (last_ >= t)
+      return true;
+    // The next one is due at last + period; a microsecond of slack absorbs the nanosecond
+    // rounding of simulated stamps (the wait is for the lockstep, whose periods are exact).
+    return period_ > ros::Duration(0) && last_ + period_ + ros::Duration(0, 1000) >= t;
+  }
+  bool any() const { return any_; }
+
+ private:
+  bool any_ = false;
+  ros::Time last_;
+  ros::Duration period_;
+};
+
 }  // namespace flyaware

@@ -199,8 +199,11 @@ class SimNode {
         // Not every participant is up yet: repeat the first tick's data so that one joining
         // late starts from the same tick with the same data.
         clock_pub_.publish(last_clock_);
+        esc_pub_.publish(last_esc_);
         if (last_joints_.header.stamp == stamp_)
           joint_pub_.publish(last_joints_);
+        if (last_gt_inertia_.header.stamp == stamp_)
+          gt_inertia_pub_.publish(last_gt_inertia_);
         if (last_mocap_.header.stamp == stamp_)
           mocap_pub_.publish(last_mocap_);
         imu_pub_.publish(last_imu_);
@@ -231,6 +234,7 @@ class SimNode {
     const std::array<double, 4> w = sim_->rotorTelemetry();
     esc.speed_rad_s.assign(w.begin(), w.end());
     esc_pub_.publish(esc);
+    last_esc_ = esc;
     if (sim_->tick() % 5 == 0)
       publish100Hz();
     if (sim_->mocapDue())
@@ -287,6 +291,7 @@ class SimNode {
     si.clamped = k.clamped;
     si.object_mass_kg = g.system_mass_kg - platform_.mass_kg;
     gt_inertia_pub_.publish(si);
+    last_gt_inertia_ = si;
 
     geometry_msgs::PoseStamped obj;
     obj.header = odom.header;
@@ -411,6 +416,8 @@ class SimNode {
   sensor_msgs::Imu last_imu_;
   nav_msgs::Odometry last_mocap_;
   sensor_msgs::JointState last_joints_;
+  MotorSpeeds last_esc_;
+  SystemInertia last_gt_inertia_;
   bool started_ = false;
   std::map<ros::Time, bool> pending_suction_;
   bool have_command_ = false, suction_on_ = false, lockstep_servo_ = false, have_servo_ = false;
