@@ -1,8 +1,10 @@
 """INTERFACES.md: the same seed gives the same numbers. Runs two closed-loop experiments twice
-each, the two runs side by side (so each loads the machine while the other runs), and asserts
-that their JSON results are equal to the last bit: the grasp mission (Table III protocol on the
-coffee can: pre-sensing, grasp, adaptation) and Task 2 (the gate with wind). Needs the build the
-test runs in (FLYAWARE_BUILD_DIR is passed on)."""
+each, the two runs side by side (so each loads the machine while the other runs), the second
+with the inertia aggregator started 3 s late (as a node comes up late on a loaded machine: the
+simulator's first tick must wait for it, not go on without it), and asserts that their JSON
+results are equal to the last bit: the grasp mission (Table III protocol on the coffee can:
+pre-sensing, grasp, adaptation) and Task 2 (the gate with wind). Needs the build the test runs
+in (FLYAWARE_BUILD_DIR is passed on)."""
 import json
 import os
 import subprocess
@@ -12,16 +14,21 @@ ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 EXPERIMENT = os.path.join(ROOT, "scripts", "experiment")
 
 
+LATE = ["--launch-arg", "aggregator_start_delay:=3"]
+
+
 def run_twice(*args):
-    """The experiment twice at once; both parsed results."""
-    procs = [subprocess.Popen([EXPERIMENT] + list(args), stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                              text=True) for _ in range(2)]
+    """The experiment twice at once, the second with the aggregator late; both parsed results
+    (the second without the launch argument it lists)."""
+    procs = [subprocess.Popen([EXPERIMENT] + list(args) + extra, stdout=subprocess.PIPE,
+                              stderr=subprocess.PIPE, text=True) for extra in ([], LATE)]
     outs = []
     for p in procs:
         out, err = p.communicate(timeout=600)
         if p.returncode != 0:
             raise AssertionError("%s failed (%d): %s" % (" ".join(args), p.returncode, err[-2000:]))
         outs.append(json.loads(out))
+    assert outs[1].pop("launch_args") == {"aggregator_start_delay": "3"}
     return outs
 
 
