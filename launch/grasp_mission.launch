@@ -55,7 +55,10 @@
     <arg name="thrust_coefficient" value="$(arg thrust_coefficient)"/>
     <arg name="backend" value="$(arg backend)"/>
     <arg name="lockstep" value="true"/>
-    <arg name="prior_delay" value="0.6"/>                 <!-- past the mission's presense_wait_s (0.5 s) -->
+    <!-- The ObjectEstimate is taken this long after its frame: past the mission's presense_wait_s
+         (0.5 s, where it holds the simulator for the answer), with a second of slack for its
+         copy on the aggregator's connection on a loaded machine (the grasp is seconds later). -->
+    <arg name="prior_delay" value="1.5"/>
     <arg name="input_timeout" value="15.0"/>              <!-- the mission holds the simulator while pre-sensing finishes -->
   </include>
   <node name="mission" pkg="flyaware" type="mission" output="screen" required="true">

@@ -99,10 +99,13 @@ class PresensingNode {
     }
     estimate_pub_ = nh.advertise<ObjectEstimate>("object_estimate", 2, true);
     marker_pub_ = nh.advertise<visualization_msgs::MarkerArray>("object_markers", 2, true);
-    // Queues long enough that no frame is dropped while the simulator runs ahead of a request.
-    color_sub_ = nh.subscribe("camera/color/image_raw", 10, &PresensingNode::onColor, this);
-    depth_sub_ =
-        nh.subscribe("camera/aligned_depth_to_color/image_raw", 10, &PresensingNode::onDepth, this);
+    // Queues long enough that no frame is dropped while the simulator runs ahead of a request
+    // (1 s of frames, as the history: only a node starved that long drops one, and selectFrame
+    // reports it).
+    color_sub_ = nh.subscribe("camera/color/image_raw", static_cast<uint32_t>(kFrameHistory),
+                              &PresensingNode::onColor, this);
+    depth_sub_ = nh.subscribe("camera/aligned_depth_to_color/image_raw",
+                              static_cast<uint32_t>(kFrameHistory), &PresensingNode::onDepth, this);
     info_sub_ = nh.subscribe("camera/color/camera_info", 2, &PresensingNode::onInfo, this);
     prompt_sub_ = pnh.subscribe<std_msgs::String>(
         "prompt", 2, [this](const std_msgs::StringConstPtr& m) { publish(run(m->data)); });
@@ -161,12 +164,37 @@ class PresensingNode {
         }
         return false;
       };
-      if (frame_cv_.wait_for(l, std::chrono::duration<double>(frame_timeout_s_), first_after))
+      if (frame_cv_.wait_for(l, std::chrono::duration<double>(frame_timeout_s_), first_after)) {
+        warnIfDropped(t, found.first->header.stamp);
         return found;
+      }
       ROS_WARN("presensing: no RGB-D pair at or after t = %.3f s within %.1f s; using the latest",
                t.toSec(), frame_timeout_s_);
     }
     return {color_, depth_};
+  }
+
+  // The pair taken for t should be the first after it; if the colour frames before it show a
+  // gap (a frame of the pair was dropped: the node fell behind), a later one was taken, and the
+  // run depends on the machine's load: say so (a lockstep stall for the experiment probes).
+  void warnIfDropped(const ros::Time& t, const ros::Time& taken) const {
+    ros::Time before;
+    double period = 0.0;
+    for (std::size_t i = 0; i < colors_.size(); ++i) {
+      const ros::Time s = colors_[i]->header.stamp;
+      if (i > 0) {
+        const double d = (s - colors_[i - 1]->header.stamp).toSec();
+        if (d > 0.0 && (period == 0.0 || d < period))
+          period = d;
+      }
+      if (s < t)
+        before = s;
+    }
+    if (period > 0.0 && !before.isZero() && (taken - before).toSec() > 1.5 * period)
+      ROS_WARN(
+          "presensing: the RGB-D pair after t = %.3f s was dropped (the node fell behind); "
+          "took the one at t = %.3f s, a frame that came in late",
+          t.toSec(), taken.toSec());
   }
 
   void maybeAuto() {
