@@ -14,6 +14,7 @@
   <arg name="mask_server_url" default=""/>                 <!-- a Grounded-SAM-style server (mask_client.h); "" = classical -->
   <arg name="config_file" default="$(find flyaware)/config/presensing.yaml"/>
   <arg name="knowledge_base_file" default="$(find flyaware)/config/knowledge_base.yaml"/>
+  <arg name="launch_prefix" default=""/>                    <!-- the presensing node's (e.g. a start delay, for tests) -->
 
   <node name="physical_prior_server" pkg="flyaware" type="physical_prior_server" output="screen" required="true">
     <param name="backend" value="$(arg backend)"/>
@@ -25,7 +26,8 @@
     <param name="timeout_s" value="$(arg timeout_s)"/>
     <param name="retries" value="$(arg retries)"/>
   </node>
-  <node name="presensing" pkg="flyaware" type="presensing" output="screen" required="true">
+  <node name="presensing" pkg="flyaware" type="presensing" output="screen" required="true"
+        launch-prefix="$(arg launch_prefix)">
     <param name="config_file" value="$(arg config_file)"/>
     <param name="knowledge_base_file" value="$(arg knowledge_base_file)"/>
     <param name="prompt" value="$(arg prompt)"/>

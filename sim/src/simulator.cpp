@@ -157,6 +157,7 @@ struct Simulator::Impl {
   std::vector<float> depth_buf, depth_m;
   bool captured = false;  // a capture awaits rendering
   double capture_time = 0.0;
+  std::uint64_t capture_noise = 0;  // the captured frame's offset into the noise tables
   Eigen::Isometry3d T_world_optical = Eigen::Isometry3d::Identity(),
                     T_base_optical = Eigen::Isometry3d::Identity();
 
@@ -780,6 +781,9 @@ bool Simulator::captureCamera() {
   if (!s.renderer)
     return false;
   s.renderer->capture(s.m, s.d, s.camera);
+  // The noise offset is drawn here, on the stepping thread, once per camera frame due (see
+  // skipCameraFrame): frame n gets the n-th draw whether or not earlier frames were rendered.
+  s.capture_noise = s.cfg.noise ? s.camera_rng() : 0;
   // MuJoCo cameras look along -z with y up; the optical frame is x right, y down, z forward.
   const Eigen::Matrix3d flip = Eigen::Vector3d(1.0, -1.0, -1.0).asDiagonal();
   s.capture_time = s.d->time;
@@ -791,6 +795,12 @@ bool Simulator::captureCamera() {
   s.T_base_optical = T_world_base.inverse() * s.T_world_optical;
   s.captured = true;
   return true;
+}
+
+void Simulator::skipCameraFrame() {
+  Impl& s = *impl_;
+  if (s.renderer && s.cfg.noise)
+    s.camera_rng.discard(1);
 }
 
 Result<RgbdFrame> Simulator::renderCaptured() {
@@ -826,7 +836,7 @@ Result<RgbdFrame> Simulator::renderCaptured() {
   }
   // Noise from the tables, read sequentially from a fresh offset per frame (cache friendly).
   const std::size_t mask = s.normal_table.size() - 1;
-  std::size_t k = s.cfg.noise ? (s.camera_rng() & mask) : 0;
+  std::size_t k = s.cfg.noise ? (s.capture_noise & mask) : 0;
   const float sigma1 = s.cfg.noise ? static_cast<float>(cp.depth_sigma_at_1m_m) : 0.0f;
   const float edge_p = s.cfg.noise ? static_cast<float>(cp.edge_invalid_probability) : 0.0f;
   const float zmin = static_cast<float>(cp.min_depth_m), zmax = static_cast<float>(cp.max_depth_m);

@@ -1,7 +1,8 @@
 """INTERFACES.md: the same seed gives the same numbers. Runs two closed-loop experiments twice
 each, the two runs side by side (so each loads the machine while the other runs), the second
-with the inertia aggregator started 3 s late (as a node comes up late on a loaded machine: the
-simulator's first tick must wait for it, not go on without it), and asserts that their JSON
+with the inertia aggregator (and in the mission pre-sensing too) started 3 s late, as a node
+comes up late on a loaded machine: the simulator's first tick must wait for the aggregator, and
+the camera frames nobody watched yet must not change the later ones. It asserts that their JSON
 results are equal to the last bit: the grasp mission (Table III protocol on the coffee can:
 pre-sensing, grasp, adaptation) and Task 2 (the gate with wind). Needs the build the test runs
 in (FLYAWARE_BUILD_DIR is passed on)."""
@@ -14,21 +15,20 @@ ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 EXPERIMENT = os.path.join(ROOT, "scripts", "experiment")
 
 
-LATE = ["--launch-arg", "aggregator_start_delay:=3"]
-
-
-def run_twice(*args):
-    """The experiment twice at once, the second with the aggregator late; both parsed results
-    (the second without the launch argument it lists)."""
-    procs = [subprocess.Popen([EXPERIMENT] + list(args) + extra, stdout=subprocess.PIPE,
-                              stderr=subprocess.PIPE, text=True) for extra in ([], LATE)]
+def run_twice(args, late):
+    """The experiment twice at once, the second with the nodes `late` started 3 s late; both
+    parsed results (the second without the launch arguments it lists)."""
+    delays = {"%s_start_delay" % node: "3" for node in late}
+    extra = [a for name, value in delays.items() for a in ("--launch-arg", "%s:=%s" % (name, value))]
+    procs = [subprocess.Popen([EXPERIMENT] + list(args) + e, stdout=subprocess.PIPE,
+                              stderr=subprocess.PIPE, text=True) for e in ([], extra)]
     outs = []
     for p in procs:
         out, err = p.communicate(timeout=600)
         if p.returncode != 0:
             raise AssertionError("%s failed (%d): %s" % (" ".join(args), p.returncode, err[-2000:]))
         outs.append(json.loads(out))
-    assert outs[1].pop("launch_args") == {"aggregator_start_delay": "3"}
+    assert outs[1].pop("launch_args") == delays
     return outs
 
 
@@ -42,12 +42,13 @@ class RepeatableTest(unittest.TestCase):
         self.assertEqual(a, b)
 
     def test_grasp_mission_is_repeatable(self):
-        a, b = run_twice("inertia", "--object", "coffee_can", "--seed", "3")
+        a, b = run_twice(["inertia", "--object", "coffee_can", "--seed", "3"],
+                         late=["aggregator", "presensing"])
         self.assertSameRun(a, b)
         self.assertLess(abs(a["final"]["mass"]), 0.01)  # it did adapt: a real run, not an empty one
 
     def test_gate_wind_is_repeatable(self):
-        a, b = run_twice("gate-wind", "--controller", "iags", "--seed", "2")
+        a, b = run_twice(["gate-wind", "--controller", "iags", "--seed", "2"], late=["aggregator"])
         self.assertSameRun(a, b)
         self.assertTrue(a["passed_gate"])
 

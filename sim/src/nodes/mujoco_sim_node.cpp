@@ -336,8 +336,10 @@ class SimNode {
   }
 
   void publishCamera() {
-    if (color_pub_.getNumSubscribers() + depth_pub_.getNumSubscribers() == 0)
-      return;  // save the render
+    if (color_pub_.getNumSubscribers() + depth_pub_.getNumSubscribers() == 0) {
+      sim_->skipCameraFrame();  // save the render, not the frame's noise draw
+      return;
+    }
     if (!render_thread_.joinable()) {
       sim_->captureCamera();
       publishFrame(stamp_);

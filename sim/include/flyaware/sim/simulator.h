@@ -128,6 +128,9 @@ class Simulator {
   /// again only after the previous renderCaptured() returned.
   bool captureCamera();
   Result<RgbdFrame> renderCaptured();
+  /// A camera frame due but not rendered (nobody listens yet): its noise draw is spent all the
+  /// same, so the frames after it get the same noise in every run however late a viewer joins.
+  void skipCameraFrame();
   /// Hands the GL context to another thread (EGL only): release on the creating thread, then
   /// acquire on the rendering thread. False when the backend cannot move (OSMesa).
   bool releaseRenderContext();
