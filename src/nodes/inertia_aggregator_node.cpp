@@ -159,18 +159,15 @@ class Aggregator {
     input_queue_.callAvailable();
     if (!wait_for_inputs_ || !have_odom_)
       return;
-    const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(input_timeout_s_);
-    while (ros::ok() && !(imu_watch_.completeBefore(t) && esc_watch_.completeBefore(t) &&
-                          joint_watch_.completeBefore(t))) {
-      if (ros::WallTime::now() > deadline) {
-        ROS_WARN_THROTTLE(1.0,
-                          "inertia_aggregator: IMU, ESC or joint samples before t = %.3f s "
-                          "missing; using the latest",
-                          t.toSec());
-        return;
-      }
-      input_queue_.callAvailable(ros::WallDuration(0.0005));
-    }
+    const auto complete = [&] {
+      return imu_watch_.completeBefore(t) && esc_watch_.completeBefore(t) &&
+             joint_watch_.completeBefore(t);
+    };
+    if (!serveUntil(input_queue_, input_timeout_s_, complete))
+      ROS_WARN_THROTTLE(1.0,
+                        "inertia_aggregator: IMU, ESC or joint samples before t = %.3f s "
+                        "missing; using the latest",
+                        t.toSec());
   }
 
   void readPrior(ros::NodeHandle& pnh) {

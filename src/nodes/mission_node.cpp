@@ -134,15 +134,15 @@ class Mission {
   // One step per odometry sample, on its stamp.
   void onOdom(const nav_msgs::Odometry& m) {
     const ros::Time t = m.header.stamp;
-    if ((have_odom_ && t < last_odom_) || (wait_for_start_ && !started_))
-      return;
-    if (have_odom_ && t == last_odom_) {
+    if (have_odom_ && t <= last_odom_) {
       // A sample stepped already (the simulator repeats its first tick until every node is up):
       // the same setpoint again, the state untouched, so the number of repeats is no input.
-      if (last_sp_.header.stamp == t)
+      if (t == last_odom_ && last_sp_.header.stamp == t)
         setpoint_pub_.publish(last_sp_);
       return;
     }
+    if (wait_for_start_ && !started_)
+      return;
     readMassEstimates(t);
     readJoints(t);
     p_ = Eigen::Vector3d(m.pose.pose.position.x, m.pose.pose.position.y, m.pose.pose.position.z);
@@ -157,20 +157,14 @@ class Mission {
   // The estimates stamped before t; in lockstep the one of the previous sample is waited for
   // (the aggregator answered it before the simulator moved on, so it is on its way).
   void readMassEstimates(const ros::Time& t) {
-    const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(input_timeout_s_);
     input_queue_.callAvailable();
-    while (lockstep_ && have_odom_ && last_odom_ < t &&
-           (!mass_ || mass_->header.stamp < last_odom_) && ros::ok()) {
+    const auto in = [&] {
       absorbBefore(mass_q_, t, &mass_);
-      if (mass_ && mass_->header.stamp >= last_odom_)
-        break;
-      if (ros::WallTime::now() > deadline) {
-        ROS_WARN_THROTTLE(1.0, "mission: no MassEstimate for t = %.3f s; using the latest",
-                          last_odom_.toSec());
-        break;
-      }
-      input_queue_.callAvailable(ros::WallDuration(0.0005));
-    }
+      return mass_ && mass_->header.stamp >= last_odom_;
+    };
+    if (lockstep_ && have_odom_ && !serveUntil(input_queue_, input_timeout_s_, in))
+      ROS_WARN_THROTTLE(1.0, "mission: no MassEstimate for t = %.3f s; using the latest",
+                        last_odom_.toSec());
     absorbBefore(mass_q_, t, &mass_);
     if (mass_) {
       grasp_state_ = mass_->grasp_state;
@@ -181,17 +175,11 @@ class Mission {
   // The joint states stamped before t; in lockstep all of them (they come on another connection
   // than the odometry, so may be read after it: see StreamWatch).
   void readJoints(const ros::Time& t) {
-    const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(input_timeout_s_);
     input_queue_.callAvailable();
-    while (lockstep_ && have_odom_ && last_odom_ < t && !joint_watch_.completeBefore(t) &&
-           ros::ok()) {
-      if (ros::WallTime::now() > deadline) {
-        ROS_WARN_THROTTLE(1.0, "mission: no joint state before t = %.3f s; using the latest",
-                          t.toSec());
-        break;
-      }
-      input_queue_.callAvailable(ros::WallDuration(0.0005));
-    }
+    const auto in = [&] { return joint_watch_.completeBefore(t); };
+    if (lockstep_ && have_odom_ && !serveUntil(input_queue_, input_timeout_s_, in))
+      ROS_WARN_THROTTLE(1.0, "mission: no joint state before t = %.3f s; using the latest",
+                        t.toSec());
     absorbBefore(joint_q_, t, &joints_);
   }
 

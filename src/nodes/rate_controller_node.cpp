@@ -73,6 +73,7 @@ class RateNode {
     // The attitude target of the latest odometry used: wait for it.
     const ros::Time expected = odom_.header.stamp;
     const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(target_timeout_s_);
+    const ros::WallTime first_answer_deadline = ros::WallTime::now() + ros::WallDuration(0.01);
     while (ros::ok()) {
       have_target_ |= absorbBefore(target_q_, expected, &target_, true);
       have_inertia_ |=
@@ -85,9 +86,7 @@ class RateNode {
       // Before the first answer the flight loop or the aggregator is not up: leave the tick
       // unanswered (lockstep repeats it) rather than wait here and fall behind the repeats, or
       // answer it without an input that every later run would have.
-      if (!have_answered_ && ros::WallTime::now() > deadline -
-                                                        ros::WallDuration(target_timeout_s_) +
-                                                        ros::WallDuration(0.01))
+      if (!have_answered_ && ros::WallTime::now() > first_answer_deadline)
         return;
       if (ros::WallTime::now() > deadline) {
         ROS_WARN_THROTTLE(1.0, "rate_controller: no %s for t = %.3f s; using the latest",

@@ -2,6 +2,8 @@
 // it is stamped before the sample it answers, so every run sees the same data.
 #pragma once
 
+#include <ros/callback_queue.h>
+#include <ros/init.h>
 #include <ros/time.h>
 
 #include <deque>
@@ -41,6 +43,20 @@ void applyDue(Map& pending, const ros::Time& t, Use use) {
     use(pending.begin()->second);
     pending.erase(pending.begin());
   }
+}
+
+/// Serves `queue` until ready() holds or timeout_s of wall time has passed (ROS time stands
+/// still while a lockstep node holds the simulator); false on the timeout, true once ready (or
+/// when ROS shuts down).
+template <typename Ready>
+bool serveUntil(ros::CallbackQueue& queue, double timeout_s, Ready ready) {
+  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(timeout_s);
+  while (ros::ok() && !ready()) {
+    if (ros::WallTime::now() > deadline)
+      return false;
+    queue.callAvailable(ros::WallDuration(0.0005));
+  }
+  return true;
 }
 
 /// The arrival of a periodic stream (IMU, ESC, joint states) that a lockstep node reads by
