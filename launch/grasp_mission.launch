@@ -30,6 +30,7 @@
   <arg name="timeout" default="120.0"/>
 
   <arg name="aggregator_start_delay" default="0"/>  <!-- s: start the inertia aggregator this late (the repeatability test) -->
+  <arg name="release_camera_when_idle" default="true"/>  <!-- no frame rendered after pre-sensing unless someone else (rviz) listens -->
   <arg name="presensing_start_delay" default="0"/>  <!-- s: the same for presensing -->
   <include file="$(find flyaware)/launch/sim.launch">
     <arg name="scene" value="scene_table.xml"/>
@@ -47,6 +48,7 @@
     <arg name="sim_lockstep" value="true"/>
     <arg name="aggregator_launch_prefix" value="$(find flyaware)/scripts/start_after $(arg aggregator_start_delay)"/>
     <arg name="presensing_launch_prefix" value="$(find flyaware)/scripts/start_after $(arg presensing_start_delay)"/>
+    <arg name="release_camera_when_idle" value="$(arg release_camera_when_idle)"/>
     <arg name="mode" value="$(arg mode)"/>
     <arg name="hold_position" value="$(arg initial_position)"/>
     <arg name="estimate_com_offset" value="$(arg estimate_com_offset)"/>

@@ -32,6 +32,7 @@
        connections, so a loaded machine may deliver them after it). Off on the vehicle. -->
   <arg name="sim_lockstep" default="false"/>
   <arg name="aggregator_launch_prefix" default=""/>           <!-- e.g. a start delay (scripts/start_after), for tests -->
+  <arg name="release_camera_when_idle" default="false"/>    <!-- presensing drops the camera between requests -->
   <arg name="presensing_launch_prefix" default=""/>           <!-- the same for presensing -->
   <arg name="prior_delay" default="0.0"/>
   <arg name="input_timeout" default="1.0"/>               <!-- wall seconds the loops wait for an input of a sample -->                 <!-- take the ObjectEstimate this long after its frame (lockstep: the mission's presense_wait_s) -->
@@ -91,6 +92,7 @@
     <arg name="backend" value="$(arg backend)"/>
     <arg name="mask_server_url" value="$(arg mask_server_url)"/>
     <arg name="launch_prefix" value="$(arg presensing_launch_prefix)"/>
+    <arg name="release_camera_when_idle" value="$(arg release_camera_when_idle)"/>
   </include>
   <node if="$(arg mission)" name="mission" pkg="flyaware" type="mission" output="screen" required="true">
     <param name="platform_file" value="$(arg platform_file)"/>

@@ -15,6 +15,7 @@
   <arg name="config_file" default="$(find flyaware)/config/presensing.yaml"/>
   <arg name="knowledge_base_file" default="$(find flyaware)/config/knowledge_base.yaml"/>
   <arg name="launch_prefix" default=""/>                    <!-- the presensing node's (e.g. a start delay, for tests) -->
+  <arg name="release_camera_when_idle" default="false"/>   <!-- drop the image subscriptions between requests -->
 
   <node name="physical_prior_server" pkg="flyaware" type="physical_prior_server" output="screen" required="true">
     <param name="backend" value="$(arg backend)"/>
@@ -32,5 +33,6 @@
     <param name="knowledge_base_file" value="$(arg knowledge_base_file)"/>
     <param name="prompt" value="$(arg prompt)"/>
     <param name="mask_server_url" value="$(arg mask_server_url)"/>
+    <param name="release_camera_when_idle" value="$(arg release_camera_when_idle)"/>
   </node>
 </launch>

@@ -99,20 +99,54 @@ class PresensingNode {
     }
     estimate_pub_ = nh.advertise<ObjectEstimate>("object_estimate", 2, true);
     marker_pub_ = nh.advertise<visualization_msgs::MarkerArray>("object_markers", 2, true);
-    // Queues long enough that no frame is dropped while the simulator runs ahead of a request
-    // (1 s of frames, as the history: only a node starved that long drops one, and selectFrame
-    // reports it).
-    color_sub_ = nh.subscribe("camera/color/image_raw", static_cast<uint32_t>(kFrameHistory),
-                              &PresensingNode::onColor, this);
-    depth_sub_ = nh.subscribe("camera/aligned_depth_to_color/image_raw",
-                              static_cast<uint32_t>(kFrameHistory), &PresensingNode::onDepth, this);
+    pnh.param("release_camera_when_idle", release_when_idle_, release_when_idle_);
+    nh_ = nh;
+    subscribeCamera();
     info_sub_ = nh.subscribe("camera/color/camera_info", 2, &PresensingNode::onInfo, this);
     prompt_sub_ = pnh.subscribe<std_msgs::String>(
-        "prompt", 2, [this](const std_msgs::StringConstPtr& m) { publish(run(m->data)); });
+        "prompt", 2, [this](const std_msgs::StringConstPtr& m) { publish(serve(m->data)); });
     service_ = pnh.advertiseService("presense", &PresensingNode::onService, this);
   }
 
  private:
+  // The image subscriptions. With ~release_camera_when_idle they are dropped once every
+  // request has been answered (the first from start-up on) and taken again by the next request:
+  // a camera nobody else listens to then stops streaming (the simulator stops rendering, the
+  // results unchanged: its noise draws go on), which frees the CPU the lockstep runs on.
+  void subscribeCamera() {
+    // Queues long enough that no frame is dropped while the simulator runs ahead of a request
+    // (1 s of frames, as the history: only a node starved that long drops one, and selectFrame
+    // reports it).
+    color_sub_ = nh_.subscribe("camera/color/image_raw", static_cast<uint32_t>(kFrameHistory),
+                               &PresensingNode::onColor, this);
+    depth_sub_ = nh_.subscribe("camera/aligned_depth_to_color/image_raw",
+                               static_cast<uint32_t>(kFrameHistory), &PresensingNode::onDepth,
+                               this);
+  }
+
+  // A request's answer, with the camera taken for it (and released after, when idle).
+  ObjectEstimate serve(const std::string& prompt, const ros::Time& not_before = ros::Time()) {
+    {
+      std::lock_guard<std::mutex> l(camera_mutex_);
+      if (pending_++ == 0 && !color_sub_) {
+        ROS_INFO("presensing: taking the camera again for a request");
+        subscribeCamera();
+      }
+    }
+    ObjectEstimate e = run(prompt, not_before);
+    std::lock_guard<std::mutex> l(camera_mutex_);
+    if (--pending_ == 0 && release_when_idle_ && color_sub_) {
+      color_sub_.shutdown();
+      depth_sub_.shutdown();
+      color_sub_ = ros::Subscriber();
+      depth_sub_ = ros::Subscriber();
+      std::lock_guard<std::mutex> f(frame_mutex_);
+      colors_.clear();  // a later request's history starts anew (no false gap)
+      depths_.clear();
+    }
+    return e;
+  }
+
   void onColor(const sensor_msgs::ImageConstPtr& m) {
     {
       std::lock_guard<std::mutex> l(frame_mutex_);
@@ -207,7 +241,7 @@ class PresensingNode {
     }
     if (auto_done_.exchange(true))
       return;
-    publish(run(auto_prompt_));
+    publish(serve(auto_prompt_));
   }
 
   bool pairReady() const {
@@ -216,7 +250,7 @@ class PresensingNode {
   }
 
   bool onService(Presense::Request& req, Presense::Response& res) {
-    res.estimate = run(req.prompt, req.not_before);
+    res.estimate = serve(req.prompt, req.not_before);
     publish(res.estimate);
     return true;
   }
@@ -456,6 +490,10 @@ class PresensingNode {
   double max_pair_skew_s_ = 0.02;
   double tf_timeout_s_ = 1.0, frame_timeout_s_ = 2.0;
   bool wait_for_new_frame_ = true;
+  bool release_when_idle_ = false;
+  ros::NodeHandle nh_;
+  std::mutex camera_mutex_;  // the image subscriptions and pending_
+  int pending_ = 0;          // requests being answered
   std::mutex frame_mutex_;
   std::condition_variable frame_cv_;
   static constexpr std::size_t kFrameHistory = 30;  // 1 s at the D435i's 30 Hz
