@@ -140,9 +140,13 @@ class PresensingNode {
       depth_sub_.shutdown();
       color_sub_ = ros::Subscriber();
       depth_sub_ = ros::Subscriber();
+      // A later request is answered from frames taken after it, never from these old ones
+      // (the history starts anew: no false gap either).
       std::lock_guard<std::mutex> f(frame_mutex_);
-      colors_.clear();  // a later request's history starts anew (no false gap)
+      colors_.clear();
       depths_.clear();
+      color_.reset();
+      depth_.reset();
     }
     return e;
   }
@@ -204,6 +208,10 @@ class PresensingNode {
       }
       ROS_WARN("presensing: no RGB-D pair at or after t = %.3f s within %.1f s; using the latest",
                t.toSec(), frame_timeout_s_);
+    } else {
+      // The latest pair; just after the camera was taken again, the first one to come.
+      frame_cv_.wait_for(l, std::chrono::duration<double>(frame_timeout_s_),
+                         [&] { return color_ && depth_; });
     }
     return {color_, depth_};
   }

@@ -1,8 +1,10 @@
 // The presensing node in the loop: a hovering vehicle's rendered RGB-D frames, a prompt on the
 // ~presense service, the prior from physical_prior_server; the estimate against the simulator's
-// truth, its markers and its tf frame, and a prompt that matches nothing.
+// truth, its markers and its tf frame, and a prompt that matches nothing; the camera dropped
+// between requests (~release_camera_when_idle) and taken again for the next.
 #include <geometry_msgs/PoseStamped.h>
 #include <gtest/gtest.h>
+#include <ros/master.h>
 #include <ros/ros.h>
 #include <sensor_msgs/Image.h>
 #include <tf2_ros/transform_listener.h>
@@ -17,6 +19,23 @@
 namespace {
 
 using flyaware::test::waitFor;
+
+// Whether the master lists `node` among the subscribers of `topic`.
+bool subscribes(const std::string& node, const std::string& topic) {
+  XmlRpc::XmlRpcValue args, result, payload;
+  args[0] = ros::this_node::getName();
+  if (!ros::master::execute("getSystemState", args, result, payload, true))
+    return false;
+  XmlRpc::XmlRpcValue& subscribers = payload[1];
+  for (int i = 0; i < subscribers.size(); ++i) {
+    if (static_cast<std::string>(subscribers[i][0]) != topic)
+      continue;
+    for (int j = 0; j < subscribers[i][1].size(); ++j)
+      if (static_cast<std::string>(subscribers[i][1][j]) == node)
+        return true;
+  }
+  return false;
+}
 
 TEST(PresensingTest, EstimatesTheCoffeeCanFromAPrompt) {
   ros::NodeHandle nh;
@@ -41,6 +60,12 @@ TEST(PresensingTest, EstimatesTheCoffeeCanFromAPrompt) {
   ASSERT_TRUE(waitFor([&] { return depth && depth->header.stamp.toSec() > 2.0 && truth; }, 180.0));
   ASSERT_TRUE(ros::service::waitForService("presensing/presense", ros::Duration(60.0)));
   ASSERT_TRUE(ros::service::waitForService("estimate_physical_prior", ros::Duration(60.0)));
+
+  // Until its first answer presensing holds the camera.
+  const std::string color = "/camera/color/image_raw";
+  const std::string aligned = "/camera/aligned_depth_to_color/image_raw";
+  EXPECT_TRUE(subscribes("/presensing", color));
+  EXPECT_TRUE(subscribes("/presensing", aligned));
 
   flyaware::Presense srv;
   srv.request.prompt = "the red can of coffee beans";
@@ -82,6 +107,18 @@ TEST(PresensingTest, EstimatesTheCoffeeCanFromAPrompt) {
   EXPECT_LT(std::sqrt(dx * dx + dy * dy + dz * dz), 0.03)
       << "object at " << t.transform.translation.x << " " << t.transform.translation.y << " "
       << t.transform.translation.z;
+
+  // Idle: presensing has let go of the camera (the simulator renders for this test alone).
+  EXPECT_TRUE(waitFor(
+      [&] { return !subscribes("/presensing", color) && !subscribes("/presensing", aligned); },
+      30.0));
+
+  // The next request takes it again and is answered from a frame that came after it (the old
+  // frames were dropped with the camera: without a new one it would answer "no RGB-D frame").
+  ASSERT_TRUE(ros::service::call("presensing/presense", srv));
+  EXPECT_TRUE(srv.response.estimate.found) << srv.response.estimate.reason;
+  EXPECT_NEAR(srv.response.estimate.size.z, 0.12, 0.012);
+  EXPECT_TRUE(waitFor([&] { return !subscribes("/presensing", color); }, 30.0));
 
   // Nothing matching: found false with a reason, no box made up.
   srv.request.prompt = "the green ball";
