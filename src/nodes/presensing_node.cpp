@@ -119,9 +119,9 @@ class PresensingNode {
     // reports it).
     color_sub_ = nh_.subscribe("camera/color/image_raw", static_cast<uint32_t>(kFrameHistory),
                                &PresensingNode::onColor, this);
-    depth_sub_ = nh_.subscribe("camera/aligned_depth_to_color/image_raw",
-                               static_cast<uint32_t>(kFrameHistory), &PresensingNode::onDepth,
-                               this);
+    depth_sub_ =
+        nh_.subscribe("camera/aligned_depth_to_color/image_raw",
+                      static_cast<uint32_t>(kFrameHistory), &PresensingNode::onDepth, this);
   }
 
   // A request's answer, with the camera taken for it (and released after, when idle).
@@ -136,10 +136,8 @@ class PresensingNode {
     ObjectEstimate e = run(prompt, not_before);
     std::lock_guard<std::mutex> l(camera_mutex_);
     if (--pending_ == 0 && release_when_idle_ && color_sub_) {
-      color_sub_.shutdown();
+      color_sub_.shutdown();  // then false: the next request subscribes again
       depth_sub_.shutdown();
-      color_sub_ = ros::Subscriber();
-      depth_sub_ = ros::Subscriber();
       // A later request is answered from frames taken after it, never from these old ones
       // (the history starts anew: no false gap either).
       std::lock_guard<std::mutex> f(frame_mutex_);
