@@ -84,9 +84,12 @@ class Aggregator {
     calibrate_sub_ = pnh.subscribe<std_msgs::Bool>(
         "calibrate_thrust", 2,
         [this](const std_msgs::BoolConstPtr& m) { calibrate_thrust_ = m->data; });
-    // The same stamped: switched at the first sample at or after its stamp (repeatable runs).
-    calibrate_cmd_sub_ = pnh.subscribe<SwitchCommand>(
-        "calibrate_thrust_command", 5, [this](const SwitchCommandConstPtr& m) {
+    // The same stamped: switched at the first sample at or after its stamp (repeatable runs), on
+    // the input queue, so that with ~wait_for_inputs one its sender announced is waited for.
+    ros::SubscribeOptions co = ros::SubscribeOptions::create<SwitchCommand>(
+        pnh.resolveName("calibrate_thrust_command"), 50,
+        [this](const SwitchCommandConstPtr& m) {
+          calib_stream_.saw(m->header.stamp, m->follows);
           if (m->header.stamp.isZero() || m->header.stamp <= last_t_) {
             if (!m->header.stamp.isZero())
               ROS_WARN(
@@ -97,7 +100,9 @@ class Aggregator {
           } else {
             pending_calibrate_[m->header.stamp] = m->on;
           }
-        });
+        },
+        ros::VoidPtr(), &input_queue_);
+    calibrate_cmd_sub_ = nh.subscribe(co);
     ThrustCalibrationParams cp;
     cp.mass_kg = platform.mass_kg;
     calibrator_.emplace(cp, fp.thrust_coefficient);
@@ -161,13 +166,16 @@ class Aggregator {
       return;
     const auto complete = [&] {
       return imu_watch_.completeBefore(t) && esc_watch_.completeBefore(t) &&
-             joint_watch_.completeBefore(t);
+             joint_watch_.completeBefore(t) && calib_stream_.knownAt(t);
     };
-    if (!serveUntil(input_queue_, input_timeout_s_, complete))
+    if (!serveUntil(input_queue_, input_timeout_s_, complete)) {
       ROS_WARN_THROTTLE(1.0,
                         "inertia_aggregator: IMU, ESC or joint samples before t = %.3f s "
-                        "missing; using the latest",
-                        t.toSec());
+                        "missing%s; using the latest",
+                        t.toSec(),
+                        calib_stream_.knownAt(t) ? "" : " (and the announced calibrate command)");
+      calib_stream_.giveUp();  // its sender stopped: not waited for again until it announces
+    }
   }
 
   void readPrior(ros::NodeHandle& pnh) {
@@ -228,9 +236,9 @@ class Aggregator {
       }
       return;
     }
+    readInputs(t);
     applyDue(pending_calibrate_, t, [this](bool on) { calibrate_thrust_ = on; });
     applyDue(pending_objects_, t, [this](const ObjectEstimate& o) { onObject(o); });
-    readInputs(t);
     absorbBefore(imu_q_, t, &imu_);
     absorbBefore(esc_q_, t, &esc_);
     absorbBefore(joint_q_, t, &joints_);
@@ -422,6 +430,7 @@ class Aggregator {
   ros::Subscriber imu_sub_, esc_sub_, joint_sub_, object_sub_, odom_sub_, calibrate_sub_,
       calibrate_cmd_sub_;
   std::map<ros::Time, bool> pending_calibrate_;
+  SwitchStream calib_stream_;
   std::multimap<ros::Time, ObjectEstimate> pending_objects_;
   double prior_delay_s_ = 0.0;
 };

@@ -10,6 +10,9 @@
 // and reads the aggregator's MassEstimate of the previous sample (waited for), the flight
 // controller waits for this node's setpoint, and the pre-sensing answer is taken exactly
 // ~presense_wait_s of sim time after the request (the simulator is held there until it is in).
+// The switches (suction, c_T calibration) are SwitchCommands stamped a sample ahead; once first
+// commanded their state goes out every sample announcing the next, so the simulator and the
+// aggregator wait for one still on its way instead of stepping past it.
 // So a run with the same seed gives the same result. Without ~lockstep (on the vehicle) the
 // answer is taken as soon as it is in.
 #include <geometry_msgs/PoseStamped.h>
@@ -104,10 +107,10 @@ class Mission {
       return;
     }
     setpoint_pub_ = nh.advertise<TrajectorySetpoint>("flight/setpoint", 10);
-    suction_pub_ = nh.advertise<SwitchCommand>("gripper/suction_command", 2, true);
+    suction_.pub = nh.advertise<SwitchCommand>("gripper/suction_command", 50, true);
     status_pub_ = nh.advertise<MissionStatus>("mission/status", 10, true);
-    calib_pub_ =
-        nh.advertise<SwitchCommand>("inertia_aggregator/calibrate_thrust_command", 2, true);
+    calib_.pub =
+        nh.advertise<SwitchCommand>("inertia_aggregator/calibrate_thrust_command", 50, true);
     path_pub_ = nh.advertise<nav_msgs::Path>("mission/path", 2, true);
     const auto nodelay = ros::TransportHints().tcpNoDelay();
     // The aggregator's estimates on a queue of their own, read by stamp (waited for in lockstep).
@@ -212,14 +215,35 @@ class Mission {
     ROS_ERROR("mission: aborted to hover: %s", why.c_str());
   }
 
+  struct Switch {
+    ros::Publisher pub;
+    std::optional<bool> on;  // empty until first commanded
+  };
+
   // Stamped one odometry sample (10 ms) ahead: the receiver switches at that tick in every run.
-  SwitchCommand switchAhead(bool on) const {
+  SwitchCommand switchAhead(bool on, bool follows) const {
     SwitchCommand c;
     c.header.stamp = ros::Time(now() + 0.01);
     c.on = on;
+    c.follows = follows;
     return c;
   }
-  void suction(bool on) { suction_pub_.publish(switchAhead(on)); }
+  // A switch goes out when commanded; in lockstep, once first commanded, its state goes out every
+  // sample (sendSwitches) announcing the next, so that the receiver waits for a command still on
+  // its way rather than stepping past its stamp (SwitchStream).
+  void command(Switch& s, bool on) {
+    s.on = on;
+    if (!lockstep_)
+      s.pub.publish(switchAhead(on, false));
+  }
+  void sendSwitches() {
+    if (!lockstep_)
+      return;
+    for (Switch* s : {&suction_, &calib_})
+      if (s->on)
+        s->pub.publish(switchAhead(*s->on, true));
+  }
+  void suction(bool on) { command(suction_, on); }
 
   // End effector minus vehicle position in world (arm held still during the mission): the
   // forward kinematics (Eq. 2a) of the joint state of the previous sample, turned by this
@@ -322,13 +346,13 @@ class Mission {
       moveTo(presense_p_, cruise_v_);
       // In-situ c_T calibration (paper Sec. III-B) while the vehicle hovers with nothing held;
       // the calibrator itself keeps to the hover windows.
-      calib_pub_.publish(switchAhead(calibrate_thrust_));
+      command(calib_, calibrate_thrust_);
       enter("goto_presense");
     } else if (phase_ == "goto_presense" && arrived(0.05) &&
                now() - seg_start_ > seg_.duration() + settle_s_) {
       enter("presense");
       // The c_T calibration of the unloaded hover ran on the way; freeze it before the grasp.
-      calib_pub_.publish(switchAhead(false));
+      command(calib_, false);
       requestPresense();
     } else if (phase_ == "presense") {
       pollPresense();
@@ -402,6 +426,7 @@ class Mission {
     sp.acceleration_m_s2.x = s.a.x();
     sp.acceleration_m_s2.y = s.a.y();
     sp.acceleration_m_s2.z = s.a.z();
+    sendSwitches();
     setpoint_pub_.publish(sp);
     last_sp_ = sp;
     if (++ticks_ % 10 == 0) {
@@ -463,7 +488,8 @@ class Mission {
   Eigen::Vector3d p_mb_;
   tf2_ros::Buffer tf_;
   tf2_ros::TransformListener tf_listener_;
-  ros::Publisher setpoint_pub_, suction_pub_, status_pub_, calib_pub_, path_pub_;
+  ros::Publisher setpoint_pub_, status_pub_, path_pub_;
+  Switch suction_, calib_;
   nav_msgs::Path path_;
   ros::Subscriber odom_sub_, mass_sub_, start_sub_, joint_sub_;
   Eigen::Quaterniond q_ = Eigen::Quaterniond::Identity();

@@ -1,6 +1,7 @@
 // The lockstep nodes' stamped queues: absorbBefore takes what is stamped before a sample,
-// applyDue runs the commands due at it, and StreamWatch tells when every message of a periodic
-// stream stamped before a sample has arrived (or not yet: the node must wait). No ROS master.
+// applyDue runs the commands due at it, StreamWatch tells when every message of a periodic
+// stream stamped before a sample has arrived (or not yet: the node must wait), and SwitchStream
+// when a stamped command its sender announced may still come. No ROS master.
 #include <gtest/gtest.h>
 #include <ros/time.h>
 #include <std_msgs/Header.h>
@@ -106,6 +107,46 @@ TEST(StreamWatchTest, ARepeatedOrOlderStampDoesNotChangeThePeriod) {
   w.saw(tick(0));
   EXPECT_TRUE(w.completeBefore(tick(2)));
   EXPECT_FALSE(w.completeBefore(tick(3)));
+}
+
+TEST(SwitchStreamTest, ASenderThatAnnouncesNothingIsNeverWaitedFor) {
+  SwitchStream s;
+  EXPECT_TRUE(s.knownAt(ros::Time(1.0)));  // nothing heard of it
+  s.saw(ros::Time(2.0), /*follows=*/false);
+  EXPECT_TRUE(s.knownAt(ros::Time(5.0)));
+}
+
+TEST(SwitchStreamTest, AnAnnouncedCommandIsWaitedForPastTheLastStamp) {
+  SwitchStream s;
+  s.saw(ros::Time(1.01), /*follows=*/true);  // a mission sample at 1.00 s, stamped ahead
+  EXPECT_TRUE(s.knownAt(ros::Time(1.008)));
+  EXPECT_TRUE(s.knownAt(ros::Time(1.01)));
+  ros::Time rounded;  // the same tick computed from simulated time, a nanosecond on
+  rounded.fromNSec(ros::Time(1.01).toNSec() + 1);
+  EXPECT_TRUE(s.knownAt(rounded));
+  EXPECT_FALSE(s.knownAt(ros::Time(1.012))) << "the next command may be due here";
+  s.saw(ros::Time(1.02), /*follows=*/true);
+  EXPECT_TRUE(s.knownAt(ros::Time(1.012)));
+  s.saw(ros::Time(1.03), /*follows=*/false);  // the last one
+  EXPECT_TRUE(s.knownAt(ros::Time(9.0)));
+}
+
+TEST(SwitchStreamTest, GivingUpStopsTheWaitUntilTheSenderAnnouncesAgain) {
+  SwitchStream s;
+  s.saw(ros::Time(1.0), /*follows=*/true);
+  ASSERT_FALSE(s.knownAt(ros::Time(2.0)));
+  s.giveUp();
+  EXPECT_TRUE(s.knownAt(ros::Time(2.0)));
+  s.saw(ros::Time(2.5), /*follows=*/true);
+  EXPECT_TRUE(s.knownAt(ros::Time(2.5)));
+  EXPECT_FALSE(s.knownAt(ros::Time(2.6)));
+}
+
+TEST(SwitchStreamTest, AnOlderStampDoesNotMoveTheLastBack) {
+  SwitchStream s;
+  s.saw(ros::Time(2.0), /*follows=*/true);
+  s.saw(ros::Time(1.0), /*follows=*/true);
+  EXPECT_TRUE(s.knownAt(ros::Time(2.0)));
 }
 
 }  // namespace

@@ -91,4 +91,30 @@ class StreamWatch {
   ros::Duration period_;
 };
 
+/// The announcements of one sender of stamped on/off commands (SwitchCommand). Such commands
+/// come on a connection of their own, so nothing orders them with the lockstep's data: a command
+/// published a sample ahead can still arrive after the receiver has passed its stamp. A sender
+/// that says another command `follows` is therefore waited for: the state at t is known once a
+/// command stamped at or after t has come (commands of one connection arrive in stamp order), or
+/// when the last one announced none.
+class SwitchStream {
+ public:
+  void saw(const ros::Time& stamp, bool follows) {
+    if (stamp > last_)
+      last_ = stamp;
+    follows_ = follows;
+  }
+  /// No command due at or before t can still come (a microsecond of slack absorbs the nanosecond
+  /// rounding of stamps computed from simulated time).
+  bool knownAt(const ros::Time& t) const {
+    return !follows_ || last_ + ros::Duration(0, 1000) >= t;
+  }
+  /// Waited for in vain (the sender stopped): not waited for again until it announces anew.
+  void giveUp() { follows_ = false; }
+
+ private:
+  ros::Time last_;
+  bool follows_ = false;
+};
+
 }  // namespace flyaware

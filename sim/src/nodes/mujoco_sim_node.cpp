@@ -1,7 +1,8 @@
 // mujoco_sim: the thin ROS node around flyaware::sim::Simulator. Publishes /clock, the sensors
 // under their real drivers' names and ground truth (evaluation only); takes motor, servo and
 // suction commands. Lockstep (default): tick k's sensors go out, then the simulator waits for
-// the MotorCommand stamped with tick k's time before it advances, as PX4 SITL does.
+// the MotorCommand stamped with tick k's time before it advances, as PX4 SITL does (and, while
+// the mission announces its stamped suction commands, until the one due at tick k is known).
 #include <geometry_msgs/PoseStamped.h>
 #include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
@@ -90,7 +91,7 @@ class SimNode {
     servo_sub_ = nh.subscribe("arm/servo_command", 10, &SimNode::onServo, this);
     suction_sub_ = nh.subscribe("gripper/suction", 10, &SimNode::onSuction, this);
     suction_cmd_sub_ =
-        nh.subscribe("gripper/suction_command", 10, &SimNode::onSuctionCommand, this);
+        nh.subscribe("gripper/suction_command", 50, &SimNode::onSuctionCommand, this);
     // Render on a thread of its own while physics and the lockstep round trips go on.
     if (sim_->renderBackend() != "none" && sim_->releaseRenderContext()) {
       render_thread_ = std::thread(&SimNode::renderLoop, this);
@@ -116,6 +117,7 @@ class SimNode {
       publishTick();
       if (lockstep_) {
         waitForCommand();
+        waitForSwitches();
       } else {
         ros::spinOnce();
         if (rate_factor_ > 0.0) {
@@ -155,6 +157,7 @@ class SimNode {
   void onSuction(const std_msgs::Bool& msg) { setSuction(msg.data); }
   // Stamped: switched at the first tick at or after its stamp (see applyDueSuction).
   void onSuctionCommand(const SwitchCommand& msg) {
+    suction_stream_.saw(msg.header.stamp, msg.follows);
     if (msg.header.stamp.isZero() || msg.header.stamp <= stamp_) {
       if (!msg.header.stamp.isZero() && msg.header.stamp < stamp_)
         ROS_WARN(
@@ -218,6 +221,26 @@ class SimNode {
                           want.toSec(), lockstep_timeout_s_);
         return;
       }
+    }
+  }
+
+  // A suction command announced by its sender (SwitchCommand::follows) but not here yet is
+  // waited for like the motor command: it comes on another connection, so in a loaded run it can
+  // trail the lockstep by more than the sample it was stamped ahead.
+  void waitForSwitches() {
+    const auto deadline =
+        std::chrono::steady_clock::now() + std::chrono::duration<double>(lockstep_timeout_s_);
+    while (ros::ok() && !suction_stream_.knownAt(stamp_)) {
+      if (std::chrono::steady_clock::now() > deadline) {
+        ++timeouts_;
+        ROS_WARN(
+            "mujoco_sim: the suction command announced for t = %.4f s not answered within %.1f s; "
+            "using the latest and no longer waiting for its sender",
+            stamp_.toSec(), lockstep_timeout_s_);
+        suction_stream_.giveUp();
+        return;
+      }
+      ros::getGlobalCallbackQueue()->callAvailable(ros::WallDuration(0.0005));
     }
   }
 
@@ -422,6 +445,7 @@ class SimNode {
   SystemInertia last_gt_inertia_;
   bool started_ = false;
   std::map<ros::Time, bool> pending_suction_;
+  SwitchStream suction_stream_;
   bool have_command_ = false, suction_on_ = false, lockstep_servo_ = false, have_servo_ = false;
   ros::Time last_servo_stamp_;
   std::uint32_t timeouts_ = 0;
