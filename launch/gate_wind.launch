@@ -4,6 +4,8 @@
        gate 6 m ahead (opening centred 1.2 m high) at fly_height; a 5 m/s lateral wind blows
        1.5 to 2.5 m before the gate. -->
   <arg name="mode" default="iags"/>
+  <arg name="integral_mass_handover" default=""/>         <!-- true/false: override control.yaml's position.integral_mass_handover -->
+  <arg name="rate_feedforward" default=""/>               <!-- true/false: override control.yaml's position.rate_feedforward -->
   <arg name="object" default="coffee_can"/>
   <arg name="seed" default="1"/>
   <arg name="output" default="/tmp/flyaware_gate.json"/>
@@ -39,6 +41,8 @@
     <arg name="presensing" value="false"/>
     <arg name="lockstep" value="true"/>                   <!-- gate_probe answers every odometry sample -->
     <arg name="mode" value="$(arg mode)"/>
+    <arg name="rate_feedforward" value="$(arg rate_feedforward)"/>
+    <arg name="integral_mass_handover" value="$(arg integral_mass_handover)"/>
     <arg name="hold_position" value="[0.0, 0.0, $(arg fly_height)]"/>
     <arg name="prior_mass" value="$(arg prior_mass)"/>
     <arg name="prior_size" value="$(arg prior_size)"/>

@@ -19,6 +19,8 @@
   <arg name="fuse_prior" default="true"/>
   <arg name="adapt_mass" default="true"/>
   <arg name="hover_thrust_estimator" default="false"/>
+  <arg name="integral_mass_handover" default=""/>         <!-- true/false: override control.yaml's position.integral_mass_handover -->
+  <arg name="rate_feedforward" default=""/>               <!-- true/false: override control.yaml's position.rate_feedforward -->
   <arg name="use_object_estimate" default="true"/>
   <arg name="object_offset" default="[0.0, 0.0]"/>         <!-- move the object on its table [m] -->
   <arg name="thrust_coefficient" default="1.81712e-6"/>   <!-- the aggregator's starting c_T -->
@@ -55,6 +57,8 @@
     <arg name="fuse_prior" value="$(arg fuse_prior)"/>
     <arg name="adapt_mass" value="$(arg adapt_mass)"/>
     <arg name="hover_thrust_estimator" value="$(arg hover_thrust_estimator)"/>
+    <arg name="rate_feedforward" value="$(arg rate_feedforward)"/>
+    <arg name="integral_mass_handover" value="$(arg integral_mass_handover)"/>
     <arg name="use_object_estimate" value="$(arg use_object_estimate)"/>
     <arg name="thrust_coefficient" value="$(arg thrust_coefficient)"/>
     <arg name="backend" value="$(arg backend)"/>

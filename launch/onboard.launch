@@ -38,6 +38,8 @@
   <arg name="input_timeout" default="1.0"/>               <!-- wall seconds the loops wait for an input of a sample -->                 <!-- take the ObjectEstimate this long after its frame (lockstep: the mission's presense_wait_s) -->
   <arg name="prompt" default="the red can of coffee beans"/>
   <arg name="thrust_coefficient" default="1.81712e-6"/>   <!-- c_T the DOB starts from (calibrated in flight) -->
+  <arg name="integral_mass_handover" default=""/>          <!-- true/false: a mass step takes the weight it explains out of the position loop's z integral (empty: control.yaml) -->
+  <arg name="rate_feedforward" default=""/>                <!-- true/false: the position loop's body-rate feed-forward from the reference jerk (empty: control.yaml's position.rate_feedforward) -->
   <arg name="hover_thrust_estimator" default="false"/>     <!-- true: the position loop's mass from a PX4-style hover-thrust estimate (Table IV "Baseline") -->
   <arg name="adapt_mass" default="true"/>                 <!-- false: keep the pre-sensed prior (Table IV "Pre only") -->
   <arg name="use_object_estimate" default="true"/>        <!-- false: no pre-sensed prior (Table IV "DOBm only") -->
@@ -52,6 +54,8 @@
     <param name="wait_for_setpoint" value="$(arg lockstep)"/>
     <param name="input_timeout_s" value="$(arg input_timeout)"/>
     <param name="hover_thrust_estimator" value="$(arg hover_thrust_estimator)"/>
+    <param if="$(eval arg('rate_feedforward') != '')" name="rate_feedforward" type="bool" value="$(arg rate_feedforward)"/>
+    <param if="$(eval arg('integral_mass_handover') != '')" name="integral_mass_handover" type="bool" value="$(arg integral_mass_handover)"/>
     <rosparam param="hold_position" subst_value="true">$(arg hold_position)</rosparam>
     <remap from="mocap/odom" to="$(arg odom_topic)"/>
   </node>

@@ -78,14 +78,15 @@ class Probe:
                 self.contacts.append((m.header.stamp.to_sec(), name))
 
     def reference(self, t):
-        """Position, velocity, acceleration of the minimum-jerk segment at sim time t."""
+        """Position, velocity, acceleration and jerk of the minimum-jerk segment at sim time t."""
         s = min(1.0, max(0.0, (t - START_S) / self.T))
         inside = 0.0 < s < 1.0
         shape = 10 * s ** 3 - 15 * s ** 4 + 6 * s ** 5
         dshape = (30 * s ** 2 - 60 * s ** 3 + 30 * s ** 4) / self.T if inside else 0.0
         dd = (60 * s - 180 * s ** 2 + 120 * s ** 3) / self.T ** 2 if inside else 0.0
+        ddd = (60 - 360 * s + 360 * s ** 2) / self.T ** 3 if inside else 0.0
         d = self.p1 - self.p0
-        return self.p0 + d * shape, d * dshape, d * dd
+        return self.p0 + d * shape, d * dshape, d * dd, d * ddd
 
     def on_odom(self, m):
         t = m.header.stamp.to_sec()
@@ -97,13 +98,14 @@ class Probe:
             arm.position_m.x, arm.position_m.y, arm.position_m.z = self.retract
             self.arm_pub.publish(arm)
             self.arm_sent = True
-        p, v, a = self.reference(t)
+        p, v, a, j = self.reference(t)
         sp = TrajectorySetpoint()
         sp.header.stamp = m.header.stamp
         sp.header.frame_id = "world"
         sp.position_m.x, sp.position_m.y, sp.position_m.z = p
         sp.velocity_m_s.x, sp.velocity_m_s.y, sp.velocity_m_s.z = v
         sp.acceleration_m_s2.x, sp.acceleration_m_s2.y, sp.acceleration_m_s2.z = a
+        sp.jerk_m_s3.x, sp.jerk_m_s3.y, sp.jerk_m_s3.z = j
         self.sp_pub.publish(sp)
         self.now = t
 
@@ -124,7 +126,7 @@ class Probe:
             t = m.header.stamp.to_sec()
             if t < START_S or t > end:
                 continue
-            pr, vr, _ = self.reference(t)
+            pr, vr, _, _ = self.reference(t)
             p, q = m.pose.pose.position, m.pose.pose.orientation
             v = m.twist.twist.linear  # child (body) frame
             vw = self.rot(q).dot([v.x, v.y, v.z])

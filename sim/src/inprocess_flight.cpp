@@ -28,8 +28,9 @@ void InProcessFlight::tick() {
     kk_ = inertiaAwareGain(platform_.inertia_kg_m2, truth.system_inertia_kg_m2, platform_.kk_bounds)
               .diag;  // Eq. (14)
   }
-  const RateLoopOutput out = loop_.update(truth.orientation, target_.q_des, target_.thrust_n,
-                                          imu.gyro_rad_s, kk_, dt, false, injection_);
+  const RateLoopOutput out =
+      loop_.update(truth.orientation, target_.q_des, target_.thrust_n, imu.gyro_rad_s, kk_, dt,
+                   false, injection_, target_.rate_ff);
   demand_ = out.torque_demand_nm;
   sim_.setMotorCommand(out.mixer.speed_rad_s);
   sim_.stepTick();

@@ -61,6 +61,8 @@ Result<ControlParams> parseControlYaml(const std::string& text, const std::strin
   f.vector3("position.K_vel", false, &c.position.K_vel);
   f.vector3("position.K_int", false, &c.position.K_int);
   f.number("position.max_tilt_rad", false, &c.position.max_tilt_rad);
+  f.boolean("position.rate_feedforward", false, &c.position.rate_feedforward);
+  f.boolean("position.integral_mass_handover", false, &c.position.integral_mass_handover);
   f.vector3("attitude.P", false, &c.attitude.P);
   f.vector3("attitude.rate_limit_rad_s", false, &c.attitude.rate_limit_rad_s);
   f.vector3("rate.P", false, &c.rate.P);

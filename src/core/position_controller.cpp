@@ -34,6 +34,18 @@ ThrustAttitude PositionController::update(const Eigen::Vector3d& p, const Eigen:
     return held;
   }
   const Eigen::Vector3d e_p = ref.p - p;
+  if (params_.integral_mass_handover && last_mass_ > 0.0 && mass != last_mass_ &&
+      params_.K_int.z() > 0.0) {
+    // The integral's vertical force m_old K_int,z I_z covered (part of) the weight the new mass
+    // now carries, (m_new - m_old) g: of the same sign, that much of it goes; the rest stays.
+    const double f_int = last_mass_ * params_.K_int.z() * integral_.z();
+    const double f_mass = (mass - last_mass_) * params_.g;
+    double f_left = f_int;
+    if (f_int * f_mass > 0.0)
+      f_left = std::copysign(std::max(0.0, std::abs(f_int) - std::abs(f_mass)), f_int);
+    integral_.z() = f_left / (mass * params_.K_int.z());
+  }
+  last_mass_ = mass;
   if (integrate && dt > 0.0) {
     // Quasi-static only: a hover under an unknown load integrates, a manoeuvre does not.
     if (v.norm() < params_.integral_speed_window_m_s &&
@@ -63,6 +75,13 @@ ThrustAttitude PositionController::update(const Eigen::Vector3d& p, const Eigen:
   const Eigen::Vector3d body_z = q.normalized() * Eigen::Vector3d::UnitZ();
   out.thrust_n = std::clamp(mass * a_des.dot(body_z), params_.min_thrust_n, params_.max_thrust_n);
   out.q_des = Eigen::Quaterniond(Rd);
+  if (params_.rate_feedforward && ref.j.allFinite()) {
+    // Flatness: b3 = a_des / |a_des| turns at db3/dt = (I - b3 b3^T) j / |a_des| (the reference
+    // jerk; the feedback terms' derivatives are left to the loop), and db3/dt = R_d (w x e3) =
+    // w_y b1 - w_x b2, so w_x = -b2 . db3/dt, w_y = b1 . db3/dt; the yaw reference is constant.
+    const Eigen::Vector3d db3 = (ref.j - b3.dot(ref.j) * b3) / a_des.norm();
+    out.rate_ff = Eigen::Vector3d(-Rd.col(1).dot(db3), Rd.col(0).dot(db3), 0.0);
+  }
   out.valid = true;
   last_ = out;
   return out;

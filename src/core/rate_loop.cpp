@@ -10,10 +10,10 @@ RateLoop::RateLoop(RateMode mode, const Eigen::Matrix3d& J_a, const AttitudeCont
 RateLoopOutput RateLoop::update(const Eigen::Quaterniond& q, const Eigen::Quaterniond& q_des,
                                 double thrust, const Eigen::Vector3d& gyro,
                                 const Eigen::Vector3d& kk_diag, double dt, bool landed,
-                                const Eigen::Vector3d& injection) {
+                                const Eigen::Vector3d& injection, const Eigen::Vector3d& rate_ff) {
   RateLoopOutput out;
   bool att_ok = true;
-  out.rate_sp_rad_s = att_.update(q, q_des, Eigen::Vector3d::Zero(), &att_ok);
+  out.rate_sp_rad_s = att_.update(q, q_des, rate_ff, &att_ok);
   const Eigen::Vector3d kk = schedulesInertia(mode_) ? kk_diag : Eigen::Vector3d::Ones();
   Eigen::Vector3d tau = rate_.update(gyro, out.rate_sp_rad_s, dt, landed, kk);  // Eq. (11)
   if (mode_ == RateMode::kL1)

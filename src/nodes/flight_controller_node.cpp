@@ -111,6 +111,7 @@ class FlightNode {
     ref_.p = Eigen::Vector3d(s.position_m.x, s.position_m.y, s.position_m.z);
     ref_.v = Eigen::Vector3d(s.velocity_m_s.x, s.velocity_m_s.y, s.velocity_m_s.z);
     ref_.a = Eigen::Vector3d(s.acceleration_m_s2.x, s.acceleration_m_s2.y, s.acceleration_m_s2.z);
+    ref_.j = Eigen::Vector3d(s.jerk_m_s3.x, s.jerk_m_s3.y, s.jerk_m_s3.z);
     ref_.yaw = s.yaw_rad;
     have_ref_ = true;
   }
@@ -154,6 +155,9 @@ class FlightNode {
     target.orientation.y = out.q_des.y();
     target.orientation.z = out.q_des.z();
     target.thrust_n = out.thrust_n;
+    target.body_rate.x = out.rate_ff.x();
+    target.body_rate.y = out.rate_ff.y();
+    target.body_rate.z = out.rate_ff.z();
     pub_.publish(target);
     last_target_ = target;
   }

@@ -426,6 +426,9 @@ class Mission {
     sp.acceleration_m_s2.x = s.a.x();
     sp.acceleration_m_s2.y = s.a.y();
     sp.acceleration_m_s2.z = s.a.z();
+    sp.jerk_m_s3.x = s.j.x();
+    sp.jerk_m_s3.y = s.j.y();
+    sp.jerk_m_s3.z = s.j.z();
     sendSwitches();
     setpoint_pub_.publish(sp);
     last_sp_ = sp;

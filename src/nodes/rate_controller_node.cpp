@@ -107,9 +107,11 @@ class RateNode {
       kk = Eigen::Vector3d(inertia_.K_k_diag.x, inertia_.K_k_diag.y, inertia_.K_k_diag.z);
     }
     const bool landed = target_.thrust_n < 0.3 * platform_.mass_kg * 9.81;
-    const RateLoopOutput r = loop_.update(Eigen::Quaterniond(o.w, o.x, o.y, o.z),
-                                          Eigen::Quaterniond(qd.w, qd.x, qd.y, qd.z),
-                                          target_.thrust_n, w, kk, dt, landed);
+    const auto& br = target_.body_rate;  // the position loop's feed-forward (zero unless enabled)
+    const Eigen::Vector3d rate_ff(br.x, br.y, br.z);
+    const RateLoopOutput r = loop_.update(
+        Eigen::Quaterniond(o.w, o.x, o.y, o.z), Eigen::Quaterniond(qd.w, qd.x, qd.y, qd.z),
+        target_.thrust_n, w, kk, dt, landed, Eigen::Vector3d::Zero(), rate_ff);
     const MixerOutput& out = r.mixer;
     const Eigen::Vector3d& tau = r.torque_demand_nm;
     MotorCommand cmd;

@@ -36,6 +36,10 @@ Result<ControlParams> loadControlFromRos(const ros::NodeHandle& pnh) {
                        "parameter '" + pnh.resolveName("mode") + "': " + m.error().message);
     params.mode = *m;
   }
+  // The position loop's body-rate feed-forward (position.rate_feedforward) for one run.
+  pnh.param("rate_feedforward", params.position.rate_feedforward, params.position.rate_feedforward);
+  pnh.param("integral_mass_handover", params.position.integral_mass_handover,
+            params.position.integral_mass_handover);
   return params;
 }
 

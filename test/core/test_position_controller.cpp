@@ -4,6 +4,8 @@
 
 #include <limits>
 
+#include "flyaware/core/min_jerk.h"
+
 namespace flyaware {
 namespace {
 
@@ -71,6 +73,96 @@ TEST(PositionControllerTest, NonFiniteInputHoldsAndFlags) {
   EXPECT_FALSE(ctl.update(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(),
                           Eigen::Quaterniond::Identity(), ref, -1.0, 0.01)
                    .valid);
+}
+
+// On the reference (no feedback), the feed-forward is the rate at which q_des turns: the finite
+// difference of q_des along a min-jerk segment, in q_des's axes.
+TEST(PositionControllerTest, RateFeedForwardIsTheTurnRateOfTheFlatAttitude) {
+  PositionControlParams params;
+  params.rate_feedforward = true;
+  const MinJerkSegment seg(Eigen::Vector3d::Zero(), Eigen::Vector3d(5.0, -2.0, 0.5), 4.0, 3.0);
+  const auto at = [&](double t) {
+    const FlatSample s = seg.at(t);
+    FlatReference ref;
+    ref.p = s.p;
+    ref.v = s.v;
+    ref.a = s.a;
+    ref.j = s.j;
+    ref.yaw = 0.3;
+    PositionController ctl(params);  // fresh: no integral
+    return ctl.update(s.p, s.v, Eigen::Quaterniond::Identity(), ref, 1.6, 0.0, false);
+  };
+  double largest = 0.0;
+  for (double t = 0.1; t < seg.duration() - 0.1; t += 0.17) {
+    const double h = 1e-5;
+    const ThrustAttitude a = at(t - h), b = at(t + h), mid = at(t);
+    const Eigen::AngleAxisd turn(a.q_des.inverse() * b.q_des);  // in q_des's axes
+    const Eigen::Vector3d w = turn.axis() * turn.angle() / (2.0 * h);
+    EXPECT_NEAR(mid.rate_ff.x(), w.x(), 1e-4) << "t = " << t;
+    EXPECT_NEAR(mid.rate_ff.y(), w.y(), 1e-4) << "t = " << t;
+    largest = std::max(largest, mid.rate_ff.head<2>().norm());
+  }
+  EXPECT_GT(largest, 0.5);  // a real manoeuvre, not a trivially zero rate
+  params.rate_feedforward = false;
+  PositionController off(params);
+  FlatReference ref;
+  ref.j = Eigen::Vector3d(3.0, 0.0, 0.0);
+  EXPECT_EQ(off.update(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(),
+                       Eigen::Quaterniond::Identity(), ref, 1.6, 0.0)
+                .rate_ff,
+            Eigen::Vector3d::Zero());
+}
+
+TEST(PositionControllerTest, MinJerkJerkIsTheDerivativeOfItsAcceleration) {
+  const MinJerkSegment seg(Eigen::Vector3d::Zero(), Eigen::Vector3d(5.0, 0.0, 0.0), 4.0, 3.0);
+  for (double t = 0.05; t < seg.duration(); t += 0.2) {
+    const double h = 1e-6;
+    const Eigen::Vector3d fd = (seg.at(t + h).a - seg.at(t - h).a) / (2.0 * h);
+    EXPECT_NEAR((seg.at(t).j - fd).norm(), 0.0, 1e-4) << "t = " << t;
+  }
+}
+
+// A 1.2 kg point mass the controller believes is 1.0 kg until t = 30 s (its integral holds the
+// missing weight), then 1.2 kg: the largest height error after the step [m].
+double heightErrorAfterMassStep(bool handover) {
+  PositionControlParams params;
+  params.integral_mass_handover = handover;
+  PositionController ctl(params);
+  FlatReference ref;
+  ref.p = Eigen::Vector3d(0, 0, 1);
+  Eigen::Vector3d p(0, 0, 1), v = Eigen::Vector3d::Zero();
+  double worst = 0.0;
+  for (int k = 0; k < 5000; ++k) {
+    const double believed = k < 3000 ? 1.0 : 1.2;
+    const ThrustAttitude out =
+        ctl.update(p, v, Eigen::Quaterniond::Identity(), ref, believed, 0.01);
+    v.z() += 0.01 * (out.thrust_n / 1.2 - 9.81);
+    p += 0.01 * v;
+    if (k >= 3000)
+      worst = std::max(worst, std::abs(p.z() - 1.0));
+  }
+  return worst;
+}
+
+TEST(PositionControllerTest, AMassStepTakesTheWeightItExplainsOutOfTheIntegral) {
+  const double with = heightErrorAfterMassStep(true), without = heightErrorAfterMassStep(false);
+  EXPECT_LT(with, 0.002);
+  EXPECT_GT(without, 0.01) << "the wound-up integral should lift the vehicle without the handover";
+}
+
+TEST(PositionControllerTest, TheHandoverTakesNoMoreThanTheIntegralHolds) {
+  PositionControlParams params;
+  params.integral_mass_handover = true;
+  PositionController ctl(params);
+  FlatReference ref;
+  ref.p = Eigen::Vector3d(0, 0, 1);
+  const Eigen::Vector3d p(0, 0, 0.99);  // 1 cm low for 1 s: a small integral
+  for (int k = 0; k < 100; ++k)
+    ctl.update(p, Eigen::Vector3d::Zero(), Eigen::Quaterniond::Identity(), ref, 1.0, 0.01);
+  // The step (0.5 kg) is more than the integral held: it goes to zero, not below.
+  const ThrustAttitude out =
+      ctl.update(ref.p, Eigen::Vector3d::Zero(), Eigen::Quaterniond::Identity(), ref, 1.5, 0.0);
+  EXPECT_NEAR(out.thrust_n, 1.5 * 9.81, 1e-9);
 }
 
 }  // namespace

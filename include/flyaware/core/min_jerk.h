@@ -13,6 +13,7 @@ struct FlatSample {
   Eigen::Vector3d p = Eigen::Vector3d::Zero();
   Eigen::Vector3d v = Eigen::Vector3d::Zero();
   Eigen::Vector3d a = Eigen::Vector3d::Zero();
+  Eigen::Vector3d j = Eigen::Vector3d::Zero();  ///< jerk [m/s^3]
 };
 
 class MinJerkSegment {
@@ -37,6 +38,7 @@ class MinJerkSegment {
     if (t > 0.0 && t < T_) {
       out.v = d_ * (30.0 * s2 - 60.0 * s3 + 30.0 * s3 * s) / T_;
       out.a = d_ * (60.0 * s - 180.0 * s2 + 120.0 * s3) / (T_ * T_);
+      out.j = d_ * (60.0 - 360.0 * s + 360.0 * s2) / (T_ * T_ * T_);
     }
     return out;
   }

@@ -18,6 +18,13 @@ struct PositionControlParams {
   /// sag under an unknown load is integrated away, a manoeuvre does not wind the integrator [m/s].
   double integral_speed_window_m_s = 0.3;
   double max_tilt_rad = 0.6;  ///< tilt limit of the thrust vector
+  /// Feed the attitude loop the body rates that turn the thrust axis with the reference jerk
+  /// (differential flatness), so that the tilt does not lag the attitude loop's P by ~1/P.
+  bool rate_feedforward = false;
+  /// When the believed mass steps (a payload estimated), take out of the vertical integral the
+  /// weight the new mass now accounts for (never more than the integral holds): the integral
+  /// wound up under the unknown load does not lift the vehicle above its reference afterwards.
+  bool integral_mass_handover = false;
   double min_thrust_n = 1.0, max_thrust_n = 40.0;
   double g = 9.81;
 
@@ -29,6 +36,7 @@ struct FlatReference {
   Eigen::Vector3d p = Eigen::Vector3d::Zero();
   Eigen::Vector3d v = Eigen::Vector3d::Zero();
   Eigen::Vector3d a = Eigen::Vector3d::Zero();
+  Eigen::Vector3d j = Eigen::Vector3d::Zero();  ///< jerk (the rate feed-forward's input)
   double yaw = 0.0;
 };
 
@@ -36,6 +44,8 @@ struct FlatReference {
 struct ThrustAttitude {
   double thrust_n = 0.0;
   Eigen::Quaterniond q_des = Eigen::Quaterniond::Identity();
+  /// Feed-forward body rates in q_des's axes [rad/s] (zero without rate_feedforward).
+  Eigen::Vector3d rate_ff = Eigen::Vector3d::Zero();
   bool valid = false;
 };
 
@@ -56,6 +66,7 @@ class PositionController {
   PositionControlParams params_;
   Eigen::Vector3d integral_ = Eigen::Vector3d::Zero();
   ThrustAttitude last_;
+  double last_mass_ = 0.0;
 };
 
 }  // namespace flyaware

@@ -40,11 +40,13 @@ class RateLoop {
            const DobParams& dob);
 
   /// Attitude q (world <- base), target q_des and thrust [N], gyro [rad/s], schedule diag(K_k)
-  /// (used in IAGS mode only), dt [s]; `injection_nm` is added to the torque demand.
+  /// (used in IAGS mode only), dt [s]; `injection_nm` is added to the torque demand; `rate_ff`
+  /// is the feed-forward body rate in q_des's axes (AttitudeTarget.body_rate).
   RateLoopOutput update(const Eigen::Quaterniond& q, const Eigen::Quaterniond& q_des,
                         double thrust_n, const Eigen::Vector3d& gyro_rad_s,
                         const Eigen::Vector3d& kk_diag, double dt, bool landed,
-                        const Eigen::Vector3d& injection_nm = Eigen::Vector3d::Zero());
+                        const Eigen::Vector3d& injection_nm = Eigen::Vector3d::Zero(),
+                        const Eigen::Vector3d& rate_ff = Eigen::Vector3d::Zero());
 
   RateMode mode() const { return mode_; }
   const RateController& rate() const { return rate_; }
