@@ -214,6 +214,12 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_mission ${catkin_LIBRARIES})
   add_dependencies(test_mission ${PROJECT_NAME}_generate_messages_cpp mujoco_sim rate_controller
     flight_controller delta_arm inertia_aggregator presensing physical_prior_server mission)
+  add_rostest_gtest(test_mission_tracking test/ros/mission_tracking.test
+    test/ros/test_mission_tracking.cpp)
+  target_link_libraries(test_mission_tracking ${catkin_LIBRARIES} Eigen3::Eigen)
+  add_dependencies(test_mission_tracking ${PROJECT_NAME}_generate_messages_cpp mujoco_sim
+    rate_controller flight_controller delta_arm inertia_aggregator presensing
+    physical_prior_server mission)
   catkin_add_nosetests(test/cli/test_cli.py DEPENDENCIES flyaware_cli flyaware_presense_eval)
   catkin_add_nosetests(test/cli/test_render_fallback.py DEPENDENCIES test_simulator)
   catkin_add_nosetests(test/rviz/test_rviz_screenshot.py)

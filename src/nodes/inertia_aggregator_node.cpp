@@ -83,26 +83,18 @@ class Aggregator {
     pnh.param("calibrate_thrust", calibrate_thrust_, false);
     calibrate_sub_ = pnh.subscribe<std_msgs::Bool>(
         "calibrate_thrust", 2,
-        [this](const std_msgs::BoolConstPtr& m) { calibrate_thrust_ = m->data; });
+        [this](const std_msgs::BoolConstPtr& m) { calibrate_.on = m->data; });
     // The same stamped: switched at the first sample at or after its stamp (repeatable runs), on
     // the input queue, so that with ~wait_for_inputs one its sender announced is waited for.
-    ros::SubscribeOptions co = ros::SubscribeOptions::create<SwitchCommand>(
-        pnh.resolveName("calibrate_thrust_command"), 50,
-        [this](const SwitchCommandConstPtr& m) {
-          calib_stream_.saw(m->header.stamp, m->follows);
-          if (m->header.stamp.isZero() || m->header.stamp <= last_t_) {
-            if (!m->header.stamp.isZero())
-              ROS_WARN(
-                  "inertia_aggregator: calibrate command for t = %.3f s came in late "
-                  "(t = %.3f s); switched now",
-                  m->header.stamp.toSec(), last_t_.toSec());
-            calibrate_thrust_ = m->on;
-          } else {
-            pending_calibrate_[m->header.stamp] = m->on;
-          }
-        },
-        ros::VoidPtr(), &input_queue_);
-    calibrate_cmd_sub_ = nh.subscribe(co);
+    calibrate_cmd_sub_ = subscribeSwitch(nh, pnh, "calibrate_thrust_command", &calibrate_);
+    calibrate_.on = calibrate_thrust_;
+    // ~prior_at_attach: from the mission's stamped "attached" (suction on, pressed onto the
+    // object) until the DOB confirms the grasp, the system carries the pre-sensed payload, so the
+    // position loop holds the object's weight as it lifts instead of sagging under it for the
+    // grasp detector's 0.5 s. Dropped again if no load shows within ~attach_timeout_s.
+    pnh.param("prior_at_attach", prior_at_attach_, false);
+    pnh.param("attach_timeout_s", attach_timeout_s_, 1.0);
+    attach_cmd_sub_ = subscribeSwitch(nh, pnh, "attach_command", &attach_);
     ThrustCalibrationParams cp;
     cp.mass_kg = platform.mass_kg;
     calibrator_.emplace(cp, fp.thrust_coefficient);
@@ -144,6 +136,44 @@ class Aggregator {
   }
 
  private:
+  // A stamped switch (SwitchCommand) on the input queue: due commands are applied by applyDue at
+  // the first sample at or after their stamp; one that comes after it is applied at once.
+  struct StampedSwitch {
+    std::string name;
+    SwitchStream stream;
+    std::map<ros::Time, bool> pending;
+    bool on = false;
+    ros::Time since;  // when it last switched on
+    void set(bool value, const ros::Time& t) {
+      if (value && !on)
+        since = t;
+      on = value;
+    }
+    void applyDue(const ros::Time& t) {
+      flyaware::applyDue(pending, t, [&](bool v) { set(v, t); });
+    }
+  };
+  ros::Subscriber subscribeSwitch(ros::NodeHandle& nh, ros::NodeHandle& pnh,
+                                  const std::string& topic, StampedSwitch* sw) {
+    sw->name = topic;
+    ros::SubscribeOptions o = ros::SubscribeOptions::create<SwitchCommand>(
+        pnh.resolveName(topic), 50,
+        [this, sw](const SwitchCommandConstPtr& m) {
+          sw->stream.saw(m->header.stamp, m->follows);
+          if (m->header.stamp.isZero() || m->header.stamp <= last_t_) {
+            if (!m->header.stamp.isZero())
+              ROS_WARN(
+                  "inertia_aggregator: %s for t = %.3f s came in late (t = %.3f s); switched now",
+                  sw->name.c_str(), m->header.stamp.toSec(), last_t_.toSec());
+            sw->set(m->on, last_t_);
+          } else {
+            sw->pending[m->header.stamp] = m->on;
+          }
+        },
+        ros::VoidPtr(), &input_queue_);
+    return nh.subscribe(o);
+  }
+
   template <typename Msg>
   ros::Subscriber subscribeInput(ros::NodeHandle& nh, const std::string& topic, int queue,
                                  std::deque<Msg>* q, StreamWatch* watch) {
@@ -166,15 +196,19 @@ class Aggregator {
       return;
     const auto complete = [&] {
       return imu_watch_.completeBefore(t) && esc_watch_.completeBefore(t) &&
-             joint_watch_.completeBefore(t) && calib_stream_.knownAt(t);
+             joint_watch_.completeBefore(t) && calibrate_.stream.knownAt(t) &&
+             attach_.stream.knownAt(t);
     };
     if (!serveUntil(input_queue_, input_timeout_s_, complete)) {
       ROS_WARN_THROTTLE(1.0,
                         "inertia_aggregator: IMU, ESC or joint samples before t = %.3f s "
                         "missing%s; using the latest",
                         t.toSec(),
-                        calib_stream_.knownAt(t) ? "" : " (and the announced calibrate command)");
-      calib_stream_.giveUp();  // its sender stopped: not waited for again until it announces
+                        calibrate_.stream.knownAt(t) && attach_.stream.knownAt(t)
+                            ? ""
+                            : " (or an announced calibrate or attach command)");
+      calibrate_.stream.giveUp();  // their sender stopped: not waited for until it announces
+      attach_.stream.giveUp();
     }
   }
 
@@ -237,7 +271,9 @@ class Aggregator {
       return;
     }
     readInputs(t);
-    applyDue(pending_calibrate_, t, [this](bool on) { calibrate_thrust_ = on; });
+    calibrate_.applyDue(t);
+    calibrate_thrust_ = calibrate_.on;
+    attach_.applyDue(t);
     applyDue(pending_objects_, t, [this](const ObjectEstimate& o) { onObject(o); });
     absorbBefore(imu_q_, t, &imu_);
     absorbBefore(esc_q_, t, &esc_);
@@ -296,6 +332,26 @@ class Aggregator {
     publish(t, inputs_valid);
   }
 
+  // ~prior_at_attach: attached (the mission's command) with a pre-sensed prior, the grasp not
+  // confirmed yet, and a load showing (or the command recent): the prior stands for the payload.
+  bool attachedUnconfirmed(const ros::Time& t, bool holding) {
+    if (!prior_at_attach_ || !attach_.on || !have_prior_ || holding) {
+      attach_dropped_ = false;
+      return false;
+    }
+    if (attach_dropped_)
+      return false;
+    if (grasp_.state() == GraspState::kFree && (t - attach_.since).toSec() > attach_timeout_s_) {
+      ROS_WARN(
+          "inertia_aggregator: attached at t = %.3f s but no load within %.1f s; the "
+          "pre-sensed payload is dropped until the grasp is confirmed",
+          attach_.since.toSec(), attach_timeout_s_);
+      attach_dropped_ = true;
+      return false;
+    }
+    return true;
+  }
+
   double objectMass() const {
     if (!adapt_mass_ && have_prior_)
       return prior_mass_;
@@ -305,6 +361,7 @@ class Aggregator {
   void publish(const ros::Time& t, bool inputs_valid) {
     const GraspState g = grasp_.state();
     const bool holding = g == GraspState::kGrasped || g == GraspState::kReleasing;
+    const bool tentative = attachedUnconfirmed(t, holding);
     MassEstimate me;
     me.header.stamp = t;
     me.header.frame_id = "world";
@@ -327,9 +384,9 @@ class Aggregator {
     std::optional<Payload> payload;
     // Without a prior (Table IV "DOBm only") the DOBm mass still counts, as a uniform cube of
     // side 2 ~no_prior_depth_m (no shape is known) centred that far below the cup face.
-    if (holding && objectMass() > 1e-3 && (have_prior_ || adapt_mass_)) {
+    if (tentative || (holding && objectMass() > 1e-3 && (have_prior_ || adapt_mass_))) {
       Payload p;
-      p.mass_kg = objectMass();
+      p.mass_kg = tentative ? prior_mass_ : objectMass();
       const double side = 2.0 * no_prior_depth_m_;
       p.inertia_kg_m2 =
           have_prior_
@@ -428,9 +485,10 @@ class Aggregator {
   MassEstimate last_mass_;
   ros::Publisher mass_pub_, inertia_pub_, marker_pub_;
   ros::Subscriber imu_sub_, esc_sub_, joint_sub_, object_sub_, odom_sub_, calibrate_sub_,
-      calibrate_cmd_sub_;
-  std::map<ros::Time, bool> pending_calibrate_;
-  SwitchStream calib_stream_;
+      calibrate_cmd_sub_, attach_cmd_sub_;
+  StampedSwitch calibrate_, attach_;
+  bool prior_at_attach_ = false, attach_dropped_ = false;
+  double attach_timeout_s_ = 1.0;
   std::multimap<ros::Time, ObjectEstimate> pending_objects_;
   double prior_delay_s_ = 0.0;
 };

@@ -111,6 +111,7 @@ class Mission {
     status_pub_ = nh.advertise<MissionStatus>("mission/status", 10, true);
     calib_.pub =
         nh.advertise<SwitchCommand>("inertia_aggregator/calibrate_thrust_command", 50, true);
+    attach_.pub = nh.advertise<SwitchCommand>("inertia_aggregator/attach_command", 50, true);
     path_pub_ = nh.advertise<nav_msgs::Path>("mission/path", 2, true);
     const auto nodelay = ros::TransportHints().tcpNoDelay();
     // The aggregator's estimates on a queue of their own, read by stamp (waited for in lockstep).
@@ -239,7 +240,7 @@ class Mission {
   void sendSwitches() {
     if (!lockstep_)
       return;
-    for (Switch* s : {&suction_, &calib_})
+    for (Switch* s : {&suction_, &calib_, &attach_})
       if (s->on)
         s->pub.publish(switchAhead(*s->on, true));
   }
@@ -366,7 +367,9 @@ class Mission {
     } else if (phase_ == "descend" && (external_force_z_ > touch_force_n_ ||
                                        (segmentDone() && inPhase() > seg_.duration() + 0.3))) {
       // Pressed onto the top with the suction on: lift slowly; the load shows once the object
-      // leaves the table, and the aggregator's DOB confirms the grasp.
+      // leaves the table, and the aggregator's DOB confirms the grasp. Until then the aggregator
+      // may stand the pre-sensed payload in for it (its ~prior_at_attach).
+      command(attach_, true);
       moveTo(ref_.p + Eigen::Vector3d(0, 0, lift_h_), lift_v_);
       enter("grasp");
     } else if (phase_ == "grasp" && grasp_state_ == MassEstimate::GRASPED) {
@@ -393,6 +396,7 @@ class Mission {
       enter("place");
     } else if (phase_ == "place" && segmentDone() && now() - seg_start_ > seg_.duration() + 0.5) {
       suction(false);
+      command(attach_, false);
       enter("release");
     } else if (phase_ == "release" && grasp_state_ == MassEstimate::FREE) {
       moveTo(ref_.p + Eigen::Vector3d(0, 0, 0.3), 0.3);
@@ -410,6 +414,7 @@ class Mission {
       moveTo(Eigen::Vector3d(ref_.p.x(), ref_.p.y(), 0.25), 0.4);
     } else if (phase_ == "land" && segmentDone()) {
       suction(false);
+      command(attach_, false);
       enter("done", "placed and landed");
     }
     const FlatSample s = seg_.at(now() - seg_start_);
@@ -492,7 +497,7 @@ class Mission {
   tf2_ros::Buffer tf_;
   tf2_ros::TransformListener tf_listener_;
   ros::Publisher setpoint_pub_, status_pub_, path_pub_;
-  Switch suction_, calib_;
+  Switch suction_, calib_, attach_;
   nav_msgs::Path path_;
   ros::Subscriber odom_sub_, mass_sub_, start_sub_, joint_sub_;
   Eigen::Quaterniond q_ = Eigen::Quaterniond::Identity();
