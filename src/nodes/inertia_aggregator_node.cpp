@@ -161,7 +161,8 @@ class Aggregator {
         [this, sw](const SwitchCommandConstPtr& m) {
           sw->stream.saw(m->header.stamp, m->follows);
           if (m->header.stamp.isZero() || m->header.stamp <= last_t_) {
-            if (!m->header.stamp.isZero())
+            // Late is a stall only if it switches something (the stream repeats the state).
+            if (!m->header.stamp.isZero() && m->on != sw->on)
               ROS_WARN(
                   "inertia_aggregator: %s for t = %.3f s came in late (t = %.3f s); switched now",
                   sw->name.c_str(), m->header.stamp.toSec(), last_t_.toSec());

@@ -10,8 +10,8 @@
 // and reads the aggregator's MassEstimate of the previous sample (waited for), the flight
 // controller waits for this node's setpoint, and the pre-sensing answer is taken exactly
 // ~presense_wait_s of sim time after the request (the simulator is held there until it is in).
-// The switches (suction, c_T calibration) are SwitchCommands stamped a sample ahead; once first
-// commanded their state goes out every sample announcing the next, so the simulator and the
+// The switches (suction, c_T calibration, attached) are SwitchCommands stamped a sample ahead;
+// their state (off at first) goes out every sample announcing the next, so the simulator and the
 // aggregator wait for one still on its way instead of stepping past it.
 // So a run with the same seed gives the same result. Without ~lockstep (on the vehicle) the
 // answer is taken as soon as it is in.
@@ -83,6 +83,13 @@ class Mission {
     pnh.param("settle_s", settle_s_, settle_s_);
     pnh.param("phase_timeout_s", phase_timeout_s_, phase_timeout_s_);
     pnh.param("lockstep", lockstep_, lockstep_);
+    if (lockstep_) {
+      // The switches go out (announced) from the first sample, off as their receivers start:
+      // so even the first command that switches one is waited for (sendSwitches).
+      suction_.on = false;
+      calib_.on = false;
+      attach_.on = false;
+    }
     // Hold the first sample (no setpoint: in lockstep the simulator waits) until mission/start.
     pnh.param("wait_for_start", wait_for_start_, wait_for_start_);
     start_sub_ = nh.subscribe<std_msgs::Bool>(
@@ -218,7 +225,7 @@ class Mission {
 
   struct Switch {
     ros::Publisher pub;
-    std::optional<bool> on;  // empty until first commanded
+    std::optional<bool> on;  // empty: not sent (without ~lockstep, until first commanded)
   };
 
   // Stamped one odometry sample (10 ms) ahead: the receiver switches at that tick in every run.
@@ -229,9 +236,9 @@ class Mission {
     c.follows = follows;
     return c;
   }
-  // A switch goes out when commanded; in lockstep, once first commanded, its state goes out every
-  // sample (sendSwitches) announcing the next, so that the receiver waits for a command still on
-  // its way rather than stepping past its stamp (SwitchStream).
+  // A switch goes out when commanded; in lockstep its state goes out every sample from the first
+  // (sendSwitches) announcing the next, so that the receiver waits for a command still on its
+  // way rather than stepping past its stamp (SwitchStream).
   void command(Switch& s, bool on) {
     s.on = on;
     if (!lockstep_)

@@ -159,7 +159,8 @@ class SimNode {
   void onSuctionCommand(const SwitchCommand& msg) {
     suction_stream_.saw(msg.header.stamp, msg.follows);
     if (msg.header.stamp.isZero() || msg.header.stamp <= stamp_) {
-      if (!msg.header.stamp.isZero() && msg.header.stamp < stamp_)
+      // Late is a stall only if it switches something (the stream repeats the state).
+      if (!msg.header.stamp.isZero() && msg.header.stamp < stamp_ && msg.on != suction_on_)
         ROS_WARN(
             "mujoco_sim: suction command for t = %.4f s came in late (t = %.4f s); switched "
             "now",
