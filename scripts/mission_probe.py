@@ -64,11 +64,11 @@ class Probe:
         self.sub("system_inertia", SystemInertia, self.on_est, queue_size=1000)
         self.sub("ground_truth/system_inertia", SystemInertia,
                          lambda m: self.truth.__setitem__(m.header.stamp.to_sec(), m), queue_size=1000)
-        self.sub("mission/status", MissionStatus, self.on_status, queue_size=10)
+        self.sub("mission/status", MissionStatus, self.on_status, queue_size=1000)
         self.sub("object_estimate", ObjectEstimate, self.on_object, queue_size=10)
         self.c_T = None
         self.true_c_T = rospy.get_param("~true_thrust_coefficient", 1.81712e-6)  # config/sim.yaml
-        self.sub("mass_estimate", MassEstimate, lambda m: setattr(self, "c_T", m.thrust_coefficient), queue_size=10)
+        self.sub("mass_estimate", MassEstimate, lambda m: setattr(self, "c_T", m.thrust_coefficient), queue_size=1000)
         self.sub("sim/status", SimStatus, self.on_sim, queue_size=100)
         self.sub("flight/setpoint", TrajectorySetpoint,
                          lambda m: self.setpoints.__setitem__(m.header.stamp.to_sec(), m), queue_size=1000)
@@ -229,6 +229,14 @@ class Probe:
             out["convergence_after_liftoff_s"] = since - self.liftoff
         return out
 
+    def status_gaps(self, end):
+        """The mission publishes its status on every phase change and every 10th sample: a
+        longer gap means status messages were lost (the phases, hence the windows of the metrics,
+        would not be those of the run), reported like a stall."""
+        t = sorted(s for s, _ in self.phases if s <= end)
+        return ["mission_probe: no mission/status between t = %.2f and %.2f s" % (a, b)
+                for a, b in zip(t, t[1:]) if b - a > 0.105][:5]
+
     def finish(self):
         with self.lock:
             self.frozen = True  # the data stay as they are from here
@@ -241,7 +249,7 @@ class Probe:
                   "reason": st.reason if st else "no mission status",
                   "estimate_ready_s": min(ready) if ready else float("nan"),
                   "contact_s": self.contact if self.contact is not None else float("nan"),
-                  "duration_s": end, "lockstep_stalls": self.stalls.result()}
+                  "duration_s": end, "lockstep_stalls": self.stalls.result() + self.status_gaps(end)}
         result.update(self.tracking(end))
         if self.estimate is not None:
             result["presensed"] = {"label": self.estimate.label, "mass_kg": self.estimate.mass_kg,

@@ -115,7 +115,7 @@ class Mission {
     }
     setpoint_pub_ = nh.advertise<TrajectorySetpoint>("flight/setpoint", 10);
     suction_.pub = nh.advertise<SwitchCommand>("gripper/suction_command", 50, true);
-    status_pub_ = nh.advertise<MissionStatus>("mission/status", 10, true);
+    status_pub_ = nh.advertise<MissionStatus>("mission/status", 100, true);
     calib_.pub =
         nh.advertise<SwitchCommand>("inertia_aggregator/calibrate_thrust_command", 50, true);
     attach_.pub = nh.advertise<SwitchCommand>("inertia_aggregator/attach_command", 50, true);
