@@ -80,14 +80,13 @@ class Aggregator {
     pnh.param("stale_after_s", stale_after_s_, 0.05);
     // In-situ c_T calibration needs a hover with nothing held: it runs only while enabled, by
     // ~calibrate_thrust or by the mission on ~calibrate_thrust (std_msgs/Bool) before the approach.
-    pnh.param("calibrate_thrust", calibrate_thrust_, false);
+    pnh.param("calibrate_thrust", calibrate_.on, false);
     calibrate_sub_ = pnh.subscribe<std_msgs::Bool>(
         "calibrate_thrust", 2,
         [this](const std_msgs::BoolConstPtr& m) { calibrate_.on = m->data; });
     // The same stamped: switched at the first sample at or after its stamp (repeatable runs), on
     // the input queue, so that with ~wait_for_inputs one its sender announced is waited for.
     calibrate_cmd_sub_ = subscribeSwitch(nh, pnh, "calibrate_thrust_command", &calibrate_);
-    calibrate_.on = calibrate_thrust_;
     // ~prior_at_attach: from the mission's stamped "attached" (suction on, pressed onto the
     // object) until the DOB confirms the grasp, the system carries the pre-sensed payload, so the
     // position loop holds the object's weight as it lifts instead of sagging under it for the
@@ -273,7 +272,6 @@ class Aggregator {
     }
     readInputs(t);
     calibrate_.applyDue(t);
-    calibrate_thrust_ = calibrate_.on;
     attach_.applyDue(t);
     applyDue(pending_objects_, t, [this](const ObjectEstimate& o) { onObject(o); });
     absorbBefore(imu_q_, t, &imu_);
@@ -295,7 +293,7 @@ class Aggregator {
       const double dt = last_t_.isZero() ? 0.0 : (t - last_t_).toSec();
       const Eigen::Vector3d a_w = s.R_wb * s.specific_force_b - Eigen::Vector3d(0.0, 0.0, 9.81);
       // In-situ c_T while hovering with nothing held (paper Sec. III-B); the DOB then uses it.
-      if (calibrate_thrust_ && grasp_.state() == GraspState::kFree && dt > 0.0) {
+      if (calibrate_.on && grasp_.state() == GraspState::kFree && dt > 0.0) {
         const auto& tw = odom.twist.twist.linear;
         const Eigen::Vector3d v_w = s.R_wb * Eigen::Vector3d(tw.x, tw.y, tw.z);
         if (calibrator_->update(s, v_w, a_w, dt))
@@ -464,8 +462,7 @@ class Aggregator {
   std::optional<Eigen::Vector3d> last_p_m_e_;
   bool fuse_prior_ = true, adapt_mass_ = true, use_object_estimate_ = true;
   double prior_stddev_ = 0.0;
-  bool unload_on_release_ = true, calibrate_thrust_ = false, have_prior_ = false,
-       have_last_ = false;
+  bool unload_on_release_ = true, have_prior_ = false, have_last_ = false;
   std::optional<ThrustCalibrator> calibrator_;
   double prior_mass_ = 0.0, adapt_start_ = -1.0, stale_after_s_ = 0.05;
   Eigen::Matrix3d prior_inertia_ = Eigen::Matrix3d::Zero();

@@ -251,7 +251,12 @@ class Mission {
       if (s->on)
         s->pub.publish(switchAhead(*s->on, true));
   }
-  void suction(bool on) { command(suction_, on); }
+  // Letting go also ends the "attached" the touch announced.
+  void suction(bool on) {
+    command(suction_, on);
+    if (!on)
+      command(attach_, false);
+  }
 
   // End effector minus vehicle position in world (arm held still during the mission): the
   // forward kinematics (Eq. 2a) of the joint state of the previous sample, turned by this
@@ -403,7 +408,6 @@ class Mission {
       enter("place");
     } else if (phase_ == "place" && segmentDone() && now() - seg_start_ > seg_.duration() + 0.5) {
       suction(false);
-      command(attach_, false);
       enter("release");
     } else if (phase_ == "release" && grasp_state_ == MassEstimate::FREE) {
       moveTo(ref_.p + Eigen::Vector3d(0, 0, 0.3), 0.3);
@@ -421,7 +425,6 @@ class Mission {
       moveTo(Eigen::Vector3d(ref_.p.x(), ref_.p.y(), 0.25), 0.4);
     } else if (phase_ == "land" && segmentDone()) {
       suction(false);
-      command(attach_, false);
       enter("done", "placed and landed");
     }
     const FlatSample s = seg_.at(now() - seg_start_);
