@@ -6,8 +6,8 @@ position:
   K_vel: [3.5, 3.4, 3.0]   # paper Table I
   K_int: [0.5, 0.5, 1.0]   # integral of the position error (absorbs unmodelled payload weight)
   max_tilt_rad: 0.6
-  rate_feedforward: false  # body rates that turn the thrust axis with the reference jerk (flatness)
-  integral_mass_handover: false  # a mass step takes the weight it explains out of the z integral
+  rate_feedforward: true  # body rates that turn the thrust axis with the reference jerk (flatness)
+  integral_mass_handover: true  # a mass step takes the weight it explains out of the z integral
 attitude:
   P: [6.5, 6.5, 2.8]       # MC_ROLL_P, MC_PITCH_P, MC_YAW_P
   rate_limit_rad_s: [3.8397, 3.8397, 3.4907]   # 220, 220, 200 deg/s

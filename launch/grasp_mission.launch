@@ -19,7 +19,7 @@
   <arg name="fuse_prior" default="true"/>
   <arg name="adapt_mass" default="true"/>
   <arg name="hover_thrust_estimator" default="false"/>
-  <arg name="prior_at_attach" default="false"/>           <!-- true: the pre-sensed payload from the touch until the grasp is confirmed -->
+  <arg name="prior_at_attach" default="true"/>           <!-- true: the pre-sensed payload from the touch until the grasp is confirmed -->
   <arg name="integral_mass_handover" default=""/>         <!-- true/false: override control.yaml's position.integral_mass_handover -->
   <arg name="rate_feedforward" default=""/>               <!-- true/false: override control.yaml's position.rate_feedforward -->
   <arg name="use_object_estimate" default="true"/>

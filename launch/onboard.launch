@@ -38,7 +38,7 @@
   <arg name="input_timeout" default="1.0"/>               <!-- wall seconds the loops wait for an input of a sample -->                 <!-- take the ObjectEstimate this long after its frame (lockstep: the mission's presense_wait_s) -->
   <arg name="prompt" default="the red can of coffee beans"/>
   <arg name="thrust_coefficient" default="1.81712e-6"/>   <!-- c_T the DOB starts from (calibrated in flight) -->
-  <arg name="prior_at_attach" default="false"/>            <!-- true: from the mission's "attached" until the grasp is confirmed, the pre-sensed payload stands in -->
+  <arg name="prior_at_attach" default="true"/>            <!-- true: from the mission's "attached" until the grasp is confirmed, the pre-sensed payload stands in -->
   <arg name="integral_mass_handover" default=""/>          <!-- true/false: a mass step takes the weight it explains out of the position loop's z integral (empty: control.yaml) -->
   <arg name="rate_feedforward" default=""/>                <!-- true/false: the position loop's body-rate feed-forward from the reference jerk (empty: control.yaml's position.rate_feedforward) -->
   <arg name="hover_thrust_estimator" default="false"/>     <!-- true: the position loop's mass from a PX4-style hover-thrust estimate (Table IV "Baseline") -->
