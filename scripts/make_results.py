@@ -31,6 +31,24 @@ def pct(v):
     return "%+.2f %%" % (100.0 * v)
 
 
+def task1_ours(px4, iags):
+    """Our Task 1 against the paper's claim: the change of the RMSE mean and std, and the trials
+    paired by object and seed in which IAGS has the lower error."""
+    if not px4 or not iags or not px4["pos_rmse_m_mean"] or not px4["pos_rmse_m_std"]:
+        return ""
+    def by_seed(run):
+        return {(name, t["seed"]): t for name, o in run["per_object"].items() for t in o["trials"]
+                if t.get("success") and "seed" in t}
+    a, b = by_seed(px4), by_seed(iags)
+    both = sorted(set(a) & set(b))
+    wins = {k: sum(1 for x in both if b[x][k] < a[x][k]) for k in ("pos_rmse_m", "pos_max_m", "att_rmse_rad", "att_max_rad")}
+    return ("\nOurs: IAGS changes the RMSE mean by %+.2f %% and its std by %+.2f %% against PX4. Paired by object and "
+            "seed (%d placed by both), IAGS has the lower pos RMSE in %d, pos max in %d, att RMSE in %d, att max in %d.\n" % (
+                100 * (iags["pos_rmse_m_mean"] / px4["pos_rmse_m_mean"] - 1),
+                100 * (iags["pos_rmse_m_std"] / px4["pos_rmse_m_std"] - 1), len(both), wins["pos_rmse_m"],
+                wins["pos_max_m"], wins["att_rmse_rad"], wins["att_max_rad"]))
+
+
 def paired_line(base, ours, baseline):
     """Table IV's Pre + DOBm and Baseline rows compared per trial, paired by object and seed."""
     if not ours or not baseline:
@@ -170,7 +188,8 @@ def main(results):
     table(out, "| controller | trials | success | pos RMSE mean [m] | std [m] | pos max [m] | att RMSE [rad] | att max [rad] | commit |\n"
                "|---|---:|---:|---:|---:|---:|---:|---:|---|", rows,
           "\nPaper: IAGS reduces the RMSE mean by 17.47 % and its std by 59.91 % against PX4. pos max, att RMSE and "
-          "att max: means over the placed trials.\n" +
+          "att max: means over the placed trials.\n" + task1_ours(load(results, "pick_place_px4.json"),
+                                                             load(results, "pick_place_iags.json")) +
           "".join("\n%s.\n" % m for m in merged))
     runs = {c: load(results, "pick_place_%s.json" % c) for c in ("px4", "iags")}
     if all(runs.values()):

@@ -35,6 +35,16 @@ def wait_for(cond, timeout_s, poll_s=0.2):
     return cond()
 
 
+def run(cmd, **kw):
+    """A command that may be slow on a loaded machine (rosnode list took over 30 s at a load of
+    14): one that times out is an attempt that failed, and the condition waiting on it tries
+    again until its own deadline."""
+    try:
+        return subprocess.run(cmd, capture_output=True, text=True, timeout=30, **kw)
+    except subprocess.TimeoutExpired:
+        return subprocess.CompletedProcess(cmd, -1, "", "timed out after 30 s")
+
+
 class RvizScreenshotTest(unittest.TestCase):
     def setUp(self):
         self.procs = []
@@ -58,14 +68,14 @@ class RvizScreenshotTest(unittest.TestCase):
         return p
 
     def run_ros(self, *cmd):
-        return subprocess.run(list(cmd), env=self.env, capture_output=True, text=True, timeout=30)
+        return run(list(cmd), env=self.env)
 
     def test_rviz_renders_the_config(self):
         self.start("Xvfb", self.display, "-screen", "0", "1280x800x24", "-nolisten", "tcp")
         self.assertTrue(wait_for(lambda: os.path.exists("/tmp/.X11-unix/X" + self.display[1:]), 30))
         port = self.env["ROS_MASTER_URI"].rsplit(":", 1)[1]
         self.start("roscore", "-p", port)
-        self.assertTrue(wait_for(lambda: self.run_ros("rosparam", "list").returncode == 0, 60))
+        self.assertTrue(wait_for(lambda: self.run_ros("rosparam", "list").returncode == 0, 120))
         self.assertEqual(self.run_ros("rosparam", "set", "-t", URDF, "/robot_description").returncode, 0)
         # A tf tree for the model: world -> base_link, the fixed joints from robot_state_publisher.
         self.start("rosrun", "tf2_ros", "static_transform_publisher", "3", "0", "1.2", "0", "0", "0",
@@ -73,7 +83,7 @@ class RvizScreenshotTest(unittest.TestCase):
         self.start("rosrun", "robot_state_publisher", "robot_state_publisher")
         log = open(os.path.join(self.tmp, "rviz.log"), "w")
         rviz = self.start("rviz", "-d", CONFIG, stderr=log)
-        self.assertTrue(wait_for(lambda: "/rviz" in self.run_ros("rosnode", "list").stdout, 90),
+        self.assertTrue(wait_for(lambda: "/rviz" in self.run_ros("rosnode", "list").stdout, 180),
                         "rviz did not register with the master")
         shot = os.environ.get("FLYAWARE_SCREENSHOT",
                               os.path.join(ROOT, "build", "test_results", "rviz_screenshot.png"))
@@ -82,16 +92,14 @@ class RvizScreenshotTest(unittest.TestCase):
         def rendered():
             if rviz.poll() is not None:
                 return True
-            if subprocess.run(["import", "-display", self.display, "-window", "root", shot],
-                              env=self.env, capture_output=True, timeout=30).returncode != 0:
+            if run(["import", "-display", self.display, "-window", "root", shot], env=self.env).returncode != 0:
                 return False
             # The main window covers the screen (the splash covers a sixth of it) with many colours.
-            cover = subprocess.run(["convert", shot, "-fill", "white", "+opaque", "black", "-format",
-                                    "%[fx:mean]", "info:"], capture_output=True, text=True, timeout=30)
-            colours = subprocess.run(["identify", "-format", "%k", shot], capture_output=True, text=True, timeout=30)
+            cover = run(["convert", shot, "-fill", "white", "+opaque", "black", "-format", "%[fx:mean]", "info:"])
+            colours = run(["identify", "-format", "%k", shot])
             return (cover.returncode == 0 and float(cover.stdout.strip() or 0) > 0.6 and
                     colours.returncode == 0 and int(colours.stdout.strip() or 0) > 200)
-        self.assertTrue(wait_for(rendered, 90, poll_s=1.0), "no rendered screenshot")
+        self.assertTrue(wait_for(rendered, 180, poll_s=1.0), "no rendered screenshot")
         self.assertIsNone(rviz.poll(), "rviz exited: see %s" % log.name)
         self.assertGreater(os.path.getsize(shot), 10000)
 
