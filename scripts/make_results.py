@@ -12,6 +12,22 @@ PAPER_TABLE3 = {"presensing": {"mass": -0.0238, "com": [-0.1533, -0.1533, -0.219
                 "final": {"mass": -0.0036, "com": [-0.0227, -0.0227, 0.0198], "inertia": [-0.0045, -0.0039, -5.19e-5]}}
 
 
+# The commit that turned the tracking options on by default, and the results that fly with them.
+OPTIONS_ON_SINCE = "3494c88"
+FLIGHT_RESULTS = ("ablation_", "demo", "gate_wind_", "hover_", "inertia", "pick_place_", "track_")
+
+
+def measured_before_options(commits):
+    """True if one of the (comma-separated) commits does not contain OPTIONS_ON_SINCE; False
+    when git cannot tell (a commit unknown here)."""
+    for c in commits.split(","):
+        r = subprocess.run(["git", "merge-base", "--is-ancestor", OPTIONS_ON_SINCE, c.strip()],
+                           capture_output=True, cwd=os.path.dirname(os.path.abspath(__file__)))
+        if r.returncode == 1:
+            return True
+    return False
+
+
 def load(results, name):
     p = os.path.join(results, name)
     return json.load(open(p)) if os.path.exists(p) else None
@@ -121,8 +137,11 @@ def main(results):
             if c:
                 commits.setdefault(c, []).append(name[:-5])
     for c, names in commits.items():
-        out.append("- commit %s: %s" % (c, ", ".join(names)))
-    out.append("")
+        off = any(n.startswith(FLIGHT_RESULTS) for n in names) and measured_before_options(c)
+        out.append("- commit %s: %s%s" % (c, ", ".join(names), " (**without the tracking options**)" if off else ""))
+    out.append("\nThe three tracking options of README.md (the body-rate feed-forward, the integral handover "
+               "on a mass step, the pre-sensed payload from the touch) are on by default since commit %s; "
+               "flight results of an earlier commit were measured without them.\n" % OPTIONS_ON_SINCE)
 
     pe = load(results, "presense_eval.json")
     out.append("## Pre-sensing (Sec. III-A)\n")

@@ -149,6 +149,32 @@ class MakeResults(InTempDir):
         self.assertIn("flight 24.50 s against 25.30 s", line[0])
         self.assertFalse([x for x in text.splitlines() if x.startswith("- px4 base:")])
 
+    def test_task1_compares_iags_with_px4_by_object_and_seed(self):
+        # IAGS lower in two of the three trials both placed; the fourth (seed 3) failed for PX4.
+        px4 = {"coffee_can": [trial(1, 0.010), trial(2, 0.012), trial(3, 0.011, success=False)],
+               "coke_can": [trial(1, 0.010)]}
+        iags = {"coffee_can": [trial(1, 0.008), trial(2, 0.013), trial(3, 0.009)], "coke_can": [trial(1, 0.009)]}
+        a, b = pick_place_run(1, px4, "px4"), pick_place_run(1, iags, "iags")
+        self.write("pick_place_px4.json", a)
+        self.write("pick_place_iags.json", b)
+        text = self.results()
+        line = [x for x in text.splitlines() if x.startswith("Ours: IAGS")]
+        self.assertEqual(len(line), 1, text)
+        self.assertIn("RMSE mean by %+.2f %% and its std by %+.2f %%" % (
+            100 * (b["pos_rmse_m_mean"] / a["pos_rmse_m_mean"] - 1),
+            100 * (b["pos_rmse_m_std"] / a["pos_rmse_m_std"] - 1)), line[0])
+        self.assertIn("(3 placed by both), IAGS has the lower pos RMSE in 2, pos max in 2", line[0])
+
+    def test_flight_results_before_the_tracking_options_are_marked(self):
+        # 7536386 is the parent of 3494c88, which turned the options on; sysid does not fly them.
+        self.write("track_px4.json", {"commit": "7536386"})
+        self.write("demo.json", {"commit": "3494c88"})
+        self.write("sysid.json", {"commit": "d4cc443"})
+        lines = {x.split(":")[0]: x for x in self.results().splitlines() if x.startswith("- commit ")}
+        self.assertIn("without the tracking options", lines["- commit 7536386"])
+        self.assertNotIn("without", lines["- commit 3494c88"])
+        self.assertNotIn("without", lines["- commit d4cc443"])
+
     def test_margins_per_axis_beside_the_paper(self):
         axis = {"bound": 3.5, "crossover_rad_s": 28.7, "phase_margin_deg": 71.9, "gain_margin_db": 1e9, "mu_peak": 0.877,
                 "mu_peak_freq": 20.0, "critical_gain_ratio": 3.5, "critical_phase_margin_deg": 51.7,
