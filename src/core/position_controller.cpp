@@ -34,13 +34,8 @@ ThrustAttitude PositionController::update(const Eigen::Vector3d& p, const Eigen:
     return held;
   }
   const Eigen::Vector3d e_p = ref.p - p;
-  if (params_.thrust_continuous_mass && last_mass_ > 0.0 && mass != last_mass_ &&
-      params_.K_int.z() > 0.0 && last_a_z_ > 0.0) {
-    // m_old a_z = m_new (a_z + K_int,z dI_z): the thrust of the last answer, now carried by the
-    // new mass (PX4: _vel_int(2) += (a_sp - g) Th / Th' + g - a_sp).
-    integral_.z() += last_a_z_ * (last_mass_ / mass - 1.0) / params_.K_int.z();
-  } else if (params_.integral_mass_handover && last_mass_ > 0.0 && mass != last_mass_ &&
-             params_.K_int.z() > 0.0) {
+  if (params_.integral_mass_handover && last_mass_ > 0.0 && mass != last_mass_ &&
+      params_.K_int.z() > 0.0) {
     // The integral's vertical force m_old K_int,z I_z covered (part of) the weight the new mass
     // now carries, (m_new - m_old) g: of the same sign, that much of it goes; the rest stays.
     const double f_int = last_mass_ * params_.K_int.z() * integral_.z();
@@ -66,7 +61,6 @@ ThrustAttitude PositionController::update(const Eigen::Vector3d& p, const Eigen:
       params_.K_int.cwiseProduct(integral_) + Eigen::Vector3d(0.0, 0.0, params_.g);
   // Tilt limit: keep the vertical component, shorten the horizontal one.
   a_des.z() = std::max(a_des.z(), 0.1 * params_.g);
-  last_a_z_ = a_des.z();
   const double max_h = a_des.z() * std::tan(params_.max_tilt_rad);
   const double h = a_des.head<2>().norm();
   if (h > max_h)

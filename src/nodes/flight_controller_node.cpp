@@ -47,13 +47,6 @@ class FlightNode {
     pnh.param("wait_for_setpoint", wait_for_setpoint_, false);
     pnh.param("input_timeout_s", input_timeout_s_, 1.0);
     pnh.param("hover_thrust_estimator", use_hte_, false);
-    if (use_hte_) {
-      // The estimate moves every sample: keep the thrust continuous through each change, as
-      // PX4's updateHoverThrust does, rather than the one-sided handover of payload steps.
-      PositionControlParams pc = c.position;
-      pc.thrust_continuous_mass = true;
-      ctl_ = PositionController(pc);
-    }
     pub_ = nh.advertise<AttitudeTarget>("flight/attitude_target", 20);
     const auto nodelay = ros::TransportHints().tcpNoDelay();
     // Inputs on a queue of their own, so that onOdom can wait for them.

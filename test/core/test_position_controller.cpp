@@ -165,59 +165,5 @@ TEST(PositionControllerTest, TheHandoverTakesNoMoreThanTheIntegralHolds) {
   EXPECT_NEAR(out.thrust_n, 1.5 * 9.81, 1e-9);
 }
 
-// 1 cm low for 10 s under `params`: a controller whose integral holds 0.1 N of weight.
-PositionController windUp(const PositionControlParams& params, const FlatReference& ref) {
-  PositionController ctl(params);
-  const Eigen::Vector3d p = ref.p - Eigen::Vector3d(0, 0, 0.01);
-  for (int k = 0; k < 1000; ++k)
-    ctl.update(p, Eigen::Vector3d::Zero(), Eigen::Quaterniond::Identity(), ref, 1.0, 0.01);
-  return ctl;
-}
-
-TEST(PositionControllerTest, AThrustContinuousMassKeepsTheThrustThroughEitherChange) {
-  PositionControlParams params;
-  params.thrust_continuous_mass = true;
-  params.integral_mass_handover = true;  // overridden
-  FlatReference ref;
-  ref.p = Eigen::Vector3d(0, 0, 1);
-  PositionController ctl = windUp(params, ref);
-  const Eigen::Vector3d p = ref.p - Eigen::Vector3d(0, 0, 0.01);
-  const auto at = [&](double m) {
-    return ctl.update(p, Eigen::Vector3d::Zero(), Eigen::Quaterniond::Identity(), ref, m, 0.0).thrust_n;
-  };
-  const double before = at(1.0);
-  EXPECT_NEAR(at(1.05), before, 1e-9);
-  EXPECT_NEAR(at(0.95), before, 1e-9);
-  EXPECT_NEAR(at(1.0), before, 1e-9);
-}
-
-TEST(PositionControllerTest, TheOneSidedHandoverRatchetsOnMassNoiseTheContinuousOneDoesNot) {
-  // The mass estimate up 10 g and back, 20 times: the handover takes weight out of the
-  // integral on each rise and gives none back on each fall; the continuous rule ends where it
-  // began. (Why the hover-thrust estimator's Baseline uses the latter.)
-  FlatReference ref;
-  ref.p = Eigen::Vector3d(0, 0, 1);
-  const Eigen::Vector3d p = ref.p - Eigen::Vector3d(0, 0, 0.01);
-  const auto after_noise = [&](bool continuous) {
-    PositionControlParams params;
-    params.integral_mass_handover = !continuous;
-    params.thrust_continuous_mass = continuous;
-    PositionController ctl = windUp(params, ref);
-    for (int k = 0; k < 40; ++k)
-      ctl.update(p, Eigen::Vector3d::Zero(), Eigen::Quaterniond::Identity(), ref,
-                 k % 2 == 0 ? 1.01 : 1.0, 0.0);
-    return ctl.update(p, Eigen::Vector3d::Zero(), Eigen::Quaterniond::Identity(), ref, 1.0, 0.0)
-        .thrust_n;
-  };
-  PositionControlParams plain;
-  PositionController ref_ctl = windUp(plain, ref);
-  const double start =
-      ref_ctl.update(p, Eigen::Vector3d::Zero(), Eigen::Quaterniond::Identity(), ref, 1.0, 0.0)
-          .thrust_n;
-  EXPECT_NEAR(after_noise(true), start, 1e-9);
-  // 0.1 N held: 0.098 N of it gone on the first rise, the rest on the second.
-  EXPECT_LT(after_noise(false), start - 0.09) << "the handover should have lost integral weight";
-}
-
 }  // namespace
 }  // namespace flyaware

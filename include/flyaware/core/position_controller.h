@@ -25,11 +25,6 @@ struct PositionControlParams {
   /// weight the new mass now accounts for (never more than the integral holds): the integral
   /// wound up under the unknown load does not lift the vehicle above its reference afterwards.
   bool integral_mass_handover = false;
-  /// For a mass that moves every sample (a hover-thrust estimator): on each change move the
-  /// vertical integral so that the vertical thrust stays what it was, as PX4's
-  /// PositionControl::updateHoverThrust does (m a_z continuous; takes precedence over the
-  /// handover above, whose one-sided rule would ratchet the integral on estimator noise).
-  bool thrust_continuous_mass = false;
   double min_thrust_n = 1.0, max_thrust_n = 40.0;
   double g = 9.81;
 
@@ -72,7 +67,6 @@ class PositionController {
   Eigen::Vector3d integral_ = Eigen::Vector3d::Zero();
   ThrustAttitude last_;
   double last_mass_ = 0.0;
-  double last_a_z_ = 0.0;  ///< the last answer's vertical a_des [m/s^2]
 };
 
 }  // namespace flyaware
