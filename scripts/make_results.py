@@ -47,43 +47,51 @@ def pct(v):
     return "%+.2f %%" % (100.0 * v)
 
 
+def placed_pairs(ours, theirs):
+    """The placed trials of two runs paired by object and seed; each input as (object, trial)."""
+    mine = {(o, t["seed"]): t for o, t in theirs if t.get("success") and "seed" in t}
+    return [(t, mine[(o, t["seed"])]) for o, t in ours
+            if t.get("success") and "seed" in t and (o, t["seed"]) in mine]
+
+
+def wins(pairs, get):
+    """In how many pairs the first has the lower value."""
+    return sum(1 for a, b in pairs if get(a) < get(b))
+
+
 def task1_ours(px4, iags):
     """Our Task 1 against the paper's claim: the change of the RMSE mean and std, and the trials
     paired by object and seed in which IAGS has the lower error."""
     if not px4 or not iags or not px4["pos_rmse_m_mean"] or not px4["pos_rmse_m_std"]:
         return ""
-    def by_seed(run):
-        return {(name, t["seed"]): t for name, o in run["per_object"].items() for t in o["trials"]
-                if t.get("success") and "seed" in t}
-    a, b = by_seed(px4), by_seed(iags)
-    both = sorted(set(a) & set(b))
-    wins = {k: sum(1 for x in both if b[x][k] < a[x][k]) for k in ("pos_rmse_m", "pos_max_m", "att_rmse_rad", "att_max_rad")}
+    trials = lambda run: [(name, t) for name, o in run["per_object"].items() for t in o["trials"]]
+    pairs = placed_pairs(trials(iags), trials(px4))
+    n = {k: wins(pairs, lambda t: t[k]) for k in ("pos_rmse_m", "pos_max_m", "att_rmse_rad", "att_max_rad")}
     return ("\nOurs: IAGS changes the RMSE mean by %+.2f %% and its std by %+.2f %% against PX4. Paired by object and "
             "seed (%d placed by both), IAGS has the lower pos RMSE in %d, pos max in %d, att RMSE in %d, att max in %d.\n" % (
                 100 * (iags["pos_rmse_m_mean"] / px4["pos_rmse_m_mean"] - 1),
-                100 * (iags["pos_rmse_m_std"] / px4["pos_rmse_m_std"] - 1), len(both), wins["pos_rmse_m"],
-                wins["pos_max_m"], wins["att_rmse_rad"], wins["att_max_rad"]))
+                100 * (iags["pos_rmse_m_std"] / px4["pos_rmse_m_std"] - 1), len(pairs), n["pos_rmse_m"],
+                n["pos_max_m"], n["att_rmse_rad"], n["att_max_rad"]))
 
 
 def paired_line(base, ours, baseline):
     """Table IV's Pre + DOBm and Baseline rows compared per trial, paired by object and seed."""
     if not ours or not baseline:
         return ""
-    key = lambda t: (t.get("object"), t["seed"])
-    theirs = {key(t): t for t in baseline["trials"] if t.get("success")}
-    pairs = [(t, theirs[key(t)]) for t in ours["trials"] if t.get("success") and key(t) in theirs]
+    trials = lambda run: [(t.get("object"), t) for t in run["trials"]]
+    pairs = placed_pairs(trials(ours), trials(baseline))
     if not pairs:
         return ""
-    def wins(get):
-        return "%d/%d" % (sum(1 for a, b in pairs if get(a) < get(b)), len(pairs))
+    def won(get):
+        return "%d/%d" % (wins(pairs, get), len(pairs))
     mean = lambda xs: sum(xs) / len(xs)
     equal = ""
     if all("moving" in a and "moving" in b for a, b in pairs):
-        equal = "; equal windows: pos %s, att %s" % (wins(lambda t: t["moving"]["pos_rmse_m"]),
-                                                    wins(lambda t: t["moving"]["att_rmse_rad"]))
+        equal = "; equal windows: pos %s, att %s" % (won(lambda t: t["moving"]["pos_rmse_m"]),
+                                                    won(lambda t: t["moving"]["att_rmse_rad"]))
     return "- %s base: pos RMSE %s, pos max %s, att RMSE %s, att max %s%s; flight %.2f s against %.2f s" % (
-        base, wins(lambda t: t["pos_rmse_m"]), wins(lambda t: t["pos_max_m"]), wins(lambda t: t["att_rmse_rad"]),
-        wins(lambda t: t["att_max_rad"]), equal, mean([a["duration_s"] for a, _ in pairs]),
+        base, won(lambda t: t["pos_rmse_m"]), won(lambda t: t["pos_max_m"]), won(lambda t: t["att_rmse_rad"]),
+        won(lambda t: t["att_max_rad"]), equal, mean([a["duration_s"] for a, _ in pairs]),
         mean([b["duration_s"] for _, b in pairs]))
 
 
@@ -192,9 +200,9 @@ def main(results):
     table(out, "| controller | pos RMSE [m] | pos max [m] | roll RMSE [rad] | roll max [rad] | paper (same columns) |\n|---|---:|---:|---:|---:|---|", rows, "")
 
     out.append("## Task 1: pick and place\n")
+    runs = {c: load(results, "pick_place_%s.json" % c) for c in ("px4", "iags")}
     rows = []
-    for c in ("px4", "iags"):
-        t = load(results, "pick_place_%s.json" % c)
+    for c, t in runs.items():
         if t:
             done = [x for o in t["per_object"].values() for x in o["trials"] if x.get("success")]
             mean = lambda k: sum(x[k] for x in done) / len(done) if done and all(k in x for x in done) else float("nan")
@@ -202,15 +210,13 @@ def main(results):
                 c, t["trials_total"], 100 * t["success_rate"], t["pos_rmse_m_mean"], t["pos_rmse_m_std"],
                 mean("pos_max_m"), mean("att_rmse_rad"), mean("att_max_rad"), t["commit"]))
     merged = ["%s: runs over seed ranges starting at %s joined with scripts/merge_trials.py (the same seed gives the same trial)" % (
-        c, ", ".join(str(x) for x in sorted(set(t["merged_from"])))) for c, t in ((c, load(results, "pick_place_%s.json" % c)) for c in ("px4", "iags"))
+        c, ", ".join(str(x) for x in sorted(set(t["merged_from"])))) for c, t in runs.items()
         if t and t.get("merged_from")]
     table(out, "| controller | trials | success | pos RMSE mean [m] | std [m] | pos max [m] | att RMSE [rad] | att max [rad] | commit |\n"
                "|---|---:|---:|---:|---:|---:|---:|---:|---|", rows,
           "\nPaper: IAGS reduces the RMSE mean by 17.47 % and its std by 59.91 % against PX4. pos max, att RMSE and "
-          "att max: means over the placed trials.\n" + task1_ours(load(results, "pick_place_px4.json"),
-                                                             load(results, "pick_place_iags.json")) +
+          "att max: means over the placed trials.\n" + task1_ours(runs["px4"], runs["iags"]) +
           "".join("\n%s.\n" % m for m in merged))
-    runs = {c: load(results, "pick_place_%s.json" % c) for c in ("px4", "iags")}
     if all(runs.values()):
         rows = []
         for name in runs["iags"]["per_object"]:
