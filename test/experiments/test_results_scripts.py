@@ -2,7 +2,8 @@
 """The scripts that turn experiment JSON into the tables (no simulator): merge_trials.py joins
 runs over seed ranges into the row one run would give, and refuses what cannot be joined;
 make_results.py writes the rows it is given, the Table IV trial-by-trial comparison and the
-rate-loop margins, and "not run" where a JSON is missing."""
+rate-loop margins, and "not run" where a JSON is missing, or with --keep the section of the
+RESULTS.md already there."""
 import json
 import os
 import subprocess
@@ -109,8 +110,8 @@ class MergeTrials(InTempDir):
 
 
 class MakeResults(InTempDir):
-    def results(self):
-        proc = run("make_results.py", self.dir)
+    def results(self, *flags):
+        proc = run("make_results.py", *(flags + (self.dir,)))
         self.assertEqual(proc.returncode, 0, proc.stderr)
         with open(os.path.join(self.dir, "RESULTS.md")) as f:
             return f.read()
@@ -174,6 +175,31 @@ class MakeResults(InTempDir):
         self.assertIn("without the tracking options", lines["- commit 7536386"])
         self.assertNotIn("without", lines["- commit 3494c88"])
         self.assertNotIn("without", lines["- commit d4cc443"])
+
+    def test_keep_carries_the_sections_without_inputs_with_their_commits(self):
+        hover = {"commit": "abc1234", "pos_rmse_m": 0.0411, "pos_max_m": 0.1165, "roll_rmse_rad": 0.0395, "roll_max_rad": 0.1008}
+        self.write("hover_px4.json", hover)
+        self.ablation("px4", "baseline", [trial(1, 0.10, obj="coffee_can")])
+        self.results()
+        os.remove(os.path.join(self.dir, "hover_px4.json"))
+        self.ablation("px4", "pre+dobm", [trial(1, 0.05, obj="coffee_can")])
+        with open(os.path.join(self.dir, "ablation_px4_pre+dobm.json")) as f:
+            row = json.load(f)
+        row["commit"] = "def5678"
+        self.write("ablation_px4_pre+dobm.json", row)
+        for _ in range(2):  # a second --keep neither drops nor doubles what it carried
+            text = self.results("--keep")
+            table2 = text.split("## Table II:", 1)[1].split("\n## ", 1)[0]
+            self.assertIn("| PX4 v1.14 (rate PID) | 0.0411 | 0.1165 | 0.0395 | 0.1008 |", table2)
+            self.assertEqual(table2.count("Carried over unchanged"), 1, table2)
+            table4 = text.split("## Table IV", 1)[1].split("\n## ", 1)[0]
+            self.assertNotIn("Carried over", table4)
+            self.assertIn("| px4 | pre+dobm | 0.0500 |", table4)
+            lines = {x.split(":")[0]: x for x in text.splitlines() if x.startswith("- commit ")}
+            self.assertEqual(lines["- commit abc1234"], "- commit abc1234: ablation_px4_baseline, hover_px4")
+            self.assertEqual(lines["- commit def5678"], "- commit def5678: ablation_px4_pre+dobm")
+        # Without --keep the missing experiment is not run again.
+        self.assertIn("not run", self.results().split("## Table II:", 1)[1].split("\n## ", 1)[0])
 
     def test_margins_per_axis_beside_the_paper(self):
         axis = {"bound": 3.5, "crossover_rad_s": 28.7, "phase_margin_deg": 71.9, "gain_margin_db": 1e9, "mu_peak": 0.877,
