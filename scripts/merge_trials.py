@@ -4,7 +4,8 @@ from runs of the same experiment over consecutive seed ranges (e.g. `--trials 10
 `--trials 10 --seed 11` equal `--trials 20 --seed 1`, the same seed giving the same trial).
 Refuses inputs of different experiments, controllers or variants, or with a seed twice; with
 --replace a later input's trial replaces an earlier one of the same object and seed instead (a
-seed range run again at a newer commit). Each trial keeps the commit of the run it came from."""
+seed range run again at a newer commit). Runs of one object each join into a run of them all
+(object null, as a run without --object). Each trial keeps the commit of the run it came from."""
 import json
 import sys
 
@@ -38,7 +39,8 @@ def main(out_path, paths, replace=False):
             if r.get(k) != first.get(k):
                 sys.exit("error: %s has %s = %r, %s has %r" % (p, k, r.get(k), paths[0], first.get(k)))
     merged = {"experiment": first["experiment"], "seed": min(r["seed"] for r in runs),
-              "controller": first["controller"], "object": first.get("object"),
+              "controller": first["controller"],
+              "object": first.get("object") if all(r.get("object") == first.get("object") for r in runs) else None,
               "merged_from": [r["seed"] for r in runs]}
     if first["experiment"] == "pick-place":
         kept = collect(runs, lambda r: ((name, t) for name, o in r["per_object"].items() for t in o["trials"]), replace)

@@ -15,7 +15,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 REPO = os.path.abspath(os.path.join(HERE, "..", ".."))
 SCRIPTS = os.path.join(REPO, "scripts")
 sys.path.insert(0, SCRIPTS)
-from trial_stats import pick_place_summary  # noqa: E402
+from trial_stats import ablation_summary, pick_place_summary  # noqa: E402
 
 
 def trial(seed, pos, att=0.03, success=True, obj=None, duration=24.5, moving=None):
@@ -76,6 +76,24 @@ class MergeTrials(InTempDir):
         self.assertEqual([t["seed"] for t in merged["per_object"]["coffee_can"]["trials"]], [1, 2, 3, 4])
         self.assertEqual(merged["commit"], "abc1234,def5678")
         self.assertEqual(merged["merged_from"], [1, 3])
+
+    def test_ablation_runs_of_one_object_each_join_into_the_run_of_both(self):
+        runs = {}
+        for name, pos in (("coffee_can", 0.01), ("coke_can", 0.03)):
+            trials = [trial(1, pos, obj=name, moving=(pos, 0.03)), trial(2, pos + 0.01, obj=name, moving=(pos, 0.03))]
+            r = {"experiment": "ablation", "commit": "abc1234", "seed": 1, "object": name}
+            r.update(ablation_summary(trials, "pre+dobm", "px4", "iags"))
+            runs[name] = self.write("%s.json" % name, r)
+        out = os.path.join(self.dir, "merged.json")
+        proc = run("merge_trials.py", out, runs["coffee_can"], runs["coke_can"])
+        self.assertEqual(proc.returncode, 0, proc.stderr)
+        with open(out) as f:
+            merged = json.load(f)
+        self.assertIsNone(merged["object"])
+        self.assertEqual([(t["object"], t["seed"]) for t in merged["trials"]],
+                         [("coffee_can", 1), ("coffee_can", 2), ("coke_can", 1), ("coke_can", 2)])
+        self.assertAlmostEqual(merged["pos_rmse_m"], 0.025)
+        self.assertAlmostEqual(merged["pos_max_m"], 3 * 0.04)
 
     def test_a_seed_twice_is_refused(self):
         a = self.write("a.json", pick_place_run(1, {"coffee_can": [trial(1, 0.05), trial(2, 0.04)]}))
