@@ -8,6 +8,7 @@ position:
   max_tilt_rad: 0.6
   rate_feedforward: true  # body rates that turn the thrust axis with the reference jerk (flatness)
   integral_mass_handover: true  # a mass step takes the weight it explains out of the z integral
+  integral_handover_min_step_kg: 0.0  # ... once the believed mass moved this far [kg] (0: every change)
 attitude:
   P: [6.5, 6.5, 2.8]       # MC_ROLL_P, MC_PITCH_P, MC_YAW_P
   rate_limit_rad_s: [3.8397, 3.8397, 3.4907]   # 220, 220, 200 deg/s

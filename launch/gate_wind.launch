@@ -5,6 +5,7 @@
        1.5 to 2.5 m before the gate. -->
   <arg name="mode" default="iags"/>
   <arg name="integral_mass_handover" default=""/>         <!-- true/false: override control.yaml's position.integral_mass_handover -->
+  <arg name="integral_handover_min_step_kg" default=""/>  <!-- [kg]: override control.yaml's position.integral_handover_min_step_kg -->
   <arg name="rate_feedforward" default=""/>               <!-- true/false: override control.yaml's position.rate_feedforward -->
   <arg name="object" default="coffee_can"/>
   <arg name="seed" default="1"/>
@@ -43,6 +44,7 @@
     <arg name="mode" value="$(arg mode)"/>
     <arg name="rate_feedforward" value="$(arg rate_feedforward)"/>
     <arg name="integral_mass_handover" value="$(arg integral_mass_handover)"/>
+    <arg name="integral_handover_min_step_kg" value="$(arg integral_handover_min_step_kg)"/>
     <arg name="hold_position" value="[0.0, 0.0, $(arg fly_height)]"/>
     <arg name="prior_mass" value="$(arg prior_mass)"/>
     <arg name="prior_size" value="$(arg prior_size)"/>

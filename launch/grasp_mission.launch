@@ -21,6 +21,7 @@
   <arg name="hover_thrust_estimator" default="false"/>
   <arg name="prior_at_attach" default="true"/>           <!-- true: the pre-sensed payload from the touch until the grasp is confirmed -->
   <arg name="integral_mass_handover" default=""/>         <!-- true/false: override control.yaml's position.integral_mass_handover -->
+  <arg name="integral_handover_min_step_kg" default=""/>  <!-- [kg]: override control.yaml's position.integral_handover_min_step_kg -->
   <arg name="rate_feedforward" default=""/>               <!-- true/false: override control.yaml's position.rate_feedforward -->
   <arg name="use_object_estimate" default="true"/>
   <arg name="object_offset" default="[0.0, 0.0]"/>         <!-- move the object on its table [m] -->
@@ -60,6 +61,7 @@
     <arg name="hover_thrust_estimator" value="$(arg hover_thrust_estimator)"/>
     <arg name="rate_feedforward" value="$(arg rate_feedforward)"/>
     <arg name="integral_mass_handover" value="$(arg integral_mass_handover)"/>
+    <arg name="integral_handover_min_step_kg" value="$(arg integral_handover_min_step_kg)"/>
     <arg name="prior_at_attach" value="$(arg prior_at_attach)"/>
     <arg name="use_object_estimate" value="$(arg use_object_estimate)"/>
     <arg name="thrust_coefficient" value="$(arg thrust_coefficient)"/>

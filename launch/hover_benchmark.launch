@@ -10,6 +10,10 @@
   <arg name="prior_size" default="[0.1, 0.1, 0.1]"/>
   <arg name="prior_shape" default="box"/>
   <arg name="initial_rotor_speed" default="1364.3"/>
+  <!-- true/false, [kg]: override control.yaml's position.* (empty: control.yaml) -->
+  <arg name="integral_mass_handover" default=""/>
+  <arg name="integral_handover_min_step_kg" default=""/>
+  <arg name="rate_feedforward" default=""/>
   <include file="$(find flyaware)/launch/sim.launch">
     <arg name="scene" value="scene_hover.xml"/>
     <arg name="object" value="$(arg object)"/>
@@ -26,6 +30,9 @@
     <arg name="mode" value="$(arg mode)"/>
     <arg name="inertia_topic" value="$(arg inertia_topic)"/>
     <arg name="arm_trajectory" value="sweep"/>
+    <arg name="integral_mass_handover" value="$(arg integral_mass_handover)"/>
+    <arg name="integral_handover_min_step_kg" value="$(arg integral_handover_min_step_kg)"/>
+    <arg name="rate_feedforward" value="$(arg rate_feedforward)"/>
     <arg name="arm_start_time" value="6.0"/>
     <arg name="prior_mass" value="$(arg prior_mass)"/>
     <arg name="prior_size" value="$(arg prior_size)"/>

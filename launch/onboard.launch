@@ -40,6 +40,7 @@
   <arg name="thrust_coefficient" default="1.81712e-6"/>   <!-- c_T the DOB starts from (calibrated in flight) -->
   <arg name="prior_at_attach" default="true"/>            <!-- true: from the mission's "attached" until the grasp is confirmed, the pre-sensed payload stands in -->
   <arg name="integral_mass_handover" default=""/>          <!-- true/false: a mass step takes the weight it explains out of the position loop's z integral (empty: control.yaml) -->
+  <arg name="integral_handover_min_step_kg" default=""/>   <!-- [kg]: hand over only once the believed mass moved this far (empty: control.yaml) -->
   <arg name="rate_feedforward" default=""/>                <!-- true/false: the position loop's body-rate feed-forward from the reference jerk (empty: control.yaml's position.rate_feedforward) -->
   <arg name="hover_thrust_estimator" default="false"/>     <!-- true: the position loop's mass from a PX4-style hover-thrust estimate (Table IV "Baseline") -->
   <arg name="adapt_mass" default="true"/>                 <!-- false: keep the pre-sensed prior (Table IV "Pre only") -->
@@ -57,6 +58,7 @@
     <param name="hover_thrust_estimator" value="$(arg hover_thrust_estimator)"/>
     <param if="$(eval arg('rate_feedforward') != '')" name="rate_feedforward" type="bool" value="$(arg rate_feedforward)"/>
     <param if="$(eval arg('integral_mass_handover') != '')" name="integral_mass_handover" type="bool" value="$(arg integral_mass_handover)"/>
+    <param if="$(eval arg('integral_handover_min_step_kg') != '')" name="integral_handover_min_step_kg" type="double" value="$(arg integral_handover_min_step_kg)"/>
     <rosparam param="hold_position" subst_value="true">$(arg hold_position)</rosparam>
     <remap from="mocap/odom" to="$(arg odom_topic)"/>
   </node>

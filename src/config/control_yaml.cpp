@@ -63,6 +63,8 @@ Result<ControlParams> parseControlYaml(const std::string& text, const std::strin
   f.number("position.max_tilt_rad", false, &c.position.max_tilt_rad);
   f.boolean("position.rate_feedforward", false, &c.position.rate_feedforward);
   f.boolean("position.integral_mass_handover", false, &c.position.integral_mass_handover);
+  f.number("position.integral_handover_min_step_kg", false,
+           &c.position.integral_handover_min_step_kg);
   f.vector3("attitude.P", false, &c.attitude.P);
   f.vector3("attitude.rate_limit_rad_s", false, &c.attitude.rate_limit_rad_s);
   f.vector3("rate.P", false, &c.rate.P);

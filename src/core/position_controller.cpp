@@ -20,6 +20,8 @@ std::string PositionControlParams::validate() const {
     return "position.max_tilt_rad must lie in (0, 1.5)";
   if (!(min_thrust_n >= 0.0 && max_thrust_n > min_thrust_n))
     return "position.min/max_thrust_n invalid";
+  if (!(integral_handover_min_step_kg >= 0.0 && std::isfinite(integral_handover_min_step_kg)))
+    return "position.integral_handover_min_step_kg must be finite and >= 0";
   return {};
 }
 
@@ -34,16 +36,19 @@ ThrustAttitude PositionController::update(const Eigen::Vector3d& p, const Eigen:
     return held;
   }
   const Eigen::Vector3d e_p = ref.p - p;
-  if (params_.integral_mass_handover && last_mass_ > 0.0 && mass != last_mass_ &&
-      params_.K_int.z() > 0.0) {
+  if (handover_mass_ <= 0.0)
+    handover_mass_ = mass;
+  if (params_.integral_mass_handover && last_mass_ > 0.0 && params_.K_int.z() > 0.0 &&
+      std::abs(mass - handover_mass_) > params_.integral_handover_min_step_kg) {
     // The integral's vertical force m_old K_int,z I_z covered (part of) the weight the new mass
-    // now carries, (m_new - m_old) g: of the same sign, that much of it goes; the rest stays.
+    // now carries, (m_new - m_handover) g: of the same sign, that much of it goes; the rest stays.
     const double f_int = last_mass_ * params_.K_int.z() * integral_.z();
-    const double f_mass = (mass - last_mass_) * params_.g;
+    const double f_mass = (mass - handover_mass_) * params_.g;
     double f_left = f_int;
     if (f_int * f_mass > 0.0)
       f_left = std::copysign(std::max(0.0, std::abs(f_int) - std::abs(f_mass)), f_int);
     integral_.z() = f_left / (mass * params_.K_int.z());
+    handover_mass_ = mass;
   }
   last_mass_ = mass;
   if (integrate && dt > 0.0) {

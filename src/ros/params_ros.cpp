@@ -40,6 +40,11 @@ Result<ControlParams> loadControlFromRos(const ros::NodeHandle& pnh) {
   pnh.param("rate_feedforward", params.position.rate_feedforward, params.position.rate_feedforward);
   pnh.param("integral_mass_handover", params.position.integral_mass_handover,
             params.position.integral_mass_handover);
+  pnh.param("integral_handover_min_step_kg", params.position.integral_handover_min_step_kg,
+            params.position.integral_handover_min_step_kg);
+  if (const std::string e = params.position.validate(); !e.empty())
+    return makeError(ErrorCode::kInvalidArgument,
+                     "parameter '" + pnh.resolveName("integral_handover_min_step_kg") + "': " + e);
   return params;
 }
 

@@ -124,9 +124,10 @@ TEST(PositionControllerTest, MinJerkJerkIsTheDerivativeOfItsAcceleration) {
 
 // A 1.2 kg point mass the controller believes is 1.0 kg until t = 30 s (its integral holds the
 // missing weight), then 1.2 kg: the largest height error after the step [m].
-double heightErrorAfterMassStep(bool handover) {
+double heightErrorAfterMassStep(bool handover, double min_step_kg = 0.0) {
   PositionControlParams params;
   params.integral_mass_handover = handover;
+  params.integral_handover_min_step_kg = min_step_kg;
   PositionController ctl(params);
   FlatReference ref;
   ref.p = Eigen::Vector3d(0, 0, 1);
@@ -148,6 +149,48 @@ TEST(PositionControllerTest, AMassStepTakesTheWeightItExplainsOutOfTheIntegral) 
   const double with = heightErrorAfterMassStep(true), without = heightErrorAfterMassStep(false);
   EXPECT_LT(with, 0.002);
   EXPECT_GT(without, 0.01) << "the wound-up integral should lift the vehicle without the handover";
+}
+
+// A 1.2 kg point mass the controller believes 1 % light (the integral holds the rest), the
+// estimate jittering +-1 g every sample as a continuously adapting observer's does: the largest
+// height error over the last 10 s of 60 s [m].
+double heightErrorUnderAJitteringMass(double min_step_kg) {
+  PositionControlParams params;
+  params.integral_mass_handover = true;
+  params.integral_handover_min_step_kg = min_step_kg;
+  PositionController ctl(params);
+  FlatReference ref;
+  ref.p = Eigen::Vector3d(0, 0, 1);
+  Eigen::Vector3d p(0, 0, 1), v = Eigen::Vector3d::Zero();
+  double worst = 0.0;
+  for (int k = 0; k < 6000; ++k) {
+    const double believed = 0.99 * 1.2 + (k % 2 ? 0.001 : -0.001);
+    const ThrustAttitude out =
+        ctl.update(p, v, Eigen::Quaterniond::Identity(), ref, believed, 0.01);
+    v.z() += 0.01 * (out.thrust_n / 1.2 - 9.81);
+    p += 0.01 * v;
+    if (k >= 5000)
+      worst = std::max(worst, std::abs(p.z() - 1.0));
+  }
+  return worst;
+}
+
+TEST(PositionControllerTest, AJitteringMassEstimateDoesNotDrainTheIntegral) {
+  EXPECT_LT(heightErrorUnderAJitteringMass(0.005), 0.001);
+  EXPECT_GT(heightErrorUnderAJitteringMass(0.0), 0.01)
+      << "handing over every change should drain the integral and leave the vehicle low";
+  // A real step is still handed over with the dead band.
+  EXPECT_LT(heightErrorAfterMassStep(true, 0.005), 0.002);
+}
+
+TEST(PositionControllerTest, ANegativeHandoverStepIsRefused) {
+  PositionControlParams params;
+  params.integral_handover_min_step_kg = -0.01;
+  EXPECT_NE(params.validate().find("integral_handover_min_step_kg"), std::string::npos);
+  params.integral_handover_min_step_kg = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_FALSE(params.validate().empty());
+  params.integral_handover_min_step_kg = 0.005;
+  EXPECT_TRUE(params.validate().empty());
 }
 
 TEST(PositionControllerTest, TheHandoverTakesNoMoreThanTheIntegralHolds) {

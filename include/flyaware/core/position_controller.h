@@ -25,6 +25,12 @@ struct PositionControlParams {
   /// weight the new mass now accounts for (never more than the integral holds): the integral
   /// wound up under the unknown load does not lift the vehicle above its reference afterwards.
   bool integral_mass_handover = false;
+  /// ... but only once the believed mass has moved more than this from where the last handover
+  /// left it [kg]. A continuously adapting estimate (the DOBm observer) moves a little every
+  /// sample, up and down; handing each move over takes from the integral on every move toward
+  /// zero force and gives nothing back, a leak that leaves a steady height error under any bias
+  /// of the estimate (Table II's hover: 0.0084 -> 0.0137 m, PX4, tissue box). 0: every change.
+  double integral_handover_min_step_kg = 0.0;
   double min_thrust_n = 1.0, max_thrust_n = 40.0;
   double g = 9.81;
 
@@ -67,6 +73,7 @@ class PositionController {
   Eigen::Vector3d integral_ = Eigen::Vector3d::Zero();
   ThrustAttitude last_;
   double last_mass_ = 0.0;
+  double handover_mass_ = 0.0;  ///< the believed mass at the last handover (or the first sample)
 };
 
 }  // namespace flyaware
