@@ -122,9 +122,10 @@ TEST(PositionControllerTest, MinJerkJerkIsTheDerivativeOfItsAcceleration) {
   }
 }
 
-// A 1.2 kg point mass the controller believes is 1.0 kg until t = 30 s (its integral holds the
-// missing weight), then 1.2 kg: the largest height error after the step [m].
-double heightErrorAfterMassStep(bool handover, double min_step_kg = 0.0) {
+// A 1.2 kg point mass held at 1 m for n samples at 100 Hz while the controller believes the
+// mass believed(k): the largest height error from sample `from` on [m].
+template <typename Believed>
+double worstHeightError(bool handover, double min_step_kg, int n, int from, Believed believed) {
   PositionControlParams params;
   params.integral_mass_handover = handover;
   params.integral_handover_min_step_kg = min_step_kg;
@@ -133,16 +134,22 @@ double heightErrorAfterMassStep(bool handover, double min_step_kg = 0.0) {
   ref.p = Eigen::Vector3d(0, 0, 1);
   Eigen::Vector3d p(0, 0, 1), v = Eigen::Vector3d::Zero();
   double worst = 0.0;
-  for (int k = 0; k < 5000; ++k) {
-    const double believed = k < 3000 ? 1.0 : 1.2;
+  for (int k = 0; k < n; ++k) {
     const ThrustAttitude out =
-        ctl.update(p, v, Eigen::Quaterniond::Identity(), ref, believed, 0.01);
+        ctl.update(p, v, Eigen::Quaterniond::Identity(), ref, believed(k), 0.01);
     v.z() += 0.01 * (out.thrust_n / 1.2 - 9.81);
     p += 0.01 * v;
-    if (k >= 3000)
+    if (k >= from)
       worst = std::max(worst, std::abs(p.z() - 1.0));
   }
   return worst;
+}
+
+// Believed 1.0 kg until t = 30 s (the integral holds the missing weight), then 1.2 kg: the
+// largest height error after the step [m].
+double heightErrorAfterMassStep(bool handover, double min_step_kg = 0.0) {
+  return worstHeightError(handover, min_step_kg, 5000, 3000,
+                          [](int k) { return k < 3000 ? 1.0 : 1.2; });
 }
 
 TEST(PositionControllerTest, AMassStepTakesTheWeightItExplainsOutOfTheIntegral) {
@@ -151,28 +158,12 @@ TEST(PositionControllerTest, AMassStepTakesTheWeightItExplainsOutOfTheIntegral) 
   EXPECT_GT(without, 0.01) << "the wound-up integral should lift the vehicle without the handover";
 }
 
-// A 1.2 kg point mass the controller believes 1 % light (the integral holds the rest), the
-// estimate jittering +-1 g every sample as a continuously adapting observer's does: the largest
-// height error over the last 10 s of 60 s [m].
+// Believed 1 % light (the integral holds the rest), the estimate jittering +-1 g every sample
+// as a continuously adapting observer's does: the largest height error over the last 10 s of
+// 60 s [m].
 double heightErrorUnderAJitteringMass(double min_step_kg) {
-  PositionControlParams params;
-  params.integral_mass_handover = true;
-  params.integral_handover_min_step_kg = min_step_kg;
-  PositionController ctl(params);
-  FlatReference ref;
-  ref.p = Eigen::Vector3d(0, 0, 1);
-  Eigen::Vector3d p(0, 0, 1), v = Eigen::Vector3d::Zero();
-  double worst = 0.0;
-  for (int k = 0; k < 6000; ++k) {
-    const double believed = 0.99 * 1.2 + (k % 2 ? 0.001 : -0.001);
-    const ThrustAttitude out =
-        ctl.update(p, v, Eigen::Quaterniond::Identity(), ref, believed, 0.01);
-    v.z() += 0.01 * (out.thrust_n / 1.2 - 9.81);
-    p += 0.01 * v;
-    if (k >= 5000)
-      worst = std::max(worst, std::abs(p.z() - 1.0));
-  }
-  return worst;
+  return worstHeightError(true, min_step_kg, 6000, 5000,
+                          [](int k) { return 0.99 * 1.2 + (k % 2 ? 0.001 : -0.001); });
 }
 
 TEST(PositionControllerTest, AJitteringMassEstimateDoesNotDrainTheIntegral) {
