@@ -162,6 +162,11 @@ def sections(text):
     return parts[0], found
 
 
+def commit_lines(head):
+    """{commit: [experiment names]} from the commit lines of a RESULTS.md head."""
+    return {m.group(1): m.group(2).split(", ") for m in map(COMMIT_LINE.match, head.split("\n")) if m}
+
+
 def keep_missing(new, old, files):
     """The new RESULTS.md text with every section none of whose inputs is among `files` taken
     from the old text (marked, unless it already was), and the old commit lines of those inputs."""
@@ -179,19 +184,12 @@ def keep_missing(new, old, files):
                 part = "%s\n\n%s\n%s" % (heading, CARRIED % (at.group(1) if at else "unknown"), body)
             new_parts[key] = part
             carried.add(key)
+    commits = commit_lines(new_head)
+    for c, names in commit_lines(old_head).items():
+        kept = [n for n in names if n + ".json" not in files and claims(n) in carried]
+        if kept:
+            commits[c] = sorted(set(commits.get(c, [])) | set(kept), key=lambda n: n + ".json")
     lines = new_head.split("\n")
-    commits = {}
-    for line in lines:
-        m = COMMIT_LINE.match(line)
-        if m:
-            commits[m.group(1)] = m.group(2).split(", ")
-    for line in old_head.split("\n"):
-        m = COMMIT_LINE.match(line)
-        if m:
-            kept = [n for n in m.group(2).split(", ") if n + ".json" not in files and claims(n) in carried]
-            if kept:
-                commits.setdefault(m.group(1), [])
-                commits[m.group(1)] = sorted(set(commits[m.group(1)]) | set(kept), key=lambda n: n + ".json")
     first = next((i for i, x in enumerate(lines) if COMMIT_LINE.match(x)), None)
     rest = [x for x in lines if not COMMIT_LINE.match(x)]
     if first is None:  # no JSON with a commit: the commit lines go after the opening paragraph

@@ -34,6 +34,11 @@ def pick_place_run(seed, per_object, controller="iags", commit="abc1234"):
     return out
 
 
+def section(text, heading):
+    """The text of RESULTS.md's section from `heading` to the next."""
+    return text.split(heading, 1)[1].split("\n## ", 1)[0]
+
+
 def run(script, *args):
     return subprocess.run([sys.executable, os.path.join(SCRIPTS, script)] + list(args), cwd=REPO,
                           capture_output=True, text=True, timeout=60)
@@ -134,8 +139,8 @@ class MakeResults(InTempDir):
         with open(os.path.join(self.dir, "RESULTS.md")) as f:
             return f.read()
 
-    def ablation(self, base, variant, trials):
-        row = {"experiment": "ablation", "commit": "abc1234", "variant": variant, "base": base,
+    def ablation(self, base, variant, trials, commit="abc1234"):
+        row = {"experiment": "ablation", "commit": commit, "variant": variant, "base": base,
                "pos_rmse_m": sum(t["pos_rmse_m"] for t in trials) / len(trials),
                "att_rmse_rad": sum(t["att_rmse_rad"] for t in trials) / len(trials),
                "pos_max_m": max(t["pos_max_m"] for t in trials), "att_max_rad": max(t["att_max_rad"] for t in trials),
@@ -144,10 +149,9 @@ class MakeResults(InTempDir):
 
     def test_missing_experiments_are_listed_as_not_run(self):
         text = self.results()
-        for section in ("## Table II", "## Table IV", "## Rate-loop robustness"):
-            self.assertIn(section, text)
-            after = text.split(section, 1)[1]
-            self.assertIn("not run", after.split("\n## ", 1)[0])
+        for heading in ("## Table II", "## Table IV", "## Rate-loop robustness"):
+            self.assertIn(heading, text)
+            self.assertIn("not run", section(text, heading))
 
     def test_table4_compares_pre_dobm_with_the_baseline_trial_by_trial(self):
         # Pre + DOBm is better on position in both trials; on whole-flight attitude only on the
@@ -200,24 +204,20 @@ class MakeResults(InTempDir):
         self.ablation("px4", "baseline", [trial(1, 0.10, obj="coffee_can")])
         self.results()
         os.remove(os.path.join(self.dir, "hover_px4.json"))
-        self.ablation("px4", "pre+dobm", [trial(1, 0.05, obj="coffee_can")])
-        with open(os.path.join(self.dir, "ablation_px4_pre+dobm.json")) as f:
-            row = json.load(f)
-        row["commit"] = "def5678"
-        self.write("ablation_px4_pre+dobm.json", row)
+        self.ablation("px4", "pre+dobm", [trial(1, 0.05, obj="coffee_can")], commit="def5678")
         for _ in range(2):  # a second --keep neither drops nor doubles what it carried
             text = self.results("--keep")
-            table2 = text.split("## Table II:", 1)[1].split("\n## ", 1)[0]
+            table2 = section(text, "## Table II:")
             self.assertIn("| PX4 v1.14 (rate PID) | 0.0411 | 0.1165 | 0.0395 | 0.1008 |", table2)
             self.assertEqual(table2.count("Carried over unchanged"), 1, table2)
-            table4 = text.split("## Table IV", 1)[1].split("\n## ", 1)[0]
+            table4 = section(text, "## Table IV")
             self.assertNotIn("Carried over", table4)
             self.assertIn("| px4 | pre+dobm | 0.0500 |", table4)
             lines = {x.split(":")[0]: x for x in text.splitlines() if x.startswith("- commit ")}
             self.assertEqual(lines["- commit abc1234"], "- commit abc1234: ablation_px4_baseline, hover_px4")
             self.assertEqual(lines["- commit def5678"], "- commit def5678: ablation_px4_pre+dobm")
         # Without --keep the missing experiment is not run again.
-        self.assertIn("not run", self.results().split("## Table II:", 1)[1].split("\n## ", 1)[0])
+        self.assertIn("not run", section(self.results(), "## Table II:"))
 
     def test_margins_per_axis_beside_the_paper(self):
         axis = {"bound": 3.5, "crossover_rad_s": 28.7, "phase_margin_deg": 71.9, "gain_margin_db": 1e9, "mu_peak": 0.877,
