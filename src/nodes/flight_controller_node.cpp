@@ -7,8 +7,10 @@
 // Determinism (the simulator's lockstep): with ~wait_for_inertia the SystemInertia of the
 // previous odometry sample is waited for (the aggregator answered it before the simulator moved
 // on); with ~wait_for_setpoint (a mission that answers every odometry sample) the setpoint
-// stamped with this sample is, and none is answered before the mission's first. Each wait gives
-// up after ~input_timeout_s of wall time and flies on the latest.
+// stamped with this sample is, and none is answered before the mission's first. The first sample
+// is answered only once a SystemInertia has come (its connection is up, so the next one cannot
+// be missed) and its setpoint has; until then it is left unanswered, as the lockstep repeats it.
+// Each later wait gives up after ~input_timeout_s of wall time and flies on the latest.
 //
 // ~hover_thrust_estimator (Table IV "Baseline", PX4 as shipped): the mass comes from a
 // hover-thrust estimator on the vertical acceleration instead of SystemInertia's m^_t.
@@ -51,7 +53,11 @@ class FlightNode {
     const auto nodelay = ros::TransportHints().tcpNoDelay();
     // Inputs on a queue of their own, so that onOdom can wait for them.
     ros::SubscribeOptions io = ros::SubscribeOptions::create<SystemInertia>(
-        inertia_topic, 20, [this](const SystemInertiaConstPtr& m) { inertia_q_.push_back(*m); },
+        inertia_topic, 20,
+        [this](const SystemInertiaConstPtr& m) {
+          inertia_q_.push_back(*m);
+          inertia_seen_ = true;
+        },
         ros::VoidPtr(), &input_queue_);
     io.transport_hints = nodelay;
     inertia_sub_ = nh.subscribe(io);
@@ -73,6 +79,9 @@ class FlightNode {
   // Reads the inputs for the sample at t (see the file comment); false: do not answer it yet.
   bool readInputs(const ros::Time& t) {
     const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(input_timeout_s_);
+    // Before the first answer the mission or the aggregator may not be up: leave the tick
+    // unanswered (lockstep repeats it) rather than wait here and fall behind the repeats.
+    const ros::WallTime first_deadline = ros::WallTime::now() + ros::WallDuration(0.01);
     input_queue_.callAvailable();
     while (ros::ok()) {
       absorbBefore(inertia_q_, t, &inertia_);
@@ -83,18 +92,13 @@ class FlightNode {
         have_setpoint_ = true;
       }
       const bool inertia_ok =
-          !wait_for_inertia_ || !answered_ || (inertia_ && inertia_->header.stamp >= last_t_);
+          !wait_for_inertia_ ||
+          (answered_ ? inertia_ && inertia_->header.stamp >= last_t_ : inertia_seen_);
       const bool setpoint_ok = !wait_for_setpoint_ || (have_setpoint_ && last_setpoint_ >= t);
       if (inertia_ok && setpoint_ok)
         break;
-      if (wait_for_setpoint_ && !have_setpoint_) {
-        // The mission is not up: leave the first tick unanswered (lockstep repeats it) rather
-        // than wait here and fall behind the repeats.
-        input_queue_.callAvailable(ros::WallDuration(0.01));
-        if (setpoint_q_.empty() || setpoint_q_.front().header.stamp > t)
-          return false;
-        continue;  // it came: absorbed above
-      }
+      if (!answered_ && ros::WallTime::now() > first_deadline)
+        return false;
       if (ros::WallTime::now() > deadline) {
         ROS_WARN_THROTTLE(1.0, "flight_controller: no %s for t = %.3f s; using the latest",
                           setpoint_ok ? "SystemInertia" : "setpoint", t.toSec());
@@ -172,7 +176,7 @@ class FlightNode {
   bool have_ref_ = false;
   ros::Time last_t_, last_setpoint_;
   bool wait_for_inertia_ = false, wait_for_setpoint_ = false, have_setpoint_ = false,
-       answered_ = false;
+       answered_ = false, inertia_seen_ = false;
   double input_timeout_s_ = 1.0;
   ros::CallbackQueue input_queue_;
   std::deque<SystemInertia> inertia_q_;

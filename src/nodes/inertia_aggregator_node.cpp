@@ -3,7 +3,9 @@
 // the DOBm mass observer (Eq. 4, started from the object prior, MoI scaled by Eq. 5), then
 // publishes MassEstimate and SystemInertia (Eq. 6-8, K_k of Eq. 14) stamped with that sample's
 // time. It uses IMU, ESC and joint data stamped before the sample; with ~wait_for_inputs (the
-// simulator's lockstep) it waits for all of them to have arrived, so runs are repeatable.
+// simulator's lockstep) it waits for all of them to have arrived, so runs are repeatable, and it
+// leaves the first sample unanswered until each of the three streams has delivered one (the
+// simulator repeats its first tick, so none of their later samples can be missed).
 // The prior comes from ~prior_* parameters or the latest ObjectEstimate on object_estimate.
 #include <nav_msgs/Odometry.h>
 #include <ros/callback_queue.h>
@@ -189,11 +191,28 @@ class Aggregator {
   }
 
   // The sensor samples that came in; with ~wait_for_inputs, once all of those stamped before t
-  // have (nothing comes before the first odometry sample, the simulator's first tick).
-  void readInputs(const ros::Time& t) {
+  // have (nothing comes before the first odometry sample, the simulator's first tick). False:
+  // leave the sample unanswered.
+  bool readInputs(const ros::Time& t) {
     input_queue_.callAvailable();
-    if (!wait_for_inputs_ || !have_odom_)
-      return;
+    if (!wait_for_inputs_)
+      return true;
+    if (!have_odom_) {
+      // The simulator's first tick, held until this node answers it: wait until the IMU, ESC
+      // and joint connections are up and have delivered (the tick's samples, repeated with it).
+      // Answered before, the lockstep could go on while one of them was still connecting, and
+      // the first samples after the tick would be lost to this run and not to another.
+      const auto connected = [&] {
+        return imu_watch_.any() && esc_watch_.any() && joint_watch_.any();
+      };
+      if (serveUntil(input_queue_, 0.01, connected))
+        return true;
+      ROS_INFO_THROTTLE(2.0,
+                        "inertia_aggregator: first sample t = %.3f s: waiting for the IMU, ESC and "
+                        "joint streams",
+                        t.toSec());
+      return false;
+    }
     const auto complete = [&] {
       return imu_watch_.completeBefore(t) && esc_watch_.completeBefore(t) &&
              joint_watch_.completeBefore(t) && calibrate_.stream.knownAt(t) &&
@@ -210,6 +229,7 @@ class Aggregator {
       calibrate_.stream.giveUp();  // their sender stopped: not waited for until it announces
       attach_.stream.giveUp();
     }
+    return true;
   }
 
   void readPrior(ros::NodeHandle& pnh) {
@@ -270,7 +290,8 @@ class Aggregator {
       }
       return;
     }
-    readInputs(t);
+    if (!readInputs(t))
+      return;
     calibrate_.applyDue(t);
     attach_.applyDue(t);
     applyDue(pending_objects_, t, [this](const ObjectEstimate& o) { onObject(o); });
