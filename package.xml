@@ -25,6 +25,7 @@
   <depend>tf2_ros</depend>
   <depend>visualization_msgs</depend>
   <exec_depend>robot_state_publisher</exec_depend>
+  <exec_depend>rosbag</exec_depend>  <!-- rosbag record: the experiments' bag option -->
   <depend>eigen</depend>
   <depend>yaml-cpp</depend>
 

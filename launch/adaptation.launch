@@ -3,6 +3,7 @@
        object from t = 0 (contact), the aggregator starts from the given prior. -->
   <arg name="object" default="coffee_can"/>
   <arg name="seed" default="1"/>
+  <arg name="bag" default=""/>                          <!-- optional: a path; record every topic to this rosbag -->
   <arg name="output" default="/tmp/flyaware_adaptation.json"/>
   <arg name="initial_rotor_speed" default="1460.0"/>
   <arg name="prior_mass" default="0.197"/>
@@ -31,4 +32,5 @@
     <param name="output" value="$(arg output)"/>
     <param name="duration_s" value="$(arg duration)"/>
   </node>
+  <node if="$(eval bag != '')" name="rosbag_record" pkg="rosbag" type="record" args="-a -O $(arg bag)"/>
 </launch>

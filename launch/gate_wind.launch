@@ -11,6 +11,7 @@
   <arg name="seed" default="1"/>
   <arg name="output" default="/tmp/flyaware_gate.json"/>
   <arg name="record" default=""/>                       <!-- optional: the error time series (JSON) -->
+  <arg name="bag" default=""/>                          <!-- optional: a path; record every topic to this rosbag -->
   <arg name="wind" default="true"/>
   <arg name="speed" default="1.5"/>
   <arg name="prior_mass" default="0.21"/>
@@ -60,4 +61,5 @@
     <param name="speed_m_s" value="$(arg speed)"/>
     <rosparam param="retract_m" subst_value="true">$(arg retract)</rosparam>
   </node>
+  <node if="$(eval bag != '')" name="rosbag_record" pkg="rosbag" type="record" args="-a -O $(arg bag)"/>
 </launch>

@@ -4,6 +4,7 @@
   <arg name="mode" default="iags"/>
   <arg name="object" default="iron_disc_400g"/>
   <arg name="seed" default="1"/>
+  <arg name="bag" default=""/>                          <!-- optional: a path; record every topic to this rosbag -->
   <arg name="output" default="/tmp/flyaware_hover.json"/>
   <arg name="inertia_topic" default="system_inertia"/>   <!-- or ground_truth/system_inertia (oracle) -->
   <arg name="prior_mass" default="0.0"/>
@@ -44,4 +45,5 @@
     <param name="end_s" value="16.0"/>
     <rosparam param="setpoint">[0.0, 0.0, 1.0]</rosparam>
   </node>
+  <node if="$(eval bag != '')" name="rosbag_record" pkg="rosbag" type="record" args="-a -O $(arg bag)"/>
 </launch>

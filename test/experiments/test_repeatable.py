@@ -4,22 +4,29 @@ with the inertia aggregator (and in the mission pre-sensing too) started 3 s lat
 comes up late on a loaded machine: the simulator's first tick must wait for the aggregator, and
 the camera frames nobody watched yet must not change the later ones. It asserts that their JSON
 results are equal to the last bit: the grasp mission (Table III protocol on the coffee can:
-pre-sensing, grasp, adaptation) and Task 2 (the gate with wind). Needs the build the test runs
-in (FLYAWARE_BUILD_DIR is passed on)."""
+pre-sensing, grasp, adaptation) and Task 2 (the gate with wind). The late run of Task 2 also
+records a rosbag (--bag), which must not change its numbers either and must hold the flight.
+Needs the build the test runs in (FLYAWARE_BUILD_DIR is passed on)."""
 import json
 import os
 import subprocess
+import tempfile
 import unittest
+
+import rosbag
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 EXPERIMENT = os.path.join(ROOT, "scripts", "experiment")
 
 
-def run_twice(args, late):
-    """The experiment twice at once, the second with the nodes `late` started 3 s late; both
-    parsed results (the second without the launch arguments it lists)."""
+def run_twice(args, late, bag=None):
+    """The experiment twice at once, the second with the nodes `late` started 3 s late (and
+    recording `bag`, if given); both parsed results (the second without the launch arguments it
+    lists)."""
     delays = {"%s_start_delay" % node: "3" for node in late}
     extra = [a for name, value in delays.items() for a in ("--launch-arg", "%s:=%s" % (name, value))]
+    if bag:
+        extra += ["--bag", bag]
     procs = [subprocess.Popen([EXPERIMENT] + list(args) + e, stdout=subprocess.PIPE,
                               stderr=subprocess.PIPE, text=True) for e in ([], extra)]
     outs = []
@@ -48,9 +55,21 @@ class RepeatableTest(unittest.TestCase):
         self.assertLess(abs(a["final"]["mass"]), 0.01)  # it did adapt: a real run, not an empty one
 
     def test_gate_wind_is_repeatable(self):
-        a, b = run_twice(["gate-wind", "--controller", "iags", "--seed", "2"], late=["aggregator"])
-        self.assertSameRun(a, b)
-        self.assertTrue(a["passed_gate"])
+        with tempfile.TemporaryDirectory() as tmp:
+            path = os.path.join(tmp, "gate.bag")
+            a, b = run_twice(["gate-wind", "--controller", "iags", "--seed", "2"], late=["aggregator"],
+                             bag=path)
+            self.assertSameRun(a, b)
+            self.assertTrue(a["passed_gate"])
+            # The bag holds the flight: the loop's topics through to the end (it starts once
+            # rosbag has subscribed, a fraction of a second into the run).
+            with rosbag.Bag(path) as bag:
+                info = bag.get_type_and_topic_info().topics
+                for topic in ("/imu/data_raw", "/mocap/odom", "/flight/attitude_target",
+                              "/motor_command", "/system_inertia", "/ground_truth/odom"):
+                    self.assertGreater(info[topic].message_count if topic in info else 0, 100, topic)
+                last = max(m.header.stamp.to_sec() for _, m, _ in bag.read_messages(["/motor_command"]))
+            self.assertGreater(last, 15.0)
 
 
 if __name__ == "__main__":
