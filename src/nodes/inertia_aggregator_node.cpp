@@ -207,10 +207,10 @@ class Aggregator {
       };
       if (serveUntil(input_queue_, 0.01, connected))
         return true;
-      ROS_INFO_THROTTLE(2.0,
-                        "inertia_aggregator: first sample t = %.3f s: waiting for the IMU, ESC and "
-                        "joint streams",
-                        t.toSec());
+      ROS_INFO_ONCE(
+          "inertia_aggregator: first sample t = %.3f s: waiting for the IMU, ESC and "
+          "joint streams",
+          t.toSec());
       return false;
     }
     const auto complete = [&] {
