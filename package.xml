@@ -30,6 +30,7 @@
   <depend>yaml-cpp</depend>
 
   <test_depend>rostest</test_depend>
+  <test_depend>topic_tools</test_depend>
   <test_depend>urdf</test_depend>
   <test_depend>rosunit</test_depend>
 </package>

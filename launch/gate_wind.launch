@@ -26,6 +26,9 @@
   <arg name="half_width" default="0.1484"/>
   <arg name="object_height" default="0.0"/>
   <arg name="aggregator_start_delay" default="0"/>  <!-- s: start the inertia aggregator this late (the repeatability test) -->
+  <!-- s: the aggregator reads the ESC telemetry through a relay started this late, a sensor
+       connection that comes up after the rest (the repeatability test); empty: directly -->
+  <arg name="esc_relay_start_delay" default=""/>
   <include file="$(find flyaware)/launch/sim.launch">
     <arg name="scene" value="scene_gate.xml"/>
     <arg name="object" value="$(arg object)"/>
@@ -40,6 +43,7 @@
   <include file="$(find flyaware)/launch/onboard.launch">
     <arg name="sim_lockstep" value="true"/>
     <arg name="aggregator_launch_prefix" value="$(find flyaware)/scripts/start_after $(arg aggregator_start_delay)"/>
+    <arg name="esc_topic" value="$(eval 'esc/rotor_speeds' if esc_relay_start_delay == '' else 'esc/rotor_speeds_relayed')"/>
     <arg name="presensing" value="false"/>
     <arg name="lockstep" value="true"/>                   <!-- gate_probe answers every odometry sample -->
     <arg name="mode" value="$(arg mode)"/>
@@ -61,5 +65,8 @@
     <param name="speed_m_s" value="$(arg speed)"/>
     <rosparam param="retract_m" subst_value="true">$(arg retract)</rosparam>
   </node>
+  <node if="$(eval esc_relay_start_delay != '')" name="esc_relay" pkg="topic_tools" type="relay"
+        args="esc/rotor_speeds esc/rotor_speeds_relayed"
+        launch-prefix="$(find flyaware)/scripts/start_after $(arg esc_relay_start_delay)"/>
   <node if="$(eval bag != '')" name="rosbag_record" pkg="rosbag" type="record" args="-a -O $(arg bag)"/>
 </launch>

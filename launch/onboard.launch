@@ -15,6 +15,7 @@
   <arg name="arm_cycles" default="5"/>
   <arg name="imu_topic" default="imu/data_raw"/>
   <arg name="odom_topic" default="mocap/odom"/>
+  <arg name="esc_topic" default="esc/rotor_speeds"/>      <!-- the ESC telemetry (rotor speeds) the aggregator reads -->
   <arg name="aggregator" default="true"/>                 <!-- run inertia_aggregator (post-grasp adaptation) -->
   <arg name="prior_mass" default="0.0"/>                  <!-- object prior when no ObjectEstimate comes (0: none) -->
   <arg name="prior_size" default="[0.1, 0.1, 0.1]"/>
@@ -95,6 +96,7 @@
     <param name="input_timeout_s" value="$(arg input_timeout)"/>
     <remap from="imu/data_raw" to="$(arg imu_topic)"/>
     <remap from="mocap/odom" to="$(arg odom_topic)"/>
+    <remap from="esc/rotor_speeds" to="$(arg esc_topic)"/>
   </node>
   <include if="$(arg presensing)" file="$(find flyaware)/launch/presensing.launch">
     <arg name="backend" value="$(arg backend)"/>

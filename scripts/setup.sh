@@ -14,7 +14,7 @@ PACKAGES=(
   libmessage-filters-dev libnodeletlib-dev libnodeletlib-tools liburdf-dev
   ros-robot-state-publisher tf2-tools python3-geometry-msgs python3-sensor-msgs
   python3-visualization-msgs python3-tf2-msgs python3-std-srvs python3-nav-msgs
-  rviz librosbag-dev python3-rosbag
+  rviz librosbag-dev python3-rosbag topic-tools
   # core libraries
   libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libcurl4-openssl-dev
   # perception

@@ -6,7 +6,9 @@ the camera frames nobody watched yet must not change the later ones. It asserts 
 results are equal to the last bit: the grasp mission (Table III protocol on the coffee can:
 pre-sensing, grasp, adaptation) and Task 2 (the gate with wind). The late run of Task 2 also
 records a rosbag (--bag), which must not change its numbers either and must hold the flight.
-Needs the build the test runs in (FLYAWARE_BUILD_DIR is passed on)."""
+Task 2 runs a second pair in which the aggregator's ESC telemetry comes through a relay started
+8 s late, a sensor connection that is set up after all the others: the first tick must wait for
+it too. Needs the build the test runs in (FLYAWARE_BUILD_DIR is passed on)."""
 import json
 import os
 import subprocess
@@ -20,10 +22,10 @@ EXPERIMENT = os.path.join(ROOT, "scripts", "experiment")
 
 
 def run_twice(args, late, bag=None):
-    """The experiment twice at once, the second with the nodes `late` started 3 s late (and
-    recording `bag`, if given); both parsed results (the second without the launch arguments it
-    lists)."""
-    delays = {"%s_start_delay" % node: "3" for node in late}
+    """The experiment twice at once, the second with the nodes of `late` (name: seconds) started
+    that late (and recording `bag`, if given); both parsed results (the second without the launch
+    arguments it lists)."""
+    delays = {"%s_start_delay" % node: str(s) for node, s in late.items()}
     extra = [a for name, value in delays.items() for a in ("--launch-arg", "%s:=%s" % (name, value))]
     if bag:
         extra += ["--bag", bag]
@@ -50,15 +52,15 @@ class RepeatableTest(unittest.TestCase):
 
     def test_grasp_mission_is_repeatable(self):
         a, b = run_twice(["inertia", "--object", "coffee_can", "--seed", "3"],
-                         late=["aggregator", "presensing"])
+                         late={"aggregator": 3, "presensing": 3})
         self.assertSameRun(a, b)
         self.assertLess(abs(a["final"]["mass"]), 0.01)  # it did adapt: a real run, not an empty one
 
     def test_gate_wind_is_repeatable(self):
         with tempfile.TemporaryDirectory() as tmp:
             path = os.path.join(tmp, "gate.bag")
-            a, b = run_twice(["gate-wind", "--controller", "iags", "--seed", "2"], late=["aggregator"],
-                             bag=path)
+            a, b = run_twice(["gate-wind", "--controller", "iags", "--seed", "2"],
+                             late={"aggregator": 3}, bag=path)
             self.assertSameRun(a, b)
             self.assertTrue(a["passed_gate"])
             # The bag holds the flight: the loop's topics through to the end (it starts once
@@ -70,6 +72,11 @@ class RepeatableTest(unittest.TestCase):
                     self.assertGreater(info[topic].message_count if topic in info else 0, 100, topic)
                 last = max(m.header.stamp.to_sec() for _, m, _ in bag.read_messages(["/motor_command"]))
             self.assertGreater(last, 15.0)
+
+    def test_gate_wind_with_a_late_sensor_connection_is_repeatable(self):
+        a, b = run_twice(["gate-wind", "--controller", "iags", "--seed", "2"], late={"esc_relay": 8})
+        self.assertSameRun(a, b)
+        self.assertTrue(a["passed_gate"])
 
 
 if __name__ == "__main__":
