@@ -53,11 +53,7 @@ class FlightNode {
     const auto nodelay = ros::TransportHints().tcpNoDelay();
     // Inputs on a queue of their own, so that onOdom can wait for them.
     ros::SubscribeOptions io = ros::SubscribeOptions::create<SystemInertia>(
-        inertia_topic, 20,
-        [this](const SystemInertiaConstPtr& m) {
-          inertia_q_.push_back(*m);
-          inertia_seen_ = true;
-        },
+        inertia_topic, 20, [this](const SystemInertiaConstPtr& m) { inertia_q_.push_back(*m); },
         ros::VoidPtr(), &input_queue_);
     io.transport_hints = nodelay;
     inertia_sub_ = nh.subscribe(io);
@@ -79,9 +75,8 @@ class FlightNode {
   // Reads the inputs for the sample at t (see the file comment); false: do not answer it yet.
   bool readInputs(const ros::Time& t) {
     const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(input_timeout_s_);
-    // Before the first answer the mission or the aggregator may not be up: leave the tick
-    // unanswered (lockstep repeats it) rather than wait here and fall behind the repeats.
-    const ros::WallTime first_deadline = ros::WallTime::now() + ros::WallDuration(0.01);
+    // Before the first answer the mission or the aggregator may not be up (kFirstTickWaitS).
+    const ros::WallTime first_deadline = ros::WallTime::now() + ros::WallDuration(kFirstTickWaitS);
     input_queue_.callAvailable();
     while (ros::ok()) {
       absorbBefore(inertia_q_, t, &inertia_);
@@ -91,9 +86,10 @@ class FlightNode {
         last_setpoint_ = sp.header.stamp;
         have_setpoint_ = true;
       }
+      // The first answer needs a SystemInertia to have come (used or still queued), not its stamp.
       const bool inertia_ok =
-          !wait_for_inertia_ ||
-          (answered_ ? inertia_ && inertia_->header.stamp >= last_t_ : inertia_seen_);
+          !wait_for_inertia_ || (answered_ ? inertia_ && inertia_->header.stamp >= last_t_
+                                           : inertia_ || !inertia_q_.empty());
       const bool setpoint_ok = !wait_for_setpoint_ || (have_setpoint_ && last_setpoint_ >= t);
       if (inertia_ok && setpoint_ok)
         break;
@@ -176,7 +172,7 @@ class FlightNode {
   bool have_ref_ = false;
   ros::Time last_t_, last_setpoint_;
   bool wait_for_inertia_ = false, wait_for_setpoint_ = false, have_setpoint_ = false,
-       answered_ = false, inertia_seen_ = false;
+       answered_ = false;
   double input_timeout_s_ = 1.0;
   ros::CallbackQueue input_queue_;
   std::deque<SystemInertia> inertia_q_;

@@ -205,7 +205,7 @@ class Aggregator {
       const auto connected = [&] {
         return imu_watch_.any() && esc_watch_.any() && joint_watch_.any();
       };
-      if (serveUntil(input_queue_, 0.01, connected))
+      if (serveUntil(input_queue_, kFirstTickWaitS, connected))
         return true;
       ROS_INFO_ONCE(
           "inertia_aggregator: first sample t = %.3f s: waiting for the IMU, ESC and "

@@ -73,7 +73,8 @@ class RateNode {
     // The attitude target of the latest odometry used: wait for it.
     const ros::Time expected = odom_.header.stamp;
     const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(target_timeout_s_);
-    const ros::WallTime first_answer_deadline = ros::WallTime::now() + ros::WallDuration(0.01);
+    const ros::WallTime first_answer_deadline =
+        ros::WallTime::now() + ros::WallDuration(kFirstTickWaitS);
     while (ros::ok()) {
       have_target_ |= absorbBefore(target_q_, expected, &target_, true);
       have_inertia_ |=

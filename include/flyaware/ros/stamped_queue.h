@@ -11,6 +11,11 @@
 
 namespace flyaware {
 
+/// Wall seconds a lockstep node waits for its inputs before its first answer. A node that is
+/// not up yet leaves the simulator's first tick unanswered after this (the simulator repeats
+/// the tick) rather than wait on and fall behind the repeats.
+constexpr double kFirstTickWaitS = 0.01;
+
 /// Moves the queued messages stamped before t (or at t, if inclusive) into *latest; true if any.
 template <typename Msg>
 bool absorbBefore(std::deque<Msg>& queue, const ros::Time& t, Msg* latest, bool inclusive = false) {
