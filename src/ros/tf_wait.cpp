@@ -12,14 +12,23 @@ std::optional<geometry_msgs::TransformStamped> lookupTransformWall(
     const ros::Time& stamp, double timeout_s, std::string* error) {
   const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(std::max(0.0, timeout_s));
   std::string last;
+  // At a stamp, tf2 returns a sample stamped exactly there as it is while it is the newest, but
+  // slerps it with the next one (at ratio 0, which rounds) once that one is in: the answer would
+  // depend on when the lookup ran. So wait until tf can answer just after the stamp too (the next
+  // sample of every moving link is in) and it always interpolates; past the deadline, the stamp
+  // alone will do.
+  const ros::Time just_after = stamp.isZero() ? stamp : stamp + ros::Duration(0, 1);
   while (true) {
+    const bool late = ros::WallTime::now() >= deadline;
     try {
       // BufferCore's lookup answers from what the buffer holds and never waits on the clock.
+      if (!late && just_after != stamp)
+        buffer.tf2::BufferCore::lookupTransform(target, source, just_after);
       return buffer.tf2::BufferCore::lookupTransform(target, source, stamp);
     } catch (const tf2::TransformException& e) {
       last = e.what();
     }
-    if (ros::WallTime::now() >= deadline)
+    if (late)
       break;
     ros::WallDuration(0.001).sleep();
   }

@@ -6,6 +6,7 @@
 #include <tf2_ros/buffer.h>
 
 #include <chrono>
+#include <cmath>
 #include <thread>
 
 #include "flyaware/ros/tf_wait.h"
@@ -54,6 +55,42 @@ TEST_F(TfWaitTest, AStampedLookupInterpolatesBetweenSamples) {
   const auto t = lookupTransformWall(buffer, "world", "object", ros::Time(9.01), 0.0);
   ASSERT_TRUE(t.has_value());
   EXPECT_NEAR(t->transform.translation.x, 1.0, 1e-9);
+}
+
+// A lookup at the stamp of a sample: tf2 returns that sample as it is while it is the newest,
+// but slerps it with the next one (ratio 0, which rounds) once that one is in. Which it does
+// depended on when the lookup ran, so the pre-sensed object's pose differed in its last bits
+// between runs of the same seed. The lookup waits for the next sample and always interpolates.
+TEST_F(TfWaitTest, ALookupAtASamplesStampGivesTheSameBitsWhetherOrNotTheNextHasCome) {
+  const auto sample = [](double stamp, double yaw) {
+    geometry_msgs::TransformStamped t = worldToObject(1.0 + yaw);
+    t.header.stamp = ros::Time(stamp);
+    t.transform.rotation.z = std::sin(0.5 * yaw);
+    t.transform.rotation.w = std::cos(0.5 * yaw);
+    t.transform.rotation.x = 1e-3;  // (not normalized exactly: tf2 takes it as it comes)
+    return t;
+  };
+  tf2_ros::Buffer early, late;
+  for (tf2_ros::Buffer* b : {&early, &late}) {
+    b->setTransform(sample(6.49, 0.30), "test");
+    b->setTransform(sample(6.50, 0.31), "test");
+  }
+  late.setTransform(sample(6.51, 0.32), "test");
+  std::thread next([&] {  // the next sample reaches `early` only after its lookup has begun
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    early.setTransform(sample(6.51, 0.32), "test");
+  });
+  std::string error;
+  const auto a = lookupTransformWall(early, "world", "object", ros::Time(6.50), 10.0, &error);
+  next.join();
+  const auto b = lookupTransformWall(late, "world", "object", ros::Time(6.50), 10.0, &error);
+  ASSERT_TRUE(a && b) << error;
+  EXPECT_EQ(a->transform.rotation.x, b->transform.rotation.x);
+  EXPECT_EQ(a->transform.rotation.y, b->transform.rotation.y);
+  EXPECT_EQ(a->transform.rotation.z, b->transform.rotation.z);
+  EXPECT_EQ(a->transform.rotation.w, b->transform.rotation.w);
+  EXPECT_EQ(a->transform.translation.x, b->transform.translation.x);
+  EXPECT_NEAR(a->transform.rotation.z, std::sin(0.5 * 0.31), 1e-12);  // still the 6.50 sample
 }
 
 TEST_F(TfWaitTest, AMissingTransformGivesAnErrorNamingTheFrames) {

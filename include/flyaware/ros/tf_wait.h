@@ -16,8 +16,9 @@ class Buffer;
 namespace flyaware {
 
 /// The transform taking `source` coordinates into `target` at `stamp` (zero: the latest), once
-/// `buffer` has it, polling for at most `timeout_s` of wall time. Without it, `error` (if given)
-/// names both frames and says what tf answered last.
+/// `buffer` has it, polling for at most `timeout_s` of wall time. At a stamp it waits for the
+/// samples just after it too, so that the answer does not depend on whether they had come (see
+/// tf_wait.cpp). Without it, `error` (if given) names both frames and says what tf answered last.
 std::optional<geometry_msgs::TransformStamped> lookupTransformWall(
     const tf2_ros::Buffer& buffer, const std::string& target, const std::string& source,
     const ros::Time& stamp, double timeout_s, std::string* error = nullptr);
