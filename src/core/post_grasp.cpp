@@ -127,20 +127,24 @@ bool MassObserver::update(const ThrustSample& s, double c_T, double dt) {
 std::string MassFusionParams::validate() const {
   if (!(mass_kg > 0.0 && min_vertical_accel > 0.0 && process_noise_kg2_s >= 0.0 &&
         initial_meas_var_kg2 > 0.0 && meas_var_time_s > 0.0 && max_payload_kg > 0.0 &&
-        load_ramp_s >= 0.0))
-    return "mass_fusion parameters must be positive (process noise non-negative)";
+        load_ramp_s >= 0.0 && hold_arm_speed_rad_s > 0.0 && hold_settle_s >= 0.0))
+    return "mass_fusion parameters must be positive (process noise, ramp and settle "
+           "non-negative)";
   return {};
 }
 
-void MassFusion::reset(double prior_mass_kg, double prior_stddev_kg) {
+void MassFusion::reset(double prior_mass_kg, double prior_stddev_kg, double load_on_for_s) {
   m_ = std::clamp(prior_mass_kg, 0.0, p_.max_payload_kg);
   const double sd = std::isfinite(prior_stddev_kg) && prior_stddev_kg > 0.0
                         ? prior_stddev_kg
                         : 0.25 * std::max(prior_mass_kg, 0.05);
   P_ = sd * sd;
   P0_ = P_;
-  t_ = 0.0;
+  t_ = std::isfinite(load_on_for_s) ? std::max(0.0, load_on_for_s) : 0.0;
+  hold_until_s_ = -1e300;
   R_ = p_.initial_meas_var_kg2;
+  prev_m_ = m_, prev_P_ = P_, prev_R_ = R_;
+  held_ = false;
 }
 
 bool MassFusion::update(const ThrustSample& s, double c_T, double dt) {
@@ -154,6 +158,19 @@ bool MassFusion::update(const ThrustSample& s, double c_T, double dt) {
   const double z = (s.R_wb * (T * Eigen::Vector3d::UnitZ())).z() / f_w.z() - p_.mass_kg;
   t_ += dt;
   P_ += p_.process_noise_kg2_s * dt;
+  if (!(s.arm_speed_rad_s <= p_.hold_arm_speed_rad_s))  // (unknown: taken as moving)
+    hold_until_s_ = s.time_s + p_.hold_settle_s;
+  if (s.time_s < hold_until_s_) {
+    // The arm moves the payload against the body: no measurement of its mass. The joint state
+    // that shows it is a sample old, so the sample before went in already: take it back.
+    if (!held_) {
+      m_ = prev_m_, P_ = prev_P_, R_ = prev_R_;
+      held_ = true;
+    }
+    return false;
+  }
+  held_ = false;
+  prev_m_ = m_, prev_P_ = P_, prev_R_ = R_;
   if (t_ < p_.load_ramp_s)
     P_ = std::max(P_, P0_);  // the load is still coming on: keep following it
   const double innovation = z - m_;

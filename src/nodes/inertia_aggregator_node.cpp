@@ -15,6 +15,8 @@
 #include <std_msgs/Bool.h>
 #include <visualization_msgs/Marker.h>
 
+#include <algorithm>
+#include <cmath>
 #include <deque>
 #include <map>
 #include <optional>
@@ -64,8 +66,13 @@ class Aggregator {
     MassFusionParams fup;
     fup.mass_kg = platform.mass_kg;
     pnh.param("fusion_process_noise_kg2_s", fup.process_noise_kg2_s, fup.process_noise_kg2_s);
+    pnh.param("fusion_hold_arm_speed_rad_s", fup.hold_arm_speed_rad_s, fup.hold_arm_speed_rad_s);
+    pnh.param("fusion_hold_settle_s", fup.hold_settle_s, fup.hold_settle_s);
     if (const std::string e = fup.validate(); !e.empty()) {
-      ROS_FATAL("inertia_aggregator: ~fusion_process_noise_kg2_s: %s", e.c_str());
+      ROS_FATAL(
+          "inertia_aggregator: ~fusion_process_noise_kg2_s, ~fusion_hold_arm_speed_rad_s or "
+          "~fusion_hold_settle_s: %s (%g, %g, %g)",
+          e.c_str(), fup.process_noise_kg2_s, fup.hold_arm_speed_rad_s, fup.hold_settle_s);
       ros::shutdown();
     }
     fusion_ = MassFusion(fup);
@@ -311,6 +318,10 @@ class Aggregator {
       s.R_wb = Eigen::Quaterniond(q.w, q.x, q.y, q.z).toRotationMatrix();
       for (int i = 0; i < 4; ++i)
         s.rotor_speed_rad_s[i] = esc_->speed_rad_s[i];
+      if (joints_)  // (a non-finite speed stays non-finite: the fusion takes it as moving)
+        for (std::size_t i = 0; i < std::min<std::size_t>(3, joints_->velocity.size()); ++i)
+          if (!(std::fabs(joints_->velocity[i]) <= s.arm_speed_rad_s))
+            s.arm_speed_rad_s = std::fabs(joints_->velocity[i]);
       const double dt = last_t_.isZero() ? 0.0 : (t - last_t_).toSec();
       const Eigen::Vector3d a_w = s.R_wb * s.specific_force_b - Eigen::Vector3d(0.0, 0.0, 9.81);
       // In-situ c_T while hovering with nothing held (paper Sec. III-B); the DOB then uses it.
@@ -330,10 +341,14 @@ class Aggregator {
                  : Eigen::Vector3d::Zero();
       if (now == GraspState::kFree && dt > 0.0)
         com_.updateUnloaded(tau, s.R_wb, omega, a_w, dt);
-      if (before != GraspState::kGrasped && now == GraspState::kGrasped) {
+      // A new grasp (from contact; a release that did not persist goes back to kGrasped from
+      // kReleasing and keeps what the observers learned).
+      if (before == GraspState::kContact && now == GraspState::kGrasped) {
         const double start = have_prior_ ? prior_mass_ : -dob_.force().z() / 9.81;
         mass_obs_.reset(start);  // Eq. (4) from the prior
-        fusion_.reset(start, have_prior_ ? prior_stddev_ : 0.5 * std::max(start, 0.05));
+        // The load has shown since the detector's persistence began: the ramp counts from then.
+        fusion_.reset(start, have_prior_ ? prior_stddev_ : 0.5 * std::max(start, 0.05),
+                      s.time_s - grasp_.graspTime());
         com_.startLoaded();
         adapt_start_ = s.time_s;
       } else if (now == GraspState::kGrasped && dt > 0.0) {

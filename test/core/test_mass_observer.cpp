@@ -127,6 +127,79 @@ TEST(MassFusionTest, AConfidentPriorHoldsAgainstNoise) {
   EXPECT_LT(fus.variance(), 4.0 * 0.0005 * 0.0005);
 }
 
+// The ramp counts from the load's first showing. Confirmed after the detector's 0.5 s
+// persistence, the object is off the table: the filter averages from the first sample instead
+// of following each noisy one for another 0.5 s (the fire extinguisher's 1.08 s in Table III).
+TEST(MassFusionTest, TheLoadRampCountsFromTheLoadsFirstShowing) {
+  const double m_true = 0.35, prior = 0.347, sd = 0.05;
+  const auto spread = [&](double load_on_for_s) {
+    std::mt19937 rng(7);
+    MassFusion fus;
+    fus.reset(prior, sd, load_on_for_s);
+    double worst = 0.0;
+    for (double t = 0.0; t < 0.5; t += 0.01) {
+      fus.update(noisy(t, m_true, 0.0, &rng), kCt, 0.01);
+      if (t > 0.1)
+        worst = std::max(worst, std::abs(fus.mass() - m_true));
+    }
+    return worst;
+  };
+  const double from_confirmation = spread(0.0), from_first_showing = spread(0.5);
+  EXPECT_LT(from_first_showing, 0.5 * from_confirmation);
+  EXPECT_LT(from_first_showing, 0.004);  // 4 g: 0.2 % of the loaded vehicle
+}
+
+TEST(MassFusionTest, AConfirmationInsideTheRampStillFollowsTheLoadComingOn) {
+  MassFusion fus;
+  fus.reset(0.15, 0.1, 0.2);  // confirmed 0.2 s after the load showed, half of it on so far
+  double t = 0.0;
+  for (; t < 0.2; t += 0.01)  // the rest comes on over 0.2 s
+    fus.update(sample(t, 0.15 + 0.15 * t / 0.2, 0.0), kCt, 0.01);
+  for (; t < 0.4; t += 0.01)
+    fus.update(sample(t, 0.3, 0.0), kCt, 0.01);
+  EXPECT_NEAR(fus.mass(), 0.3, 0.006);
+}
+
+// A fast arm motion (Task 2's retraction) accelerates the payload against the body: the
+// measurement swings by half the load and back. The state holds through it and a settle time,
+// and takes back the first sample of it, which came before the joint state that shows it.
+TEST(MassFusionTest, HoldsWhileTheArmMovesFast) {
+  const auto run = [](bool tell_arm_speed) {
+    MassFusion fus;
+    fus.reset(0.219, 0.05, 0.5);
+    double t = 0.0, worst = 0.0;
+    for (; t < 1.0; t += 0.01)
+      fus.update(sample(t, 0.219, 0.0), kCt, 0.01);
+    bool first = true;
+    for (; t < 1.15; t += 0.01) {  // 0.15 s of retraction, then 0.05 s of the arm settling
+      ThrustSample s = sample(t, 0.219 + 0.5 * std::cos(40.0 * (t - 1.0)), 0.0);
+      s.arm_speed_rad_s = tell_arm_speed && !first ? 6.0 : 0.0;  // the joint state a sample late
+      fus.update(s, kCt, 0.01);
+      if (!first)
+        worst = std::max(worst, std::abs(fus.mass() - 0.219));
+      first = false;
+    }
+    for (; t < 1.2; t += 0.01) {
+      fus.update(sample(t, 0.219 + 0.05 * std::sin(40.0 * (t - 1.0)), 0.0), kCt, 0.01);
+      worst = std::max(worst, std::abs(fus.mass() - 0.219));
+    }
+    for (; t < 1.5; t += 0.01)
+      fus.update(sample(t, 0.219, 0.0), kCt, 0.01);
+    return std::pair{worst, fus.mass()};
+  };
+  const auto [held_worst, held_end] = run(true);
+  const auto [blind_worst, blind_end] = run(false);
+  EXPECT_LT(held_worst, 0.001);
+  EXPECT_NEAR(held_end, 0.219, 0.001);
+  EXPECT_GT(blind_worst, 0.02);  // without the joint speeds it takes the swing for a load change
+  ThrustSample unknown = sample(2.0, 0.1, 0.0);
+  unknown.arm_speed_rad_s = std::numeric_limits<double>::quiet_NaN();
+  MassFusion fus;
+  fus.reset(0.219, 0.05, 0.5);
+  EXPECT_FALSE(fus.update(unknown, kCt, 0.01));  // an unknown arm speed is taken as moving
+  EXPECT_DOUBLE_EQ(fus.mass(), 0.219);
+}
+
 TEST(MassFusionTest, FollowsAChangeAndHoldsOnBadInput) {
   MassFusion fus;
   fus.reset(0.3, 0.05);
@@ -144,6 +217,12 @@ TEST(MassFusionTest, FollowsAChangeAndHoldsOnBadInput) {
   MassFusionParams bad_params;
   bad_params.process_noise_kg2_s = -1.0;
   EXPECT_FALSE(bad_params.validate().empty());
+  MassFusionParams bad_hold;
+  bad_hold.hold_arm_speed_rad_s = 0.0;
+  EXPECT_FALSE(bad_hold.validate().empty());
+  bad_hold.hold_arm_speed_rad_s = 1.0;
+  bad_hold.hold_settle_s = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_FALSE(bad_hold.validate().empty());
 }
 
 TEST(ComOffsetTest, LateralOffsetFromTheResidualTorque) {

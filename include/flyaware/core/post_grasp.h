@@ -14,6 +14,9 @@ struct ThrustSample {
   Eigen::Vector3d specific_force_b = Eigen::Vector3d::Zero();  ///< IMU accelerometer, body [m/s^2]
   Eigen::Matrix3d R_wb = Eigen::Matrix3d::Identity();          ///< attitude, world <- body
   std::array<double, 4> rotor_speed_rad_s{};                   ///< ESC telemetry
+  /// The fastest servo's speed, |rad/s| (joint states; 0 without them). The observers' models
+  /// take the payload as moving with the body, which holds for an arm at rest.
+  double arm_speed_rad_s = 0.0;
 };
 
 /// Sum of c_T w_i^2 over the rotors: the collective thrust along body z [N].
@@ -110,18 +113,28 @@ struct MassFusionParams {
   double meas_var_time_s = 1.0;        ///< averaging time of the online R [s]
   double max_payload_kg = 2.0;
   /// The load comes on over the first moments of the grasp (the object still partly on the
-  /// table when the grasp is confirmed): for this long the state keeps the prior's variance, so
-  /// the filter follows the measurement instead of settling on a half-lifted reading [s].
+  /// table): for this long after the load first showed, the state keeps the prior's variance,
+  /// so the filter follows the measurement instead of settling on a half-lifted reading [s].
+  /// Counted from the load's first showing (reset's load_on_for_s), not from the confirmation:
+  /// the detector confirms only after its 0.5 s persistence, when the object is off the table.
   double load_ramp_s = 0.5;
+  /// While a servo turns faster than this, and for hold_settle_s after, the state holds: a fast
+  /// arm motion (the retraction before Task 2's gate: 2.9 rad/s one sample after it starts, up
+  /// to 7 rad/s) accelerates the payload against the body, which reads as a load change of over
+  /// 50 % that is not one. Table II's slow sweep (10 cm/s, up to 1.02 rad/s) stays below it. The
+  /// joint states come a sample late, so the hold also takes back the sample before it [rad/s].
+  double hold_arm_speed_rad_s = 1.5;
+  double hold_settle_s = 0.15;  ///< [s]
   std::string validate() const;
 };
 
 class MassFusion {
  public:
   explicit MassFusion(const MassFusionParams& p = {}) : p_(p) {}
-  /// Starts from the prior and its standard deviation [kg].
-  void reset(double prior_mass_kg, double prior_stddev_kg);
-  /// One sample; false (and the estimate held) on non-finite input or free fall.
+  /// Starts from the prior and its standard deviation [kg]; load_on_for_s: how long the load
+  /// has shown already (the grasp detector's persistence before it confirmed) [s].
+  void reset(double prior_mass_kg, double prior_stddev_kg, double load_on_for_s = 0.0);
+  /// One sample; false (and the estimate held) on non-finite input, free fall or a moving arm.
   bool update(const ThrustSample& s, double thrust_coefficient, double dt_s);
   double mass() const { return m_; }
   double variance() const { return P_; }
@@ -130,6 +143,9 @@ class MassFusion {
  private:
   MassFusionParams p_;
   double m_ = 0.0, P_ = 0.0, R_ = 0.0, P0_ = 0.0, t_ = 0.0;
+  double hold_until_s_ = -1e300;
+  double prev_m_ = 0.0, prev_P_ = 0.0, prev_R_ = 0.0;  // before the latest update
+  bool held_ = false;
 };
 
 /// Beyond the paper: the object's CoM offset across the body from the residual torque. In a
