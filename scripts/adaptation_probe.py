@@ -10,6 +10,9 @@ from flyaware.msg import SystemInertia
 from rosgraph_msgs.msg import Clock
 
 
+FIRST_SAMPLE_S = 0.015  # the first tick's stamp (0.01 s at 100 Hz) and a margin
+
+
 def principal(msg):
     return np.linalg.eigvalsh(np.array(msg.inertia_kg_m2).reshape(3, 3))
 
@@ -47,6 +50,11 @@ class Probe:
                             "com_error_m": float(np.linalg.norm(c))},
                   "convergence_s": converged_since if converged_since is not None else float("nan"),
                   "stage": int(self.est[last].stage), "samples": len(stamps)}
+        # The simulator does not wait for this probe: on a loaded machine it may connect after the
+        # first samples, and the window would start late (the flight itself is the same).
+        first = min(min(self.truth, default=float("inf")), min(self.est, default=float("inf")))
+        if first > FIRST_SAMPLE_S:
+            result["probe_late_s"] = first
         return result
 
     def run(self):

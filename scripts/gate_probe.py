@@ -12,7 +12,6 @@ vehicle's extent to the opening at the crossing: rotor discs ~half_width_m to th
 top to the top bar, the legs or the object's true bottom to the bottom bar) and passed_gate
 (crossed, no contact, clearance > 0)."""
 import bisect
-import json
 import math
 import time
 
@@ -21,7 +20,7 @@ import rospy
 from flyaware.msg import AttitudeTarget, EndEffectorSetpoint, SimStatus, SystemInertia, TrajectorySetpoint
 from geometry_msgs.msg import PoseStamped
 from nav_msgs.msg import Odometry
-from probe_util import StallWatch
+from probe_util import StallWatch, write_json
 
 GATE_X, HALF_OPENING, GATE_Z = 6.0, 0.20, 1.2
 LEGS_DOWN_M = 0.22  # the landing legs' lowest point below the base (aerial_manipulator.xml)
@@ -157,8 +156,7 @@ class Probe:
                 cross = [prev[k] + s * (here[k] - prev[k]) for k in range(4)]
             prev = here
         if self.record:
-            with open(self.record, "w") as f:
-                json.dump(series, f)
+            write_json(self.record, series)
         return err, cross
 
     def run(self):
@@ -183,8 +181,7 @@ class Probe:
                "fly_height_m": self.fly_z, "gate_crossing_m": cross[:3] if cross else None,
                "pos_max_m": float(max(err["pos"])) if err["pos"] else float("nan"),
                "lockstep_stalls": self.stalls.result()}
-        with open(self.output, "w") as f:
-            json.dump(out, f)
+        write_json(self.output, out)
 
 
 if __name__ == "__main__":

@@ -23,7 +23,7 @@ from geometry_msgs.msg import PoseStamped
 from nav_msgs.msg import Odometry
 from rosgraph_msgs.msg import Clock
 from std_msgs.msg import Bool
-from probe_util import StallWatch
+from probe_util import StallWatch, write_json
 
 
 MOVING_TAIL_S = 1.0  # the settling after a reference segment that the "moving" errors include
@@ -270,7 +270,6 @@ class Probe:
         return result
 
     def write_record(self, result):
-        import json
         stamps = sorted(s for s in self.est if s in self.truth and round(s * 100) % 5 == 0)
         series = {"t": stamps,
                   "mass_est": [self.est[s].mass_kg for s in stamps],
@@ -282,11 +281,9 @@ class Probe:
                   "track": self.track, "contact_s": result.get("contact_s"), "result": result,
                   "phase_errors": {ph: {"samples": n, "pos_sq_sum": sp, "att_sq_sum": sa, "att_samples": na}
                                    for ph, (n, sp, sa, na) in self.phase_errors.items()}}
-        with open(self.record, "w") as f:
-            json.dump(series, f)
+        write_json(self.record, series)
 
     def run(self):
-        import json
         import time
         self.start_mission()
         while not rospy.is_shutdown():
@@ -301,8 +298,7 @@ class Probe:
                 result = self.finish()
                 if self.record:
                     self.write_record(result)
-                with open(self.output, "w") as f:
-                    json.dump(result, f)
+                write_json(self.output, result)
                 return
             time.sleep(0.01)  # polling the callbacks' state
 

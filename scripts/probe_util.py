@@ -1,5 +1,6 @@
 """Shared by the experiment probes (run by roslaunch from this directory)."""
 import json
+import os
 import threading
 import time
 
@@ -31,12 +32,24 @@ class StallWatch:
             return list(self.stalls[:20])
 
 
+def write_json(path, data):
+    """Writes data as JSON to path all at once (a temporary file renamed over it): a probe stopped
+    while it writes leaves no result rather than half of one."""
+    tmp = "%s.%d.part" % (path, os.getpid())
+    try:
+        with open(tmp, "w") as f:
+            json.dump(data, f)
+        os.replace(tmp, path)
+    finally:
+        if os.path.exists(tmp):
+            os.remove(tmp)
+
+
 def finish_after(sim_time, end_s, finish, output, margin_s=0.1):
     """Waits until the simulated time (sim_time() [s]) is past end_s + margin_s, so that every
     sample stamped before end_s has arrived, then writes finish()'s dict as JSON to output."""
     while not rospy.is_shutdown():
         if sim_time() >= end_s + margin_s:
-            with open(output, "w") as f:
-                json.dump(finish(), f)
+            write_json(output, finish())
             return
         time.sleep(0.01)  # polling the clock callbacks' state, not a test wait

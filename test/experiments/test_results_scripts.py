@@ -232,5 +232,22 @@ class MakeResults(InTempDir):
         self.assertIn("52.4 deg at 41.5 rad/s", text)
 
 
+class ProbeResultTest(unittest.TestCase):
+    """A probe writes its result all at once: one that fails (or is stopped) while writing leaves
+    no result, which the experiment reports as such, rather than half of one."""
+
+    def test_a_result_that_cannot_be_written_leaves_no_file(self):
+        from probe_util import write_json
+        with tempfile.TemporaryDirectory() as tmp:
+            out = os.path.join(tmp, "result.json")
+            with self.assertRaises(TypeError):
+                write_json(out, {"pos_rmse_m": 0.03, "bad": object()})
+            self.assertEqual(os.listdir(tmp), [])
+            write_json(out, {"pos_rmse_m": 0.03})
+            with open(out) as f:
+                self.assertEqual(json.load(f), {"pos_rmse_m": 0.03})
+            self.assertEqual(os.listdir(tmp), ["result.json"])
+
+
 if __name__ == "__main__":
     unittest.main()
