@@ -11,6 +11,7 @@
 #include "flyaware/EndEffectorSetpoint.h"
 #include "flyaware/ServoCommand.h"
 #include "flyaware/core/delta_kinematics.h"
+#include "flyaware/ros/log_throttle.h"
 #include "flyaware/ros/params_ros.h"
 #include "flyaware/ros/stamped_queue.h"
 
@@ -113,8 +114,8 @@ class ArmNode {
       last_ = *cmd;
       have_last_ = true;
     } else {
-      ROS_WARN_THROTTLE(1.0, "delta_arm: %s; holding the last good command",
-                        cmd.error().message.c_str());
+      FLYAWARE_WARN_THROTTLE(1.0, "delta_arm: %s; holding the last good command",
+                             cmd.error().message.c_str());
       if (!have_last_) {
         last_.theta_des_rad = theta;
         last_.theta_dot_des_rad_s.setZero();

@@ -26,6 +26,7 @@
 #include "flyaware/TrajectorySetpoint.h"
 #include "flyaware/config/control_yaml.h"
 #include "flyaware/core/hover_thrust_estimator.h"
+#include "flyaware/ros/log_throttle.h"
 #include "flyaware/ros/params_ros.h"
 #include "flyaware/ros/stamped_queue.h"
 
@@ -96,8 +97,8 @@ class FlightNode {
       if (!answered_ && ros::WallTime::now() > first_deadline)
         return false;
       if (ros::WallTime::now() > deadline) {
-        ROS_WARN_THROTTLE(1.0, "flight_controller: no %s for t = %.3f s; using the latest",
-                          setpoint_ok ? "SystemInertia" : "setpoint", t.toSec());
+        FLYAWARE_WARN_THROTTLE(1.0, "flight_controller: no %s for t = %.3f s; using the latest",
+                               setpoint_ok ? "SystemInertia" : "setpoint", t.toSec());
         break;
       }
       input_queue_.callAvailable(ros::WallDuration(0.0005));
@@ -146,7 +147,7 @@ class FlightNode {
     const ThrustAttitude out = ctl_.update(p, v, q, ref_, mass_, dt);
     last_thrust_n_ = out.thrust_n;
     if (!out.valid)
-      ROS_WARN_THROTTLE(1.0, "flight_controller: invalid input, holding the last setpoint");
+      FLYAWARE_WARN_THROTTLE(1.0, "flight_controller: invalid input, holding the last setpoint");
     AttitudeTarget target;
     target.header.stamp = t;
     target.header.frame_id = "world";

@@ -29,6 +29,7 @@
 #include "flyaware/core/inertia_model.h"
 #include "flyaware/core/mixer.h"
 #include "flyaware/core/post_grasp.h"
+#include "flyaware/ros/log_throttle.h"
 #include "flyaware/ros/params_ros.h"
 #include "flyaware/ros/stamped_queue.h"
 
@@ -226,13 +227,13 @@ class Aggregator {
              attach_.stream.knownAt(t);
     };
     if (!serveUntil(input_queue_, input_timeout_s_, complete)) {
-      ROS_WARN_THROTTLE(1.0,
-                        "inertia_aggregator: IMU, ESC or joint samples before t = %.3f s "
-                        "missing%s; using the latest",
-                        t.toSec(),
-                        calibrate_.stream.knownAt(t) && attach_.stream.knownAt(t)
-                            ? ""
-                            : " (or an announced calibrate or attach command)");
+      FLYAWARE_WARN_THROTTLE(1.0,
+                             "inertia_aggregator: IMU, ESC or joint samples before t = %.3f s "
+                             "missing%s; using the latest",
+                             t.toSec(),
+                             calibrate_.stream.knownAt(t) && attach_.stream.knownAt(t)
+                                 ? ""
+                                 : " (or an announced calibrate or attach command)");
       calibrate_.stream.giveUp();  // their sender stopped: not waited for until it announces
       attach_.stream.giveUp();
     }
@@ -361,7 +362,8 @@ class Aggregator {
         adapt_start_ = -1.0;
     }
     if (!inputs_valid)
-      ROS_WARN_THROTTLE(1.0, "inertia_aggregator: missing or invalid input; holding the estimate");
+      FLYAWARE_WARN_THROTTLE(1.0,
+                             "inertia_aggregator: missing or invalid input; holding the estimate");
     last_t_ = t;
     have_odom_ = true;
     publish(t, inputs_valid);
@@ -438,8 +440,8 @@ class Aggregator {
     }
     Result<InertiaModel::Update> u = model_.update(theta, payload);
     if (!u) {
-      ROS_WARN_THROTTLE(1.0, "inertia_aggregator: %s; holding the last SystemInertia",
-                        u.error().message.c_str());
+      FLYAWARE_WARN_THROTTLE(1.0, "inertia_aggregator: %s; holding the last SystemInertia",
+                             u.error().message.c_str());
       if (have_last_) {
         last_.header.stamp = t;
         inertia_pub_.publish(last_);

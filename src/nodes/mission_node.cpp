@@ -39,6 +39,7 @@
 #include "flyaware/TrajectorySetpoint.h"
 #include "flyaware/core/delta_kinematics.h"
 #include "flyaware/core/min_jerk.h"
+#include "flyaware/ros/log_throttle.h"
 #include "flyaware/ros/params_ros.h"
 #include "flyaware/ros/stamped_queue.h"
 #include "flyaware/ros/tf_wait.h"
@@ -174,8 +175,8 @@ class Mission {
       return mass_ && mass_->header.stamp >= last_odom_;
     };
     if (lockstep_ && have_odom_ && !serveUntil(input_queue_, input_timeout_s_, in))
-      ROS_WARN_THROTTLE(1.0, "mission: no MassEstimate for t = %.3f s; using the latest",
-                        last_odom_.toSec());
+      FLYAWARE_WARN_THROTTLE(1.0, "mission: no MassEstimate for t = %.3f s; using the latest",
+                             last_odom_.toSec());
     absorbBefore(mass_q_, t, &mass_);
     if (mass_) {
       grasp_state_ = mass_->grasp_state;
@@ -189,8 +190,8 @@ class Mission {
     input_queue_.callAvailable();
     const auto in = [&] { return joint_watch_.completeBefore(t); };
     if (lockstep_ && have_odom_ && !serveUntil(input_queue_, input_timeout_s_, in))
-      ROS_WARN_THROTTLE(1.0, "mission: no joint state before t = %.3f s; using the latest",
-                        t.toSec());
+      FLYAWARE_WARN_THROTTLE(1.0, "mission: no joint state before t = %.3f s; using the latest",
+                             t.toSec());
     absorbBefore(joint_q_, t, &joints_);
   }
 

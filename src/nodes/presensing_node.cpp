@@ -32,6 +32,7 @@
 #include "flyaware/perception/mask_client.h"
 #include "flyaware/perception/physical_prior.h"
 #include "flyaware/perception/presense.h"
+#include "flyaware/ros/log_throttle.h"
 #include "flyaware/ros/tf_wait.h"
 
 namespace flyaware {
@@ -381,8 +382,8 @@ class PresensingNode {
     if (T_wc)
       up = T_wc->linear().transpose() * Eigen::Vector3d::UnitZ();
     else
-      ROS_WARN_THROTTLE(5.0, "presensing: no tf %s -> %s; fitting without gravity",
-                        world_frame_.c_str(), out.header.frame_id.c_str());
+      FLYAWARE_WARN_THROTTLE(5.0, "presensing: no tf %s -> %s; fitting without gravity",
+                             world_frame_.c_str(), out.header.frame_id.c_str());
     std::optional<std::vector<perception::ObjectMask>> masks;
     if (masks_) {
       perception::RgbImage img{c->width, c->height, {}};

@@ -17,6 +17,7 @@
 #include "flyaware/RateControllerStatus.h"
 #include "flyaware/SystemInertia.h"
 #include "flyaware/config/control_yaml.h"
+#include "flyaware/ros/log_throttle.h"
 #include "flyaware/ros/params_ros.h"
 #include "flyaware/ros/stamped_queue.h"
 
@@ -90,8 +91,8 @@ class RateNode {
       if (!have_answered_ && ros::WallTime::now() > first_answer_deadline)
         return;
       if (ros::WallTime::now() > deadline) {
-        ROS_WARN_THROTTLE(1.0, "rate_controller: no %s for t = %.3f s; using the latest",
-                          target_ok ? "SystemInertia" : "attitude target", expected.toSec());
+        FLYAWARE_WARN_THROTTLE(1.0, "rate_controller: no %s for t = %.3f s; using the latest",
+                               target_ok ? "SystemInertia" : "attitude target", expected.toSec());
         break;
       }
       target_queue_.callAvailable(ros::WallDuration(0.0005));
@@ -137,7 +138,7 @@ class RateNode {
     st.invalid_inputs = loop_.rate().status().invalid_inputs;
     status_pub_.publish(st);
     if (st.holding)
-      ROS_WARN_THROTTLE(1.0, "rate_controller: invalid input, holding the last good output");
+      FLYAWARE_WARN_THROTTLE(1.0, "rate_controller: invalid input, holding the last good output");
   }
 
   PlatformParams platform_;

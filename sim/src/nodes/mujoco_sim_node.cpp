@@ -30,6 +30,7 @@
 #include "flyaware/SwitchCommand.h"
 #include "flyaware/SystemInertia.h"
 #include "flyaware/core/inertia_model.h"
+#include "flyaware/ros/log_throttle.h"
 #include "flyaware/ros/params_ros.h"
 #include "flyaware/ros/stamped_queue.h"
 #include "flyaware/sim/sim_config_yaml.h"
@@ -140,7 +141,7 @@ class SimNode {
     if (msg.speed_rad_s.size() != 4 ||
         !sim_->setMotorCommand(
             {msg.speed_rad_s[0], msg.speed_rad_s[1], msg.speed_rad_s[2], msg.speed_rad_s[3]})) {
-      ROS_WARN_THROTTLE(
+      FLYAWARE_WARN_THROTTLE(
           1.0, "mujoco_sim: refused a motor command (need 4 finite speeds); holding the last");
     }
     last_command_stamp_ = msg.header.stamp;
@@ -150,7 +151,7 @@ class SimNode {
     const Eigen::Vector3d th(msg.position_rad[0], msg.position_rad[1], msg.position_rad[2]);
     const Eigen::Vector3d v(msg.velocity_rad_s[0], msg.velocity_rad_s[1], msg.velocity_rad_s[2]);
     if (!sim_->setServoCommand(th, v))
-      ROS_WARN_THROTTLE(1.0, "mujoco_sim: refused a non-finite servo command");
+      FLYAWARE_WARN_THROTTLE(1.0, "mujoco_sim: refused a non-finite servo command");
     last_servo_stamp_ = msg.header.stamp;
     have_servo_ = true;
   }
@@ -216,10 +217,11 @@ class SimNode {
       }
       if (started_ && now > deadline) {
         ++timeouts_;
-        ROS_WARN_THROTTLE(1.0,
-                          "mujoco_sim: tick t = %.4f s not answered within %.1f s; advancing with "
-                          "the last commands",
-                          want.toSec(), lockstep_timeout_s_);
+        FLYAWARE_WARN_THROTTLE(
+            1.0,
+            "mujoco_sim: tick t = %.4f s not answered within %.1f s; advancing with "
+            "the last commands",
+            want.toSec(), lockstep_timeout_s_);
         return;
       }
     }
@@ -396,7 +398,7 @@ class SimNode {
   void publishFrame(const ros::Time& stamp) {
     Result<RgbdFrame> f = sim_->renderCaptured();
     if (!f) {
-      ROS_WARN_THROTTLE(5.0, "mujoco_sim: camera frame failed: %s", f.error().message.c_str());
+      FLYAWARE_WARN_THROTTLE(5.0, "mujoco_sim: camera frame failed: %s", f.error().message.c_str());
       return;
     }
     const CameraIntrinsics& K = f->intrinsics;
