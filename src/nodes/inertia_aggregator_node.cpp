@@ -347,9 +347,13 @@ class Aggregator {
       if (before == GraspState::kContact && now == GraspState::kGrasped) {
         const double start = have_prior_ ? prior_mass_ : -dob_.force().z() / 9.81;
         mass_obs_.reset(start);  // Eq. (4) from the prior
-        // The load has shown since the detector's persistence began: the ramp counts from then.
+        // With a prior the load has shown since the detector's persistence began (the position
+        // loop carried the pre-sensed payload from the touch: the object left the table 0.19 s
+        // after contact in every Pre + DOBm trial), so the ramp counts from then. Without one the
+        // vehicle sags under the unknown load and lifts it only after the confirmation (0.75 to
+        // 0.87 s after contact in the DOBm-only trials): the ramp counts from the confirmation.
         fusion_.reset(start, have_prior_ ? prior_stddev_ : 0.5 * std::max(start, 0.05),
-                      s.time_s - grasp_.graspTime());
+                      have_prior_ ? s.time_s - grasp_.graspTime() : 0.0);
         com_.startLoaded();
         adapt_start_ = s.time_s;
       } else if (now == GraspState::kGrasped && dt > 0.0) {

@@ -115,8 +115,8 @@ struct MassFusionParams {
   /// The load comes on over the first moments of the grasp (the object still partly on the
   /// table): for this long after the load first showed, the state keeps the prior's variance,
   /// so the filter follows the measurement instead of settling on a half-lifted reading [s].
-  /// Counted from the load's first showing (reset's load_on_for_s), not from the confirmation:
-  /// the detector confirms only after its 0.5 s persistence, when the object is off the table.
+  /// Counted from the load's first showing (reset's load_on_for_s) when the object is off the
+  /// table by the confirmation (the detector confirms only after its 0.5 s persistence).
   double load_ramp_s = 0.5;
   /// While a servo turns faster than this, and for hold_settle_s after, the state holds: a fast
   /// arm motion (the retraction before Task 2's gate: 2.9 rad/s one sample after it starts, up
