@@ -365,11 +365,13 @@ class Aggregator {
       if (now == GraspState::kFree && before != GraspState::kFree && unload_on_release_)
         adapt_start_ = -1.0;
     }
-    if (!inputs_valid && !imu_ && !esc_)  // starting up: nothing has come yet
-      ROS_INFO_ONCE("inertia_aggregator: no IMU or ESC sample yet; holding the estimate");
-    else if (!inputs_valid)
-      FLYAWARE_WARN_THROTTLE(1.0,
-                             "inertia_aggregator: missing or invalid input; holding the estimate");
+    if (!inputs_valid) {
+      if (!imu_ && !esc_)  // starting up: nothing has come yet
+        ROS_INFO_ONCE("inertia_aggregator: no IMU or ESC sample yet; holding the estimate");
+      else
+        FLYAWARE_WARN_THROTTLE(
+            1.0, "inertia_aggregator: missing or invalid input; holding the estimate");
+    }
     last_t_ = t;
     have_odom_ = true;
     publish(t, inputs_valid);

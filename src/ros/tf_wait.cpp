@@ -17,13 +17,12 @@ std::optional<geometry_msgs::TransformStamped> lookupTransformWall(
   // depend on when the lookup ran. So wait until tf can answer just after the stamp too (the next
   // sample of every moving link is in) and it always interpolates; past the deadline, the stamp
   // alone will do.
-  const ros::Time just_after = stamp.isZero() ? stamp : stamp + ros::Duration(0, 1);
   while (true) {
     const bool late = ros::WallTime::now() >= deadline;
     try {
       // BufferCore's lookup answers from what the buffer holds and never waits on the clock.
-      if (!late && just_after != stamp)
-        buffer.tf2::BufferCore::lookupTransform(target, source, just_after);
+      if (!late && !stamp.isZero())
+        buffer.tf2::BufferCore::lookupTransform(target, source, stamp + ros::Duration(0, 1));
       return buffer.tf2::BufferCore::lookupTransform(target, source, stamp);
     } catch (const tf2::TransformException& e) {
       last = e.what();

@@ -32,13 +32,10 @@ inline std::int64_t wallNowNs() {
 
 }  // namespace flyaware
 
-#define FLYAWARE_LOG_THROTTLE_WALL(level, period_s, ...)                                           \
+/// ROS_WARN at most once per period_s of wall time, the first time at once.
+#define FLYAWARE_WARN_THROTTLE(period_s, ...)                                                      \
   do {                                                                                             \
     static std::atomic<std::int64_t> flyaware_throttle_last_ns_{-1};                               \
     if (::flyaware::throttleDue(&flyaware_throttle_last_ns_, ::flyaware::wallNowNs(), (period_s))) \
-      ROS_##level(__VA_ARGS__);                                                                    \
+      ROS_WARN(__VA_ARGS__);                                                                       \
   } while (false)
-
-/// ROS_WARN at most once per period_s of wall time, the first time at once.
-#define FLYAWARE_WARN_THROTTLE(period_s, ...) \
-  FLYAWARE_LOG_THROTTLE_WALL(WARN, period_s, __VA_ARGS__)
