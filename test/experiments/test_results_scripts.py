@@ -249,5 +249,37 @@ class ProbeResultTest(unittest.TestCase):
             self.assertEqual(os.listdir(tmp), ["result.json"])
 
 
+class AdaptationProbeLateTest(unittest.TestCase):
+    """The adaptation probe reports a window that starts after the first tick (it connected late,
+    so its convergence time would count from then), and does not on a window from the start."""
+
+    @staticmethod
+    def probe(first_stamp_s, last_stamp_s=0.5, mass_error=0.01):
+        from adaptation_probe import Probe
+        from flyaware.msg import SystemInertia
+        p = Probe.__new__(Probe)  # its state only: no ROS node, no subscriptions
+        p.duration, p.est, p.truth = 5.0, {}, {}
+        for k in range(int(round(first_stamp_s * 100)), int(round(last_stamp_s * 100)) + 1):
+            s = k / 100.0
+            truth = SystemInertia(mass_kg=2.0, inertia_kg_m2=[0.02, 0, 0, 0, 0.02, 0, 0, 0, 0.04])
+            truth.com_m.z = 0.05
+            est = SystemInertia(mass_kg=2.0 * (1.0 + mass_error), inertia_kg_m2=truth.inertia_kg_m2)
+            est.com_m.z = 0.05
+            p.truth[s], p.est[s] = truth, est
+        return p
+
+    def test_a_window_from_the_first_tick_is_not_late(self):
+        r = self.probe(0.01).finish()
+        self.assertNotIn("probe_late_s", r)
+        self.assertEqual(r["samples"], 50)
+        self.assertAlmostEqual(r["convergence_s"], 0.01)
+        self.assertAlmostEqual(r["final"]["mass"], 0.01)
+
+    def test_a_window_from_later_is_reported_with_its_first_stamp(self):
+        r = self.probe(2.22, 3.0).finish()
+        self.assertAlmostEqual(r["probe_late_s"], 2.22)
+        self.assertAlmostEqual(r["convergence_s"], 2.22)
+
+
 if __name__ == "__main__":
     unittest.main()
