@@ -18,12 +18,12 @@ PAPER_TABLE3 = {"presensing": {"mass": -0.0238, "com": [-0.1533, -0.1533, -0.219
 
 # The commit that turned the tracking options on by default, and the results that fly with them.
 OPTIONS_ON_SINCE = "3494c88"
-FLIGHT_RESULTS = ("ablation_", "demo", "gate_wind_", "hover_", "inertia", "pick_place_", "track_")
+FLIGHT_RESULTS = ("ablation_", "adaptation", "demo", "gate_wind_", "hover_", "inertia", "pick_place_", "track_")
 
 
 # The sections of RESULTS.md in order, and the names (prefixes) of the files each is made from.
 SECTIONS = (("## Pre-sensing", ("presense_eval.", "perception_bench.")),
-            ("## Table III:", ("inertia.",)),
+            ("## Table III:", ("inertia.", "adaptation.")),
             ("## Rate-loop", ("margins.", "sysid.")),
             ("## Table II:", ("hover_",)),
             ("## Task 1", ("pick_place_",)),
@@ -256,6 +256,13 @@ def main(results, keep=False):
                                                                 1000 * inertia["final_com_error_m_max"], inertia["convergence_s_max"]))
     else:
         out.append("not run\n")
+    adaptation = load(results, "adaptation.json")
+    if adaptation and "final_mass_abs_mean" in adaptation:  # (a run of all eight)
+        out.append("Post-grasp adaptation alone (`scripts/experiment adaptation`: each of the eight objects held "
+                   "from t = 0, the prior's mass %+.0f %% off): final |m_t| error mean %.2f %%, |J_t| error max "
+                   "%.2f %%, convergence max %.2f s.\n" % (
+                       100 * adaptation.get("prior_error", float("nan")), 100 * adaptation["final_mass_abs_mean"],
+                       100 * adaptation["final_inertia_abs_max"], adaptation["convergence_s_max"]))
 
     robustness(out, load(results, "margins.json"), load(results, "sysid.json"))
 

@@ -219,6 +219,18 @@ class MakeResults(InTempDir):
         # Without --keep the missing experiment is not run again.
         self.assertIn("not run", section(self.results(), "## Table II:"))
 
+    def test_table3_gives_the_adaptation_of_all_eight_and_not_of_one_object(self):
+        self.write("adaptation.json", {"experiment": "adaptation", "commit": "abc1234", "object": None, "prior_error": -0.1,
+                                       "final_mass_abs_mean": 0.00416, "final_inertia_abs_max": 0.0239,
+                                       "convergence_s_max": 0.58})
+        table3 = section(self.results(), "## Table III:")
+        self.assertIn("the prior's mass -10 % off): final |m_t| error mean 0.42 %, |J_t| error max 2.39 %, "
+                      "convergence max 0.58 s.", table3)
+        # A run of one object (no aggregate over the eight) is not reported as one.
+        self.write("adaptation.json", {"experiment": "adaptation", "commit": "abc1234", "object": "coke_can",
+                                       "final": {"mass": 0.01}, "convergence_s": 0.3})
+        self.assertNotIn("Post-grasp adaptation", section(self.results(), "## Table III:"))
+
     def test_margins_per_axis_beside_the_paper(self):
         axis = {"bound": 3.5, "crossover_rad_s": 28.7, "phase_margin_deg": 71.9, "gain_margin_db": 1e9, "mu_peak": 0.877,
                 "mu_peak_freq": 20.0, "critical_gain_ratio": 3.5, "critical_phase_margin_deg": 51.7,
