@@ -228,4 +228,6 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_nosetests(test/experiments/test_results_scripts.py)
   catkin_add_nosetests(test/experiments/test_repeatable.py DEPENDENCIES mujoco_sim rate_controller
     flight_controller delta_arm inertia_aggregator presensing physical_prior_server mission)
+  catkin_add_nosetests(test/experiments/test_release.py DEPENDENCIES mujoco_sim rate_controller
+    flight_controller delta_arm inertia_aggregator presensing physical_prior_server mission)
 endif()

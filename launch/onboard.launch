@@ -40,6 +40,7 @@
   <arg name="prompt" default="the red can of coffee beans"/>
   <arg name="thrust_coefficient" default="1.81712e-6"/>   <!-- c_T the DOB starts from (calibrated in flight) -->
   <arg name="prior_at_attach" default="true"/>            <!-- true: from the mission's "attached" until the grasp is confirmed, the pre-sensed payload stands in -->
+  <arg name="unload_at_let_go" default="false"/>           <!-- true: once the mission lets go ("attached" off), a load below the release threshold leaves the system at once, not after the detector's 0.5 s -->
   <arg name="integral_mass_handover" default=""/>          <!-- true/false: a mass step takes the weight it explains out of the position loop's z integral (empty: control.yaml) -->
   <arg name="integral_handover_min_step_kg" default=""/>   <!-- [kg]: hand over only once the believed mass moved this far (empty: control.yaml) -->
   <arg name="rate_feedforward" default=""/>                <!-- true/false: the position loop's body-rate feed-forward from the reference jerk (empty: control.yaml's position.rate_feedforward) -->
@@ -92,6 +93,7 @@
     <param name="estimate_com_offset" value="$(arg estimate_com_offset)"/>
     <param name="prior_delay_s" value="$(arg prior_delay)"/>
     <param name="prior_at_attach" value="$(arg prior_at_attach)"/>
+    <param name="unload_at_let_go" value="$(arg unload_at_let_go)"/>
     <param name="wait_for_inputs" value="$(arg sim_lockstep)"/>
     <param name="input_timeout_s" value="$(arg input_timeout)"/>
     <remap from="imu/data_raw" to="$(arg imu_topic)"/>

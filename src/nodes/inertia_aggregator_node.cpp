@@ -104,6 +104,12 @@ class Aggregator {
     pnh.param("prior_at_attach", prior_at_attach_, false);
     pnh.param("attach_timeout_s", attach_timeout_s_, 1.0);
     attach_cmd_sub_ = subscribeSwitch(nh, pnh, "attach_command", &attach_);
+    // ~unload_at_let_go: once the mission has let go (its "attached" switched off), a load that
+    // falls below the release threshold leaves the system at once, not after the detector's
+    // 0.5 s persistence (in which the position loop would carry the weight of an object already
+    // on the table: a light box's release lifted the vehicle by 10 cm). The detector's state,
+    // which the mission waits on, is unchanged; a load that comes back is counted again.
+    pnh.param("unload_at_let_go", unload_at_let_go_, false);
     ThrustCalibrationParams cp;
     cp.mass_kg = platform.mass_kg;
     calibrator_.emplace(cp, fp.thrust_coefficient);
@@ -407,18 +413,22 @@ class Aggregator {
     const GraspState g = grasp_.state();
     const bool holding = g == GraspState::kGrasped || g == GraspState::kReleasing;
     const bool tentative = attachedUnconfirmed(t, holding);
+    // (attach_.since is set once the mission has attached at all: off after that is a let-go.)
+    const bool let_go = unload_at_let_go_ && g == GraspState::kReleasing && !attach_.on &&
+                        !attach_.since.isZero();
+    const bool loaded = holding && !let_go;
     MassEstimate me;
     me.header.stamp = t;
     me.header.frame_id = "world";
     me.grasp_state = holding
                          ? MassEstimate::GRASPED
                          : (g == GraspState::kContact ? MassEstimate::CONTACT : MassEstimate::FREE);
-    me.mass_kg = holding ? objectMass() : 0.0;
+    me.mass_kg = loaded ? objectMass() : 0.0;
     me.external_force_n.x = dob_.force().x();
     me.external_force_n.y = dob_.force().y();
     me.external_force_n.z = dob_.force().z();
     me.thrust_coefficient = dob_.thrustCoefficient();
-    me.converged = holding && t.toSec() - adapt_start_ > 5.0 * platform_.mass_kg / 10.0;
+    me.converged = loaded && t.toSec() - adapt_start_ > 5.0 * platform_.mass_kg / 10.0;
     me.inputs_valid = inputs_valid;
     mass_pub_.publish(me);
     last_mass_ = me;
@@ -429,7 +439,7 @@ class Aggregator {
     std::optional<Payload> payload;
     // Without a prior (Table IV "DOBm only") the DOBm mass still counts, as a uniform cube of
     // side 2 ~no_prior_depth_m (no shape is known) centred that far below the cup face.
-    if (tentative || (holding && objectMass() > 1e-3 && (have_prior_ || adapt_mass_))) {
+    if (tentative || (loaded && objectMass() > 1e-3 && (have_prior_ || adapt_mass_))) {
       Payload p;
       p.mass_kg = tentative ? prior_mass_ : objectMass();
       const double side = 2.0 * no_prior_depth_m_;
@@ -460,7 +470,7 @@ class Aggregator {
     SystemInertia si;
     si.header.stamp = t;
     si.header.frame_id = "base_link";
-    si.stage = holding ? (me.converged ? SystemInertia::ADAPTED : SystemInertia::GRASPED)
+    si.stage = loaded ? (me.converged ? SystemInertia::ADAPTED : SystemInertia::GRASPED)
                        : (have_prior_ ? SystemInertia::PRESENSED : SystemInertia::UNLOADED);
     si.mass_kg = u->system.mass_kg;
     si.com_m.x = u->system.com_m_m.x();
@@ -487,8 +497,8 @@ class Aggregator {
       mk.pose.position = si.com_m;
       mk.pose.orientation.w = 1.0;
       mk.scale.x = mk.scale.y = mk.scale.z = 0.03;
-      mk.color.r = holding ? 1.0f : 0.2f;
-      mk.color.g = holding ? 0.3f : 0.8f;
+      mk.color.r = loaded ? 1.0f : 0.2f;
+      mk.color.g = loaded ? 0.3f : 0.8f;
       mk.color.b = 0.2f;
       mk.color.a = 0.9f;
       marker_pub_.publish(mk);
@@ -531,7 +541,7 @@ class Aggregator {
   ros::Subscriber imu_sub_, esc_sub_, joint_sub_, object_sub_, odom_sub_, calibrate_sub_,
       calibrate_cmd_sub_, attach_cmd_sub_;
   StampedSwitch calibrate_, attach_;
-  bool prior_at_attach_ = false, attach_dropped_ = false;
+  bool prior_at_attach_ = false, attach_dropped_ = false, unload_at_let_go_ = false;
   double attach_timeout_s_ = 1.0;
   std::multimap<ros::Time, ObjectEstimate> pending_objects_;
   double prior_delay_s_ = 0.0;

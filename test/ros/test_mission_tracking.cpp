@@ -1,7 +1,7 @@
-// The grasp mission flown with the options that are off by default (mission_tracking.test): the
-// can is placed, and the vehicle tracks the mission's reference (flight/setpoint against the
-// simulator's ground truth, paired by stamp) well within what the default stack achieves
-// (about 0.045 m RMSE and 0.14 m at worst, RESULTS.md Task 1).
+// The grasp mission flown with the options of mission_tracking.test (the tracking options and
+// the unload at the let-go): the can is placed, and the vehicle tracks the mission's reference
+// (flight/setpoint against the simulator's ground truth, paired by stamp) within 0.02 m RMSE and
+// 0.06 m at worst (Task 1's coffee can, IAGS seed 1: 0.008 m and 0.026 m).
 #include <gtest/gtest.h>
 #include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
