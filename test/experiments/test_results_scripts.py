@@ -15,6 +15,10 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 REPO = os.path.abspath(os.path.join(HERE, "..", ".."))
 SCRIPTS = os.path.join(REPO, "scripts")
 sys.path.insert(0, SCRIPTS)
+# The package's generated messages (the adaptation probe imports them): `make test` runs this
+# without the devel space's setup.bash.
+BUILD = os.environ.get("FLYAWARE_BUILD_DIR", os.path.join(REPO, "build"))
+sys.path.append(os.path.join(BUILD, "devel", "lib", "python3", "dist-packages"))
 from trial_stats import ablation_summary, pick_place_summary  # noqa: E402
 
 
