@@ -1,7 +1,7 @@
 """Letting go of a light object (~unload_at_let_go of the inertia aggregator). The detector needs
 the load gone for 0.5 s before it calls the object released; until then the system kept the
 payload, so the position loop carried the weight of a box already on the drop table. For the
-120 g tissue box that lifted the vehicle by 10 cm after the release in 5 of Task 1's seeds 1-10
+120 g tissue box that lifted the vehicle by 10 cm after the release in 11 of Task 1's 20 trials
 (seed 4 here: pos max 0.104 m without the option, the same for PX4 and IAGS). With the option the
 payload leaves the system as soon as the load is below the release threshold after the mission
 let go, and the flight's worst error is that of the transport (0.025 m). Runs
