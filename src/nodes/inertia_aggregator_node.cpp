@@ -414,8 +414,8 @@ class Aggregator {
     const bool holding = g == GraspState::kGrasped || g == GraspState::kReleasing;
     const bool tentative = attachedUnconfirmed(t, holding);
     // (attach_.since is set once the mission has attached at all: off after that is a let-go.)
-    const bool let_go = unload_at_let_go_ && g == GraspState::kReleasing && !attach_.on &&
-                        !attach_.since.isZero();
+    const bool let_go =
+        unload_at_let_go_ && g == GraspState::kReleasing && !attach_.on && !attach_.since.isZero();
     const bool loaded = holding && !let_go;
     MassEstimate me;
     me.header.stamp = t;
@@ -471,7 +471,7 @@ class Aggregator {
     si.header.stamp = t;
     si.header.frame_id = "base_link";
     si.stage = loaded ? (me.converged ? SystemInertia::ADAPTED : SystemInertia::GRASPED)
-                       : (have_prior_ ? SystemInertia::PRESENSED : SystemInertia::UNLOADED);
+                      : (have_prior_ ? SystemInertia::PRESENSED : SystemInertia::UNLOADED);
     si.mass_kg = u->system.mass_kg;
     si.com_m.x = u->system.com_m_m.x();
     si.com_m.y = u->system.com_m_m.y();
