@@ -20,7 +20,7 @@
   <arg name="adapt_mass" default="true"/>
   <arg name="hover_thrust_estimator" default="false"/>
   <arg name="prior_at_attach" default="true"/>           <!-- true: the pre-sensed payload from the touch until the grasp is confirmed -->
-  <arg name="unload_at_let_go" default="false"/>          <!-- true: once the mission lets go, a load below the release threshold leaves the system at once (not after 0.5 s) -->
+  <arg name="unload_at_let_go" default="true"/>           <!-- true: once the mission lets go, a load below the release threshold leaves the system at once (not after 0.5 s) -->
   <arg name="integral_mass_handover" default=""/>         <!-- true/false: override control.yaml's position.integral_mass_handover -->
   <arg name="integral_handover_min_step_kg" default=""/>  <!-- [kg]: override control.yaml's position.integral_handover_min_step_kg -->
   <arg name="rate_feedforward" default=""/>               <!-- true/false: override control.yaml's position.rate_feedforward -->

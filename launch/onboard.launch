@@ -40,7 +40,7 @@
   <arg name="prompt" default="the red can of coffee beans"/>
   <arg name="thrust_coefficient" default="1.81712e-6"/>   <!-- c_T the DOB starts from (calibrated in flight) -->
   <arg name="prior_at_attach" default="true"/>            <!-- true: from the mission's "attached" until the grasp is confirmed, the pre-sensed payload stands in -->
-  <arg name="unload_at_let_go" default="false"/>           <!-- true: once the mission lets go ("attached" off), a load below the release threshold leaves the system at once, not after the detector's 0.5 s -->
+  <arg name="unload_at_let_go" default="true"/>            <!-- true: once the mission lets go ("attached" off), a load below the release threshold leaves the system at once, not after the detector's 0.5 s -->
   <arg name="integral_mass_handover" default=""/>          <!-- true/false: a mass step takes the weight it explains out of the position loop's z integral (empty: control.yaml) -->
   <arg name="integral_handover_min_step_kg" default=""/>   <!-- [kg]: hand over only once the believed mass moved this far (empty: control.yaml) -->
   <arg name="rate_feedforward" default=""/>                <!-- true/false: the position loop's body-rate feed-forward from the reference jerk (empty: control.yaml's position.rate_feedforward) -->
