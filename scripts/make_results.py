@@ -19,6 +19,10 @@ PAPER_TABLE3 = {"presensing": {"mass": -0.0238, "com": [-0.1533, -0.1533, -0.219
 # The commit that turned the tracking options on by default, and the results that fly with them.
 OPTIONS_ON_SINCE = "3494c88"
 FLIGHT_RESULTS = ("ablation_", "adaptation", "demo", "gate_wind_", "hover_", "inertia", "pick_place_", "track_")
+# The commit that turned the unload at the let-go on by default, and the results whose flights
+# let go of an object (the grasp mission's place and release).
+UNLOAD_ON_SINCE = "73e4cdd"
+RELEASE_RESULTS = ("ablation_", "demo", "pick_place_", "track_")
 
 
 # The sections of RESULTS.md in order, and the names (prefixes) of the files each is made from.
@@ -36,11 +40,11 @@ CARRIED = "(Carried over unchanged from the RESULTS.md generated at commit %s: n
 COMMIT_LINE = re.compile(r"^- commit (\S+): (.*?)( \(\*\*without the tracking options\*\*\))?$")
 
 
-def measured_before_options(commits):
-    """True if one of the (comma-separated) commits does not contain OPTIONS_ON_SINCE; False
-    when git cannot tell (a commit unknown here)."""
+def measured_before_options(commits, since=OPTIONS_ON_SINCE):
+    """True if one of the (comma-separated) commits does not contain `since`; False when git
+    cannot tell (a commit unknown here)."""
     for c in commits.split(","):
-        r = subprocess.run(["git", "merge-base", "--is-ancestor", OPTIONS_ON_SINCE, c.strip()],
+        r = subprocess.run(["git", "merge-base", "--is-ancestor", since, c.strip()],
                            capture_output=True, cwd=os.path.dirname(os.path.abspath(__file__)))
         if r.returncode == 1:
             return True
@@ -148,7 +152,9 @@ def robustness(out, m, sysid):
 
 def commit_line(commit, names):
     off = any(n.startswith(FLIGHT_RESULTS) for n in names) and measured_before_options(commit)
-    return "- commit %s: %s%s" % (commit, ", ".join(names), " (**without the tracking options**)" if off else "")
+    held = any(n.startswith(RELEASE_RESULTS) for n in names) and measured_before_options(commit, UNLOAD_ON_SINCE)
+    marks = [m for m, on in (("without the tracking options", off), ("without the unload at the let-go", held)) if on]
+    return "- commit %s: %s%s" % (commit, ", ".join(names), " (**%s**)" % "; ".join(marks) if marks else "")
 
 
 def sections(text):
@@ -219,7 +225,10 @@ def main(results, keep=False):
         out.append(commit_line(c, names))
     out.append("\nThe three tracking options of README.md (the body-rate feed-forward, the integral handover "
                "on a mass step, the pre-sensed payload from the touch) are on by default since commit %s; "
-               "flight results of an earlier commit were measured without them.\n" % OPTIONS_ON_SINCE)
+               "flight results of an earlier commit were measured without them. The unload at the let-go "
+               "(README.md) is on by default since commit %s; the flights that let go of an object (Task 1, "
+               "Table IV, the demo and the tracking plot) of an earlier commit held the payload for the grasp "
+               "detector's 0.5 s after the release.\n" % (OPTIONS_ON_SINCE, UNLOAD_ON_SINCE))
 
     pe = load(results, "presense_eval.json")
     out.append("## Pre-sensing (Sec. III-A)\n")

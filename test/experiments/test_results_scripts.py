@@ -199,8 +199,20 @@ class MakeResults(InTempDir):
         self.write("sysid.json", {"commit": "d4cc443"})
         lines = {x.split(":")[0]: x for x in self.results().splitlines() if x.startswith("- commit ")}
         self.assertIn("without the tracking options", lines["- commit 7536386"])
-        self.assertNotIn("without", lines["- commit 3494c88"])
+        self.assertNotIn("tracking options", lines["- commit 3494c88"])
         self.assertNotIn("without", lines["- commit d4cc443"])
+
+    def test_flights_with_a_release_before_the_unload_are_marked(self):
+        # abcf06f is the parent of 73e4cdd, which turned the unload at the let-go on; the
+        # adaptation (no release) of an earlier commit is not marked, nor a flight at 73e4cdd.
+        self.write("track_px4.json", {"commit": "73e4cdd"})
+        self.write("demo.json", {"commit": "abcf06f"})
+        self.write("adaptation.json", {"commit": "b16bfaa"})
+        lines = {x.split(":")[0]: x for x in self.results().splitlines() if x.startswith("- commit ")}
+        self.assertIn("without the unload at the let-go", lines["- commit abcf06f"])
+        self.assertNotIn("tracking options", lines["- commit abcf06f"])
+        self.assertNotIn("without", lines["- commit b16bfaa"])
+        self.assertNotIn("without", lines["- commit 73e4cdd"])
 
     def test_keep_carries_the_sections_without_inputs_with_their_commits(self):
         hover = {"commit": "abc1234", "pos_rmse_m": 0.0411, "pos_max_m": 0.1165, "roll_rmse_rad": 0.0395, "roll_max_rad": 0.1008}
