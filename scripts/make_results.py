@@ -37,7 +37,7 @@ SECTIONS = (("## Pre-sensing", ("presense_eval.", "perception_bench.")),
             ("## Plots", ("tracking_controllers.", "track_", "demo", "bode.")),
             ("## Core", ("core_bench.",)))
 CARRIED = "(Carried over unchanged from the RESULTS.md generated at commit %s: none of this section's inputs was in results/.)\n"
-COMMIT_LINE = re.compile(r"^- commit (\S+): (.*?)( \(\*\*without the tracking options\*\*\))?$")
+COMMIT_LINE = re.compile(r"^- commit (\S+): (.*?)( \(\*\*without [^*]*\*\*\))?$")
 
 
 def measured_before_options(commits, since=OPTIONS_ON_SINCE):

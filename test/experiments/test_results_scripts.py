@@ -213,6 +213,9 @@ class MakeResults(InTempDir):
         self.assertNotIn("tracking options", lines["- commit abcf06f"])
         self.assertNotIn("without", lines["- commit b16bfaa"])
         self.assertNotIn("without", lines["- commit 73e4cdd"])
+        # Regenerated with --keep over its own RESULTS.md, the line keeps one mark.
+        again = [x for x in self.results("--keep").splitlines() if x.startswith("- commit abcf06f")]
+        self.assertEqual(again, [lines["- commit abcf06f"]])
 
     def test_keep_carries_the_sections_without_inputs_with_their_commits(self):
         hover = {"commit": "abc1234", "pos_rmse_m": 0.0411, "pos_max_m": 0.1165, "roll_rmse_rad": 0.0395, "roll_max_rad": 0.1008}
