@@ -23,6 +23,9 @@ FLIGHT_RESULTS = ("ablation_", "adaptation", "demo", "gate_wind_", "hover_", "in
 # let go of an object (the grasp mission's place and release).
 UNLOAD_ON_SINCE = "73e4cdd"
 RELEASE_RESULTS = ("ablation_", "demo", "pick_place_", "track_")
+# A commit line's marks: results of these names measured before `since` lack what it turned on.
+MARKS = ((OPTIONS_ON_SINCE, FLIGHT_RESULTS, "without the tracking options"),
+         (UNLOAD_ON_SINCE, RELEASE_RESULTS, "without the unload at the let-go"))
 
 
 # The sections of RESULTS.md in order, and the names (prefixes) of the files each is made from.
@@ -40,7 +43,7 @@ CARRIED = "(Carried over unchanged from the RESULTS.md generated at commit %s: n
 COMMIT_LINE = re.compile(r"^- commit (\S+): (.*?)( \(\*\*without [^*]*\*\*\))?$")
 
 
-def measured_before_options(commits, since=OPTIONS_ON_SINCE):
+def measured_before(commits, since):
     """True if one of the (comma-separated) commits does not contain `since`; False when git
     cannot tell (a commit unknown here)."""
     for c in commits.split(","):
@@ -151,9 +154,8 @@ def robustness(out, m, sysid):
 
 
 def commit_line(commit, names):
-    off = any(n.startswith(FLIGHT_RESULTS) for n in names) and measured_before_options(commit)
-    held = any(n.startswith(RELEASE_RESULTS) for n in names) and measured_before_options(commit, UNLOAD_ON_SINCE)
-    marks = [m for m, on in (("without the tracking options", off), ("without the unload at the let-go", held)) if on]
+    marks = [mark for since, prefixes, mark in MARKS
+             if any(n.startswith(prefixes) for n in names) and measured_before(commit, since)]
     return "- commit %s: %s%s" % (commit, ", ".join(names), " (**%s**)" % "; ".join(marks) if marks else "")
 
 

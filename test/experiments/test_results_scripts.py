@@ -137,6 +137,10 @@ class MergeTrials(InTempDir):
 
 
 class MakeResults(InTempDir):
+    def commit_lines(self, *flags):
+        """{"- commit X": the line} of the RESULTS.md make_results.py writes."""
+        return {x.split(":")[0]: x for x in self.results(*flags).splitlines() if x.startswith("- commit ")}
+
     def results(self, *flags):
         proc = run("make_results.py", *(flags + (self.dir,)))
         self.assertEqual(proc.returncode, 0, proc.stderr)
@@ -197,7 +201,7 @@ class MakeResults(InTempDir):
         self.write("track_px4.json", {"commit": "7536386"})
         self.write("demo.json", {"commit": "3494c88"})
         self.write("sysid.json", {"commit": "d4cc443"})
-        lines = {x.split(":")[0]: x for x in self.results().splitlines() if x.startswith("- commit ")}
+        lines = self.commit_lines()
         self.assertIn("without the tracking options", lines["- commit 7536386"])
         self.assertNotIn("tracking options", lines["- commit 3494c88"])
         self.assertNotIn("without", lines["- commit d4cc443"])
@@ -208,7 +212,7 @@ class MakeResults(InTempDir):
         self.write("track_px4.json", {"commit": "73e4cdd"})
         self.write("demo.json", {"commit": "abcf06f"})
         self.write("adaptation.json", {"commit": "b16bfaa"})
-        lines = {x.split(":")[0]: x for x in self.results().splitlines() if x.startswith("- commit ")}
+        lines = self.commit_lines()
         self.assertIn("without the unload at the let-go", lines["- commit abcf06f"])
         self.assertNotIn("tracking options", lines["- commit abcf06f"])
         self.assertNotIn("without", lines["- commit b16bfaa"])
