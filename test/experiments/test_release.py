@@ -8,22 +8,24 @@ let go, and the flight's worst error is that of the transport (0.025 m). The opt
 default (session 14); the second test turns it off and checks that this trial still shows the
 excursion, so the first one keeps testing what it names. Runs `scripts/experiment pick-place`
 (the grasp mission, Task 1's protocol); needs the build the test runs in (FLYAWARE_BUILD_DIR is
-passed on)."""
+passed on). The first test also records the probe's time series with --record given relative to
+the working directory (a relative path once went to roslaunch's and lost the flight)."""
 import json
 import os
 import subprocess
+import tempfile
 import unittest
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 EXPERIMENT = os.path.join(ROOT, "scripts", "experiment")
 
 
-def fly_tissue_box_seed_4(*launch_args):
+def fly_tissue_box_seed_4(*launch_args, extra=(), cwd=None):
     args = [EXPERIMENT, "pick-place", "--controller", "iags", "--object", "tissue_box", "--seed", "4",
-            "--trials", "1", "--object-spread", "0.1"]
+            "--trials", "1", "--object-spread", "0.1"] + list(extra)
     for a in launch_args:
         args += ["--launch-arg", a]
-    p = subprocess.run(args, capture_output=True, text=True, timeout=600)
+    p = subprocess.run(args, capture_output=True, text=True, timeout=600, cwd=cwd)
     if p.returncode != 0:
         raise AssertionError("scripts/experiment exited %d: %s" % (p.returncode, p.stderr[-2000:]))
     return json.loads(p.stdout)["per_object"]["tissue_box"]["trials"][0]
@@ -32,10 +34,22 @@ def fly_tissue_box_seed_4(*launch_args):
 class ReleaseTest(unittest.TestCase):
 
     def test_letting_go_of_the_tissue_box_does_not_lift_the_vehicle(self):
-        t = fly_tissue_box_seed_4()  # the defaults: unload_at_let_go on
-        self.assertTrue(t["success"], t.get("reason"))
-        self.assertEqual(t["lockstep_stalls"], [])
-        self.assertLess(t["pos_max_m"], 0.05)
+        with tempfile.TemporaryDirectory() as cwd:
+            # the defaults: unload_at_let_go on
+            t = fly_tissue_box_seed_4(extra=["--record", "release.json"], cwd=cwd)
+            self.assertTrue(t["success"], t.get("reason"))
+            self.assertEqual(t["lockstep_stalls"], [])
+            self.assertLess(t["pos_max_m"], 0.05)
+            # The record went to the working directory, and it is this flight's.
+            with open(os.path.join(cwd, "release.json")) as f:
+                rec = json.load(f)
+        self.assertEqual(rec["result"]["pos_rmse_m"], t["pos_rmse_m"])
+        self.assertEqual(len(rec["t"]), len(rec["mass_est"]))
+        self.assertGreater(rec["t"][-1], rec["contact_s"])
+        # Carried at first, gone from the system by the end of the flight.
+        carried = [m - rec["mass_est"][0] for s, m in zip(rec["t"], rec["mass_est"]) if s > rec["contact_s"] + 1.0]
+        self.assertGreater(max(carried), 0.08)
+        self.assertLess(abs(rec["mass_est"][-1] - rec["mass_est"][0]), 0.01)
 
     def test_without_the_unload_the_same_trial_rises(self):
         t = fly_tissue_box_seed_4("unload_at_let_go:=false")
