@@ -37,6 +37,9 @@
   <arg name="aggregator_start_delay" default="0"/>  <!-- s: start the inertia aggregator this late (the repeatability test) -->
   <arg name="release_camera_when_idle" default="true"/>  <!-- no frame rendered after pre-sensing unless someone else (rviz) listens -->
   <arg name="presensing_start_delay" default="0"/>  <!-- s: the same for presensing -->
+  <!-- s: the mission reads the joint states through a relay started this late, a connection
+       that comes up after the rest (the repeatability test); empty: directly -->
+  <arg name="mission_joint_relay_start_delay" default=""/>
   <include file="$(find flyaware)/launch/sim.launch">
     <arg name="scene" value="scene_table.xml"/>
     <arg name="object" value="$(arg object)"/>
@@ -89,7 +92,11 @@
     <param name="calibrate_thrust" value="$(arg calibrate_thrust)"/>
     <param name="lockstep" value="true"/>
     <param name="wait_for_start" value="$(eval output != '')"/>  <!-- the probe starts it -->
+    <remap if="$(eval mission_joint_relay_start_delay != '')" from="joint_states" to="joint_states_relayed"/>
   </node>
+  <node if="$(eval mission_joint_relay_start_delay != '')" name="mission_joint_relay" pkg="topic_tools"
+        type="relay" args="joint_states joint_states_relayed"
+        launch-prefix="$(find flyaware)/scripts/start_after $(arg mission_joint_relay_start_delay)"/>
   <node if="$(eval output != '')" name="mission_probe" pkg="flyaware" type="mission_probe.py" output="screen" required="true">
     <param name="output" value="$(arg output)"/>
     <param name="timeout_s" value="$(arg timeout)"/>

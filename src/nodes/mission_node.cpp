@@ -155,6 +155,8 @@ class Mission {
     }
     if (wait_for_start_ && !started_)
       return;
+    if (lockstep_ && !have_odom_ && !jointsConnected(t))
+      return;  // the first sample held: the simulator repeats its tick, joint state included
     readMassEstimates(t);
     readJoints(t);
     p_ = Eigen::Vector3d(m.pose.pose.position.x, m.pose.pose.position.y, m.pose.pose.position.z);
@@ -182,6 +184,18 @@ class Mission {
       grasp_state_ = mass_->grasp_state;
       external_force_z_ = mass_->external_force_n.z;
     }
+  }
+
+  // The simulator's first tick, held until the joint-state connection is up and has delivered
+  // (the tick's joint state, repeated with it), as the aggregator does (wait_for_inputs).
+  // Answered before, the next sample waited for a joint state that the connection, still
+  // connecting, had missed: the lockstep waited the input timeout out and the mission went on
+  // without it, on a loaded machine only.
+  bool jointsConnected(const ros::Time& t) {
+    if (serveUntil(input_queue_, kFirstTickWaitS, [&] { return joint_watch_.any(); }))
+      return true;
+    ROS_INFO_ONCE("mission: first sample t = %.3f s: waiting for the joint states", t.toSec());
+    return false;
   }
 
   // The joint states stamped before t; in lockstep all of them (they come on another connection

@@ -8,7 +8,7 @@ pre-sensing, grasp, adaptation) and Task 2 (the gate with wind). The late run of
 records a rosbag (--bag), which must not change its numbers either and must hold the flight.
 Task 2 runs a second pair in which the aggregator's ESC telemetry comes through a relay started
 8 s late, a sensor connection that is set up after all the others: the first tick must wait for
-it too. Needs the build the test runs in (FLYAWARE_BUILD_DIR is passed on)."""
+it too; the grasp mission a second pair in which the mission's joint states come so, 3 s late. Needs the build the test runs in (FLYAWARE_BUILD_DIR is passed on)."""
 import json
 import os
 import subprocess
@@ -55,6 +55,15 @@ class RepeatableTest(unittest.TestCase):
                          late={"aggregator": 3, "presensing": 3})
         self.assertSameRun(a, b)
         self.assertLess(abs(a["final"]["mass"]), 0.01)  # it did adapt: a real run, not an empty one
+
+    def test_grasp_mission_with_a_late_joint_connection_is_repeatable(self):
+        # The mission reads the joint states through a relay started 3 s late: its first sample
+        # must wait for that connection (the simulator repeats the tick) instead of going on and
+        # waiting out the next sample's joint state, which the connection had missed.
+        a, b = run_twice(["inertia", "--object", "coffee_can", "--seed", "3"],
+                         late={"mission_joint_relay": 3})
+        self.assertSameRun(a, b)
+        self.assertLess(abs(a["final"]["mass"]), 0.01)
 
     def test_gate_wind_is_repeatable(self):
         with tempfile.TemporaryDirectory() as tmp:
