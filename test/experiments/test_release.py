@@ -22,7 +22,7 @@ EXPERIMENT = os.path.join(ROOT, "scripts", "experiment")
 
 def fly_tissue_box_seed_4(*launch_args, extra=(), cwd=None):
     args = [EXPERIMENT, "pick-place", "--controller", "iags", "--object", "tissue_box", "--seed", "4",
-            "--trials", "1", "--object-spread", "0.1"] + list(extra)
+            "--trials", "1", "--object-spread", "0.1", *extra]
     for a in launch_args:
         args += ["--launch-arg", a]
     p = subprocess.run(args, capture_output=True, text=True, timeout=600, cwd=cwd)
@@ -47,9 +47,11 @@ class ReleaseTest(unittest.TestCase):
         self.assertEqual(len(rec["t"]), len(rec["mass_est"]))
         self.assertGreater(rec["t"][-1], rec["contact_s"])
         # Carried at first, gone from the system by the end of the flight.
-        carried = [m - rec["mass_est"][0] for s, m in zip(rec["t"], rec["mass_est"]) if s > rec["contact_s"] + 1.0]
+        empty = rec["mass_est"][0]
+        after = rec["contact_s"] + 1.0
+        carried = [m - empty for s, m in zip(rec["t"], rec["mass_est"]) if s > after]
         self.assertGreater(max(carried), 0.08)
-        self.assertLess(abs(rec["mass_est"][-1] - rec["mass_est"][0]), 0.01)
+        self.assertLess(abs(rec["mass_est"][-1] - empty), 0.01)
 
     def test_without_the_unload_the_same_trial_rises(self):
         t = fly_tissue_box_seed_4("unload_at_let_go:=false")

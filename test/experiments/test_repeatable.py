@@ -8,7 +8,8 @@ pre-sensing, grasp, adaptation) and Task 2 (the gate with wind). The late run of
 records a rosbag (--bag), which must not change its numbers either and must hold the flight.
 Task 2 runs a second pair in which the aggregator's ESC telemetry comes through a relay started
 8 s late, a sensor connection that is set up after all the others: the first tick must wait for
-it too; the grasp mission a second pair in which the mission's joint states come so, 3 s late. Needs the build the test runs in (FLYAWARE_BUILD_DIR is passed on)."""
+it too. The grasp mission runs a second pair in which the mission's joint states come through a
+relay started 3 s late. Needs the build the test runs in (FLYAWARE_BUILD_DIR is passed on)."""
 import json
 import os
 import subprocess
