@@ -59,7 +59,7 @@ int main(int argc, char** argv) {
   std::vector<double> distances = {0.5, 1.0, 1.5, 2.0, 2.5, 3.0};
   std::vector<double> yaws_deg = {0.0, 30.0, 60.0};
   std::uint64_t seed = 1;
-  std::string save_dir;
+  std::string save_dir, config;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string k = argv[i], v = argv[i + 1];
     if (k == "--objects") {
@@ -76,6 +76,8 @@ int main(int argc, char** argv) {
       seed = std::stoull(v);
     } else if (k == "--save-dir") {
       save_dir = v;
+    } else if (k == "--config") {
+      config = v;
     } else {
       std::fprintf(stderr, "error: unknown option %s\n", k.c_str());
       return 2;
@@ -83,7 +85,7 @@ int main(int argc, char** argv) {
   }
   const std::string root = sim::packageRoot();
   Result<perception::PresenseParams> params =
-      perception::loadPresenseParams(root + "/config/presensing.yaml");
+      perception::loadPresenseParams(config.empty() ? root + "/config/presensing.yaml" : config);
   Result<perception::KnowledgeBase> kb =
       perception::KnowledgeBase::load(root + "/config/knowledge_base.yaml");
   if (!params || !kb) {

@@ -60,6 +60,12 @@ Result<PresenseParams> loadPresenseParams(const std::string& path) {
   f.boolean("segmentation.split_by_color", false, &split);
   s.split_by_color = split;
   f.number("segmentation.color_split_min_share", false, &s.color_split_min_share);
+  f.number("segmentation.edge_slope_per_px", false, &s.edge_slope_per_px);
+  f.number("segmentation.support_cell_m", false, &s.support_cell_m);
+  f.number("segmentation.support_margin_m", false, &s.support_margin_m);
+  f.number("segmentation.plane_separation_m", false, &s.plane_separation_m);
+  f.number("segmentation.support_color_max_height_m", false, &s.support_color_max_height_m);
+  f.number("segmentation.white_balance_max_gain", false, &s.white_balance_max_gain);
   BoxFitParams& b = p.box;
   f.number("box.extent_percentile", false, &b.extent_percentile);
   f.number("box.top_min_fraction", false, &b.top_min_fraction);
@@ -113,6 +119,8 @@ Detection detectImpl(const ColorCloud& cloud, const std::string& prompt,
     c.size_m = fit->box.size_m;
     c.center_m = fit->box.center_m;
     c.points = fit->points;
+    c.color_shares = seg.segments[k].color_shares;
+    c.top_color_shares = seg.segments[k].top_color_shares;
     cands.push_back(c);
     fits.push_back(*fit);
     seg_index.push_back(k);
@@ -151,6 +159,7 @@ Detection detectImpl(const ColorCloud& cloud, const std::string& prompt,
     c.size_m = cands[i].size_m;
     c.probability = g.probability.empty() ? 0.0 : g.probability[i];
     c.points = fits[i].points;
+    c.color_shares = cands[i].color_shares;
     d.all.push_back(c);
   }
   if (g.best < 0) {

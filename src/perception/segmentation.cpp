@@ -14,7 +14,11 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <map>
+#include <numeric>
 #include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+#include <set>
 #include <unordered_map>
 
 namespace flyaware::perception {
@@ -45,7 +49,66 @@ std::string SegmentationParams::validate() const {
     return "max_object_extent_m and support_gap_m must be positive";
   if (!(color_split_min_share > 0.0 && color_split_min_share < 0.5))
     return "color_split_min_share must be in (0, 0.5)";
+  if (!(support_cell_m >= 0.005 && support_cell_m <= 0.1))
+    return "support_cell_m must be in [0.005, 0.1]";
+  if (!(std::isfinite(support_margin_m) && support_margin_m >= 0.0))
+    return "support_margin_m must be finite and >= 0";
+  if (!(std::isfinite(edge_slope_per_px) && edge_slope_per_px >= 0.0))
+    return "edge_slope_per_px must be finite and >= 0";
+  if (!positive(plane_separation_m))
+    return "plane_separation_m must be positive";
+  if (!(std::isfinite(white_balance_max_gain) && white_balance_max_gain >= 1.0 &&
+        white_balance_max_gain <= 3.0))
+    return "white_balance_max_gain must be in [1, 3]";
+  if (!(std::isfinite(support_color_max_height_m) && support_color_max_height_m >= 0.0))
+    return "support_color_max_height_m must be finite and >= 0";
   return {};
+}
+
+Eigen::Vector2d SupportPlane::planeCoords(const Eigen::Vector3d& p) const {
+  const Eigen::Vector3d e1 = normal.unitOrthogonal();
+  return Eigen::Vector2d(e1.dot(p), normal.cross(e1).dot(p));
+}
+
+double SupportPlane::insideDistance(const Eigen::Vector2d& q) const {
+  if (hull_m.size() < 3)
+    return std::numeric_limits<double>::infinity();
+  std::vector<cv::Point2f> poly;
+  poly.reserve(hull_m.size());
+  for (const Eigen::Vector2d& h : hull_m)
+    poly.emplace_back(static_cast<float>(h.x()), static_cast<float>(h.y()));
+  return cv::pointPolygonTest(
+      poly, cv::Point2f(static_cast<float>(q.x()), static_cast<float>(q.y())), true);
+}
+
+std::vector<std::pair<std::string, double>> colorShares(const ColorCloud& cloud,
+                                                        const std::vector<int>& indices) {
+  std::vector<std::pair<std::string, double>> out;
+  if (indices.empty())
+    return out;
+  // Pale colours (a sage-green mug, a faded label) count in part as their hue and in part as
+  // grey or white, by their saturation between kGrey and kChroma.
+  constexpr double kGrey = 0.10, kChroma = 0.25;
+  std::unordered_map<std::string, double> count;
+  for (int i : indices) {
+    const HsvColor c = rgbToHsv(cloud.rgb[i]);
+    if (c.value < 0.22 || c.saturation >= kChroma || c.saturation < kGrey) {
+      count[colorName(c)] += 1.0;
+      continue;
+    }
+    const double w = (c.saturation - kGrey) / (kChroma - kGrey);
+    HsvColor hue = c, grey = c;
+    hue.saturation = kChroma;
+    grey.saturation = 0.0;
+    count[colorName(hue)] += w;
+    count[colorName(grey)] += 1.0 - w;
+  }
+  for (const auto& [name, k] : count)
+    out.emplace_back(name, k / static_cast<double>(indices.size()));
+  std::sort(out.begin(), out.end(), [](const auto& a, const auto& b) {
+    return a.second != b.second ? a.second > b.second : a.first < b.first;
+  });
+  return out;
 }
 
 HsvColor robustColor(const ColorCloud& cloud, const std::vector<int>& indices) {
@@ -148,6 +211,67 @@ std::vector<float> filterDepth(const ColorCloud& c, const SegmentationParams& p)
   return out;
 }
 
+// A sensor that smooths its depth (a D435's spatial filter) bridges an occlusion edge with a
+// ramp of pixels a few wide, and the ramp joins the objects in front of and behind it. A depth
+// slope steeper than edge_slope_per_px of z per pixel over +-2 px is such an edge (a table at a
+// grazing 20 deg slopes 0.5 % per pixel). Marks the edge pixels (empty when off or unorganized).
+std::vector<std::uint8_t> occlusionEdges(const std::vector<float>& z, int W, int H,
+                                         const SegmentationParams& p) {
+  if (!(p.edge_slope_per_px > 0.0) || H < 5 || W < 5)
+    return {};
+  std::vector<std::uint8_t> edge(z.size(), 0);
+  const float slope = static_cast<float>(p.edge_slope_per_px);
+  for (int v = 2; v < H - 2; ++v)
+    for (int u = 2; u < W - 2; ++u) {
+      const int i = v * W + u;
+      const float zi = z[i];
+      if (!std::isfinite(zi))
+        continue;
+      const float lim = 4.0f * slope * zi;
+      const float du = z[i + 2] - z[i - 2], dv = z[i + 2 * W] - z[i - 2 * W];
+      if (std::fabs(du) > lim || std::fabs(dv) > lim)  // false for NaN
+        edge[i] = 1;
+    }
+  return edge;
+}
+
+// Edge pixels left out of the clustering go back to the cluster of an image neighbour (within
+// +-2 px) that is near in 3D: an object's own steep flanks (a cylinder's limb) are kept, the ramp
+// between two objects is dropped.
+void reattachEdges(const std::vector<Eigen::Vector3f>& pts, int W, int H,
+                   const std::vector<std::uint8_t>& edge, const SegmentationParams& p,
+                   std::vector<std::vector<int>>* comps) {
+  std::vector<int> comp_of(pts.size(), -1);
+  for (std::size_t c = 0; c < comps->size(); ++c)
+    for (int i : (*comps)[c])
+      comp_of[i] = static_cast<int>(c);
+  std::vector<std::pair<int, int>> add;  // point, cluster
+  for (int v = 2; v < H - 2; ++v)
+    for (int u = 2; u < W - 2; ++u) {
+      const int i = v * W + u;
+      if (!edge[i] || comp_of[i] >= 0 || !pts[i].allFinite())
+        continue;
+      const float tol = std::max(0.01f, 3.0f * depthSigma(p, pts[i].z()));
+      float best = tol * tol;
+      int to = -1;
+      for (int dv = -2; dv <= 2; ++dv)
+        for (int du = -2; du <= 2; ++du) {
+          const int j = i + dv * W + du;
+          if (comp_of[j] < 0 || edge[j])
+            continue;
+          const float d = (pts[j] - pts[i]).squaredNorm();
+          if (d < best) {
+            best = d;
+            to = comp_of[j];
+          }
+        }
+      if (to >= 0)
+        add.emplace_back(i, to);
+    }
+  for (const auto& [i, c] : add)
+    (*comps)[c].push_back(i);
+}
+
 Eigen::Vector3d mean_of(const std::vector<Eigen::Vector3f>& pts, const std::vector<int>& idx) {
   Eigen::Vector3d m = Eigen::Vector3d::Zero();
   for (int i : idx)
@@ -155,16 +279,19 @@ Eigen::Vector3d mean_of(const std::vector<Eigen::Vector3f>& pts, const std::vect
   return idx.empty() ? m : Eigen::Vector3d(m / static_cast<double>(idx.size()));
 }
 
-// Weighted least-squares plane through the points within k sigma of `plane`; two passes.
+// Weighted least-squares plane through the points within k sigma of `plane`; two passes. With
+// `only`, just those points count (the plane's connected region).
 SupportPlane refinePlane(const std::vector<Eigen::Vector3f>& pts, const SupportPlane& seed,
-                         const SegmentationParams& p) {
+                         const SegmentationParams& p, const std::vector<int>* only = nullptr) {
   SupportPlane plane = seed;
   std::vector<std::pair<Eigen::Vector3d, double>> in;  // inlier, weight
+  const std::size_t n_all = only ? only->size() : pts.size();
   for (int pass = 0; pass < 2; ++pass) {
     in.clear();
     double wsum = 0.0;
     Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-    for (const Eigen::Vector3f& pf : pts) {
+    for (std::size_t k = 0; k < n_all; ++k) {
+      const Eigen::Vector3f& pf = pts[only ? (*only)[k] : k];
       if (!pf.allFinite())
         continue;
       const Eigen::Vector3d q = pf.cast<double>();
@@ -195,6 +322,93 @@ SupportPlane refinePlane(const std::vector<Eigen::Vector3f>& pts, const SupportP
   return plane;
 }
 
+// The largest connected region of a plane's inliers on a grid of support_cell_m in plane
+// coordinates (8-connected): sets the plane's hull and span, returns the region's points.
+std::vector<int> planeRegion(const std::vector<Eigen::Vector3f>& pts, const std::vector<int>& among,
+                             SupportPlane* plane, const SegmentationParams& p) {
+  const double cell = 0.5 * p.support_cell_m;
+  std::vector<int> in;
+  std::vector<Eigen::Vector2d> uv;
+  Eigen::Vector2d lo = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity());
+  Eigen::Vector2d hi = -lo;
+  const Eigen::Vector3d e1 = plane->normal.unitOrthogonal(), e2 = plane->normal.cross(e1);
+  for (int i : among) {
+    const Eigen::Vector3f& pf = pts[i];
+    if (!pf.allFinite())
+      continue;
+    const Eigen::Vector3d q = pf.cast<double>();
+    const double sig = std::max(1e-4, static_cast<double>(depthSigma(p, pf.z())));
+    if (std::fabs(plane->height(q)) > std::max(p.plane_distance_m, p.plane_noise_sigmas * sig))
+      continue;
+    in.push_back(i);
+    uv.emplace_back(e1.dot(q), e2.dot(q));
+    lo = lo.cwiseMin(uv.back());
+    hi = hi.cwiseMax(uv.back());
+  }
+  plane->hull_m.clear();
+  plane->span_m = 0.0;
+  if (in.size() < 3)
+    return {};
+  const int gw = std::min(2000, static_cast<int>((hi.x() - lo.x()) / cell) + 3);
+  const int gh = std::min(2000, static_cast<int>((hi.y() - lo.y()) / cell) + 3);
+  cv::Mat occ = cv::Mat::zeros(gh, gw, CV_8U);
+  std::vector<cv::Point> at(in.size());
+  for (std::size_t k = 0; k < in.size(); ++k) {
+    at[k] = cv::Point(std::clamp(static_cast<int>((uv[k].x() - lo.x()) / cell) + 1, 0, gw - 1),
+                      std::clamp(static_cast<int>((uv[k].y() - lo.y()) / cell) + 1, 0, gh - 1));
+    occ.at<std::uint8_t>(at[k]) = 1;
+  }
+  cv::Mat labels, stats, centroids;
+  const int n = cv::connectedComponentsWithStats(occ, labels, stats, centroids, 8, CV_32S);
+  // The largest region by its points (its share of the image), not by its area on the plane:
+  // a far surface at the same height covers more area with fewer pixels.
+  std::vector<int> count(n, 0);
+  for (const cv::Point& c : at)
+    ++count[labels.at<int>(c)];
+  int best = -1, best_area = 0;
+  for (int l = 1; l < n; ++l)
+    if (count[l] > best_area) {
+      best_area = count[l];
+      best = l;
+    }
+  std::vector<int> region;
+  std::vector<cv::Point2f> cells;
+  for (int y = 0; y < gh; ++y)
+    for (int x = 0; x < gw; ++x)
+      if (labels.at<int>(y, x) == best)
+        cells.emplace_back(static_cast<float>(lo.x() + (x - 0.5) * cell),
+                           static_cast<float>(lo.y() + (y - 0.5) * cell));
+  for (std::size_t k = 0; k < in.size(); ++k)
+    if (labels.at<int>(at[k]) == best)
+      region.push_back(in[k]);
+
+  if (cells.size() >= 3) {
+    std::vector<cv::Point2f> hull;
+    cv::convexHull(cells, hull);
+    for (const cv::Point2f& h : hull)
+      plane->hull_m.emplace_back(h.x, h.y);
+    const cv::RotatedRect r = cv::minAreaRect(cells);
+    plane->span_m = std::hypot(r.size.width, r.size.height);
+  }
+  return region;
+}
+
+// Whether plane b crosses or nearly touches plane a's region (a spurious plane through object
+// sides, or the same surface again): some hull corner of a lies within `sep` of b, or corners lie
+// on both sides of it.
+bool planesMeet(const SupportPlane& a, const SupportPlane& b, double sep) {
+  const Eigen::Vector3d e1 = a.normal.unitOrthogonal(), e2 = a.normal.cross(e1);
+  bool pos = false, neg = false;
+  for (const Eigen::Vector2d& h : a.hull_m) {
+    const Eigen::Vector3d q = h.x() * e1 + h.y() * e2 - a.offset * a.normal;
+    const double d = b.height(q);
+    if (std::fabs(d) < sep)
+      return true;
+    (d > 0.0 ? pos : neg) = true;
+  }
+  return pos && neg;
+}
+
 // Robust diagonal of a plane's inlier patch [m] (2nd to 98th percentile in the plane).
 double planeSpan(const pcl::PointCloud<pcl::PointXYZ>& sample, const pcl::PointIndices& inl,
                  const SupportPlane& plane) {
@@ -223,7 +437,7 @@ double planeSpan(const pcl::PointCloud<pcl::PointXYZ>& sample, const pcl::PointI
 std::vector<SupportPlane> findPlanes(const std::vector<Eigen::Vector3f>& pts, int width, int height,
                                      const SegmentationParams& p,
                                      const std::optional<Eigen::Vector3d>& up,
-                                     std::size_t valid_count) {
+                                     std::size_t /*valid_count*/) {
   pcl::PointCloud<pcl::PointXYZ>::Ptr sample(new pcl::PointCloud<pcl::PointXYZ>);
   const int s = p.plane_subsample_px;
   if (height > 1) {
@@ -245,8 +459,17 @@ std::vector<SupportPlane> findPlanes(const std::vector<Eigen::Vector3f>& pts, in
   Eigen::Vector3d axis = up.value_or(Eigen::Vector3d::UnitZ());
   const std::size_t min_sample =
       static_cast<std::size_t>(p.min_plane_fraction * static_cast<double>(sample->size()));
-  while (static_cast<int>(planes.size()) < p.max_planes && sample->size() >= 3 &&
-         sample->size() >= min_sample) {
+  // Plane refinement and regions on every second row and column: a quarter of the points.
+  std::vector<int> fit_points;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    const bool kept = height <= 1 || ((i % width) % 2 == 0 && (i / width) % 2 == 0);
+    if (kept && pts[i].allFinite())
+      fit_points.push_back(static_cast<int>(i));
+  }
+  const std::size_t fit_valid = fit_points.size();
+  for (int round = 0; round < 2 * p.max_planes && static_cast<int>(planes.size()) < p.max_planes &&
+                      sample->size() >= 3 && sample->size() >= min_sample;
+       ++round) {
     pcl::SACSegmentation<pcl::PointXYZ> seg;
     seg.setOptimizeCoefficients(false);
     seg.setMethodType(pcl::SAC_RANSAC);
@@ -275,11 +498,25 @@ std::vector<SupportPlane> findPlanes(const std::vector<Eigen::Vector3f>& pts, in
       plane.normal = -plane.normal;
       plane.offset = -plane.offset;
     }
-    plane = refinePlane(pts, plane, p);
-    // A support is larger than any object: a small horizontal patch is an object's top face.
-    if (static_cast<double>(plane.inliers) >= p.min_plane_fraction * valid_count &&
-        planeSpan(*sample, inl, plane) > p.max_object_extent_m)
+    plane = refinePlane(pts, plane, p, &fit_points);
+    // Refit on the largest connected region only: a plane's stray inliers (object sides at its
+    // height) must not tilt it.
+    const std::vector<int> region = planeRegion(pts, fit_points, &plane, p);
+    if (region.size() >= 3) {
+      plane = refinePlane(pts, plane, p, &region);
+      planeRegion(pts, fit_points, &plane, p);
+    }
+    // A support is larger than any object: a small horizontal patch is an object's top face, and
+    // scattered inliers (carpet texture, object sides) have no large connected region.
+    bool clear = true;
+    for (const SupportPlane& q : planes)
+      clear = clear && !planesMeet(q, plane, p.plane_separation_m) &&
+              !planesMeet(plane, q, p.plane_separation_m);
+    if (static_cast<double>(plane.inliers) >= p.min_plane_fraction * fit_valid &&
+        planeSpan(*sample, inl, plane) > p.max_object_extent_m &&
+        plane.span_m > p.max_object_extent_m && clear)
       planes.push_back(plane);
+
     if (!have_axis) {
       axis = plane.normal;  // the first plane fixes "horizontal" when gravity is unknown
       have_axis = true;
@@ -294,6 +531,10 @@ std::vector<SupportPlane> findPlanes(const std::vector<Eigen::Vector3f>& pts, in
         rest->push_back((*sample)[i]);
     sample = rest;
   }
+  // The support is the nearest plane to the camera (the highest surface under it).
+  std::stable_sort(planes.begin(), planes.end(), [](const SupportPlane& a, const SupportPlane& b) {
+    return std::fabs(a.offset) < std::fabs(b.offset);
+  });
   return planes;
 }
 
@@ -363,54 +604,296 @@ std::vector<std::vector<int>> euclideanComponents(const std::vector<Eigen::Vecto
   return comps;
 }
 
-// Two-colour k-means on (s cos h, s sin h, v); labels per point, or empty when one colour.
-std::vector<int> colorSplit(const ColorCloud& cloud, const std::vector<int>& idx,
-                            const SegmentationParams& p) {
-  if (idx.size() < static_cast<std::size_t>(2 * p.min_cluster_points))
-    return {};
-  cv::Mat feats(static_cast<int>(idx.size()), 3, CV_32F);
-  for (std::size_t k = 0; k < idx.size(); ++k) {
-    const HsvColor c = rgbToHsv(cloud.rgb[idx[k]]);
+// Splits a cluster of touching objects into its colours' parts: k-means (k up to kMaxColours) on
+// (s cos h, s sin h, v / 2), centres nearer than kSameColour joined, then each colour's Euclidean
+// parts; parts smaller than 3 min_cluster_points join the nearest large part. mergeStacked then
+// joins the parts of one object again (a lid and its box). Returns {idx} when nothing splits.
+std::vector<std::vector<int>> splitByColor(const ColorCloud& cloud,
+                                           const std::vector<Eigen::Vector3f>& pts,
+                                           const std::vector<int>& idx,
+                                           const SegmentationParams& p) {
+  constexpr int kMaxColours = 6, kMaxKmeans = 3000;
+  constexpr double kSameColour = 0.3;
+  const int n = static_cast<int>(idx.size());
+  const int k = std::min(kMaxColours, n / std::max(1, p.min_cluster_points));
+  if (k < 2)
+    return {idx};
+  cv::Mat feats(n, 3, CV_32F);
+  for (int j = 0; j < n; ++j) {
+    const HsvColor c = rgbToHsv(cloud.rgb[idx[j]]);
     const double a = c.hue_deg * M_PI / 180.0;
-    feats.at<float>(static_cast<int>(k), 0) = static_cast<float>(c.saturation * std::cos(a));
-    feats.at<float>(static_cast<int>(k), 1) = static_cast<float>(c.saturation * std::sin(a));
-    feats.at<float>(static_cast<int>(k), 2) = static_cast<float>(0.5 * c.value);
+    feats.at<float>(j, 0) = static_cast<float>(c.saturation * std::cos(a));
+    feats.at<float>(j, 1) = static_cast<float>(c.saturation * std::sin(a));
+    feats.at<float>(j, 2) = static_cast<float>(0.5 * c.value);
   }
-  cv::Mat labels, centers;
+  cv::Mat sample = feats;
+  if (n > kMaxKmeans) {
+    sample = cv::Mat(kMaxKmeans, 3, CV_32F);
+    for (int j = 0; j < kMaxKmeans; ++j)
+      feats.row(static_cast<int>(static_cast<long>(j) * n / kMaxKmeans)).copyTo(sample.row(j));
+  }
+  cv::Mat sample_labels, centers;
   cv::setRNGSeed(1);
-  cv::kmeans(feats, 2, labels,
-             cv::TermCriteria(cv::TermCriteria::COUNT + cv::TermCriteria::EPS, 20, 1e-3), 2,
+  cv::kmeans(sample, k, sample_labels,
+             cv::TermCriteria(cv::TermCriteria::COUNT + cv::TermCriteria::EPS, 20, 1e-3), 1,
              cv::KMEANS_PP_CENTERS, centers);
-  const double dist = cv::norm(centers.row(0) - centers.row(1));
-  const int n1 = cv::countNonZero(labels);
-  const double share = std::min(n1, labels.rows - n1) / static_cast<double>(labels.rows);
-  if (dist < 0.35 || share < p.color_split_min_share)
-    return {};
-  std::vector<int> out(idx.size());
-  for (std::size_t k = 0; k < idx.size(); ++k)
-    out[k] = labels.at<int>(static_cast<int>(k));
-  // Two colours, not shading of one: distinct hues, or a coloured and a colourless half.
-  // Brightness alone (a lit top and a shaded side, black vs grey) never splits.
-  std::vector<int> a, b;
-  for (std::size_t k = 0; k < idx.size(); ++k)
-    (out[k] ? b : a).push_back(idx[k]);
-  const HsvColor ca = robustColor(cloud, a), cb = robustColor(cloud, b);
-  const bool chroma_a = ca.saturation > 0.35 && ca.value > 0.25;
-  const bool chroma_b = cb.saturation > 0.35 && cb.value > 0.25;
-  double dh = std::fabs(ca.hue_deg - cb.hue_deg);
-  dh = std::min(dh, 360.0 - dh);
-  const bool distinct = (chroma_a && chroma_b && dh > 35.0) ||
-                        (chroma_a != chroma_b && std::fabs(ca.saturation - cb.saturation) > 0.3);
-  if (!distinct)
-    return {};
+  // Join centres of one colour (union-find over the k centres).
+  std::vector<int> root(k);
+  std::iota(root.begin(), root.end(), 0);
+  auto find = [&root](int a) {
+    while (root[a] != a)
+      a = root[a] = root[root[a]];
+    return a;
+  };
+  for (int a = 0; a < k; ++a)
+    for (int b = a + 1; b < k; ++b)
+      if (cv::norm(centers.row(a) - centers.row(b)) < kSameColour)
+        root[find(a)] = find(b);
+  std::vector<int> label(pts.size(), -1);
+  std::set<int> colours;
+  for (int j = 0; j < n; ++j) {
+    int best = 0;
+    float best_d = std::numeric_limits<float>::infinity();
+    const float* f = feats.ptr<float>(j);
+    for (int c = 0; c < k; ++c) {
+      const float* m = centers.ptr<float>(c);
+      const float d = (f[0] - m[0]) * (f[0] - m[0]) + (f[1] - m[1]) * (f[1] - m[1]) +
+                      (f[2] - m[2]) * (f[2] - m[2]);
+      if (d < best_d) {
+        best_d = d;
+        best = c;
+      }
+    }
+    label[idx[j]] = find(best);
+    colours.insert(label[idx[j]]);
+  }
+  if (colours.size() < 2)
+    return {idx};
+  std::vector<std::vector<int>> parts = euclideanComponents(pts, label, p);
+  std::vector<std::vector<int>> big, small;
+  std::size_t in_big = 0;
+  for (std::vector<int>& part : parts) {
+    if (static_cast<int>(part.size()) >= 3 * p.min_cluster_points) {
+      in_big += part.size();
+      big.push_back(std::move(part));
+    } else {
+      small.push_back(std::move(part));
+    }
+  }
+  // Printed texture gives confetti, not parts.
+  if (big.size() < 2 || static_cast<double>(in_big) < 0.6 * n)
+    return {idx};
+  // Small parts join the large part whose centre is nearest.
+  std::vector<Eigen::Vector3d> centre(big.size(), Eigen::Vector3d::Zero());
+  for (std::size_t a = 0; a < big.size(); ++a) {
+    for (int i : big[a])
+      centre[a] += pts[i].cast<double>();
+    centre[a] /= static_cast<double>(big[a].size());
+  }
+  for (const std::vector<int>& sp : small) {
+    Eigen::Vector3d c = Eigen::Vector3d::Zero();
+    for (int i : sp)
+      c += pts[i].cast<double>();
+    c /= static_cast<double>(sp.size());
+    std::size_t best = 0;
+    for (std::size_t a = 1; a < big.size(); ++a)
+      if ((centre[a] - c).squaredNorm() < (centre[best] - c).squaredNorm())
+        best = a;
+    big[best].insert(big[best].end(), sp.begin(), sp.end());
+  }
+  return big;
+}
+
+// Parts stacked on one footprint are one object: a lid and its box, the bands of a label, a
+// box's top and the sides a steep view cut off from it. A part whose footprint lies within
+// another's (its convex hull on the support grown by kStackMargin) and which stands above or
+// below it (one's lower quartile height over the other's median) joins it. Objects standing side
+// by side, or behind one another, keep apart.
+std::vector<std::vector<int>> mergeStacked(std::vector<std::vector<int>> parts,
+                                           const std::vector<Eigen::Vector3f>& pts, int width,
+                                           const SupportPlane& plane) {
+  constexpr double kStackMargin = 0.02, kInside = 0.7;
+  constexpr std::size_t kMaxPts = 400;
+  const Eigen::Vector3d e1 = plane.normal.unitOrthogonal(), e2 = plane.normal.cross(e1);
+  const int m = static_cast<int>(parts.size());
+  if (m < 2)
+    return parts;
+  std::vector<std::vector<cv::Point2f>> foot(m), hull(m);
+  std::vector<double> h25(m), h50(m);
+  for (int a = 0; a < m; ++a) {
+    const std::vector<int>& part = parts[a];
+    const std::size_t step = std::max<std::size_t>(1, part.size() / kMaxPts);
+    std::vector<double> h;
+    for (std::size_t k = 0; k < part.size(); k += step) {
+      const Eigen::Vector3d q = pts[part[k]].cast<double>();
+      foot[a].emplace_back(static_cast<float>(e1.dot(q)), static_cast<float>(e2.dot(q)));
+      h.push_back(plane.height(q));
+    }
+    std::sort(h.begin(), h.end());
+    h25[a] = h[h.size() / 4];
+    h50[a] = h[h.size() / 2];
+    cv::convexHull(foot[a], hull[a]);
+  }
+  std::vector<int> group(m);
+  std::iota(group.begin(), group.end(), 0);
+  auto find = [&group](int a) {
+    while (group[a] != a)
+      a = group[a] = group[group[a]];
+    return a;
+  };
+  auto inside = [&](int a, int b) {  // share of a's footprint within b's grown hull
+    if (hull[b].size() < 3)
+      return 0.0;
+    int in = 0;
+    for (const cv::Point2f& q : foot[a])
+      in += cv::pointPolygonTest(hull[b], q, true) > -kStackMargin ? 1 : 0;
+    return static_cast<double>(in) / static_cast<double>(foot[a].size());
+  };
+  // In an organized cloud, one part hidden behind another also lies within its footprint and
+  // below it; their shared image border tells them apart: a lid meets its box at one depth, an
+  // object in front meets what it hides nearer by kOcclusion. Walking up the image from each
+  // point of the lower part to the first point of the upper part (within kLook px) gives the
+  // depth step at the border; its median decides.
+  constexpr double kOcclusion = 0.03;
+  constexpr int kLook = 15;
+  std::vector<int> part_of;
+  if (width > 0) {
+    part_of.assign(pts.size(), -1);
+    for (int a = 0; a < m; ++a)
+      for (int i : parts[a])
+        part_of[i] = a;
+  }
+  auto occludes = [&](int lower, int upper) {
+    if (part_of.empty())
+      return false;
+    std::vector<double> step;
+    for (int i : parts[lower]) {
+      for (int k = 1; k <= kLook && i - k * width >= 0; ++k) {
+        const int j = i - k * width;
+        if (part_of[j] == upper) {
+          step.push_back(pts[j].norm() - pts[i].norm());
+          break;
+        }
+        if (part_of[j] == lower)
+          break;
+      }
+    }
+    if (step.size() < 5)
+      return false;
+    std::nth_element(step.begin(), step.begin() + step.size() / 2, step.end());
+    return step[step.size() / 2] > kOcclusion;
+  };
+  for (int a = 0; a < m; ++a)
+    for (int b = 0; b < m; ++b) {
+      if (a == b || find(a) == find(b))
+        continue;
+      const bool a_below = h25[b] > h50[a], b_below = h25[a] > h50[b];
+      if (!(a_below || b_below) || inside(a, b) < kInside)
+        continue;
+      if ((a_below && occludes(a, b)) || (b_below && occludes(b, a)))
+        continue;
+      group[find(a)] = find(b);
+    }
+  std::map<int, std::vector<int>> merged;
+  for (int a = 0; a < m; ++a) {
+    std::vector<int>& dst = merged[find(a)];
+    dst.insert(dst.end(), parts[a].begin(), parts[a].end());
+  }
+  std::vector<std::vector<int>> out;
+  for (auto& [r, v] : merged)
+    out.push_back(std::move(v));
   return out;
+}
+
+// White balance of a frame: the brightest near-neutral pixels (the top kBrightShare by
+// brightness among those of chroma below kNeutral: labels, lids, walls) are taken as white, or,
+// with too few of them, the frame's mean as grey. Each gain is bounded by [1 / max_gain, max_gain],
+// so a frame that is mostly one colour keeps most of it. A camera's colour cast (a white label read
+// as blue) goes.
+ColorCloud whiteBalanced(const ColorCloud& c, double max_gain) {
+  constexpr double kNeutral = 0.45, kBrightShare = 0.03;
+  ColorCloud out = c;
+  if (c.rgb.empty())
+    return out;
+  std::vector<std::pair<int, int>> neutral;  // brightness, index
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (std::size_t i = 0; i < c.rgb.size(); ++i) {
+    const auto& q = c.rgb[i];
+    mean += Eigen::Vector3d(q[0], q[1], q[2]);
+    const int mx = std::max({q[0], q[1], q[2]}), mn = std::min({q[0], q[1], q[2]});
+    if (mx > 40 && mx < 250 && (mx - mn) < kNeutral * mx)
+      neutral.emplace_back(q[0] + q[1] + q[2], static_cast<int>(i));
+  }
+  mean /= static_cast<double>(c.rgb.size());
+  Eigen::Vector3d ref = mean;
+  const std::size_t take = static_cast<std::size_t>(kBrightShare * c.rgb.size());
+  if (neutral.size() >= take && take >= 50) {
+    std::nth_element(neutral.begin(), neutral.begin() + take, neutral.end(),
+                     [](const auto& a, const auto& b) { return a.first > b.first; });
+    ref.setZero();
+    for (std::size_t k = 0; k < take; ++k) {
+      const auto& q = c.rgb[neutral[k].second];
+      ref += Eigen::Vector3d(q[0], q[1], q[2]);
+    }
+    ref /= static_cast<double>(take);
+  }
+  if (ref.minCoeff() <= 0.0)
+    return out;
+  const double grey = ref.mean();
+  std::array<float, 3> gain{};
+  for (int k = 0; k < 3; ++k)
+    gain[k] = static_cast<float>(std::clamp(grey / ref[k], 1.0 / max_gain, max_gain));
+  for (auto& q : out.rgb)
+    for (int k = 0; k < 3; ++k)
+      q[k] = static_cast<std::uint8_t>(std::min(255.0f, q[k] * gain[k] + 0.5f));
+  return out;
+}
+
+// Chromaticity-and-brightness bin of a colour for the support's colour model.
+int colorBin(const std::array<std::uint8_t, 3>& c) {
+  constexpr int kChroma = 20, kValue = 6;
+  const double sum = c[0] + c[1] + c[2] + 1.0;
+  const int r = std::min(kChroma - 1, static_cast<int>(kChroma * c[0] / sum));
+  const int g = std::min(kChroma - 1, static_cast<int>(kChroma * c[1] / sum));
+  const int v = std::min(kValue - 1, static_cast<int>(kValue * sum / (3.0 * 256.0)));
+  return (r * kChroma + g) * kValue + v;
+}
+
+// A stereo depth image smears objects' edges over the support around them, and the smear joins
+// touching objects. Such low points coloured like the support (more likely under its colour
+// histogram than under the candidates') are the support, not an object.
+void dropSupportColoured(const ColorCloud& cloud, const std::vector<Eigen::Vector3f>& pts,
+                         const SupportPlane& support, const std::vector<std::uint8_t>& on_support,
+                         const SegmentationParams& p, std::vector<int>* label) {
+  constexpr int kBins = 20 * 20 * 6;
+  std::vector<double> hs(kBins, 0.0), ho(kBins, 0.0);
+  double ns = 0.0, no = 0.0;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    if (on_support[i]) {
+      hs[colorBin(cloud.rgb[i])] += 1.0;
+      ns += 1.0;
+    } else if ((*label)[i] >= 0) {
+      ho[colorBin(cloud.rgb[i])] += 1.0;
+      no += 1.0;
+    }
+  }
+  if (ns < 100.0 || no < 1.0)
+    return;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    if ((*label)[i] < 0)
+      continue;
+    const int b = colorBin(cloud.rgb[i]);
+    if (hs[b] / ns > ho[b] / no &&
+        support.height(pts[i].cast<double>()) < p.support_color_max_height_m)
+      (*label)[i] = -1;
+  }
 }
 
 }  // namespace
 
 namespace {
 
-Segmentation segmentImpl(const ColorCloud& cloud, const SegmentationParams& p,
+Segmentation segmentImpl(const ColorCloud& raw, const SegmentationParams& p,
                          const std::optional<Eigen::Vector3d>& up,
                          const std::vector<std::vector<std::uint8_t>>* masks) {
   Segmentation out;
@@ -418,12 +901,14 @@ Segmentation segmentImpl(const ColorCloud& cloud, const SegmentationParams& p,
     out.reason = "bad segmentation parameters: " + e;
     return out;
   }
-  if (cloud.xyz.size() != cloud.rgb.size() ||
-      (cloud.organized() &&
-       cloud.xyz.size() != static_cast<std::size_t>(cloud.width) * cloud.height)) {
+  if (raw.xyz.size() != raw.rgb.size() ||
+      (raw.organized() && raw.xyz.size() != static_cast<std::size_t>(raw.width) * raw.height)) {
     out.reason = "malformed cloud: point, colour and image sizes disagree";
     return out;
   }
+  const ColorCloud balanced =
+      p.white_balance_max_gain > 1.0 ? whiteBalanced(raw, p.white_balance_max_gain) : ColorCloud{};
+  const ColorCloud& cloud = p.white_balance_max_gain > 1.0 ? balanced : raw;
   std::vector<Eigen::Vector3f> pts = cloud.xyz;
   if (cloud.organized()) {
     out.filtered_depth_m = filterDepth(cloud, p);
@@ -468,6 +953,42 @@ Segmentation segmentImpl(const ColorCloud& cloud, const SegmentationParams& p,
   }
   // Candidate points: off every plane and above at least one of them (in its noise).
   std::vector<int> label(pts.size(), -1);
+  std::vector<std::uint8_t> on_support(pts.size(), 0);
+  const Eigen::Vector3d e1 = out.planes[0].normal.unitOrthogonal();
+  const Eigen::Vector3d e2 = out.planes[0].normal.cross(e1);
+  // The support's hull grown by support_margin_m, rasterised on a 1 cm grid.
+  constexpr double kHullCell = 0.01;
+  cv::Mat hull_mask;
+  Eigen::Vector2d hull_lo = Eigen::Vector2d::Zero();
+  if (out.planes[0].hull_m.size() >= 3) {
+    Eigen::Vector2d lo = out.planes[0].hull_m.front(), hi = lo;
+    for (const Eigen::Vector2d& h : out.planes[0].hull_m) {
+      lo = lo.cwiseMin(h);
+      hi = hi.cwiseMax(h);
+    }
+    const int grow = static_cast<int>(std::ceil(p.support_margin_m / kHullCell));
+    hull_lo = lo - Eigen::Vector2d::Constant((grow + 1) * kHullCell);
+    const int gw = static_cast<int>((hi.x() - hull_lo.x()) / kHullCell) + grow + 3;
+    const int gh = static_cast<int>((hi.y() - hull_lo.y()) / kHullCell) + grow + 3;
+    hull_mask = cv::Mat::zeros(std::min(gh, 4000), std::min(gw, 4000), CV_8U);
+    std::vector<cv::Point> poly;
+    for (const Eigen::Vector2d& h : out.planes[0].hull_m)
+      poly.emplace_back(static_cast<int>(std::lround((h.x() - hull_lo.x()) / kHullCell)),
+                        static_cast<int>(std::lround((h.y() - hull_lo.y()) / kHullCell)));
+    cv::fillConvexPoly(hull_mask, poly, cv::Scalar(1));
+    if (grow > 0)
+      cv::dilate(
+          hull_mask, hull_mask,
+          cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * grow + 1, 2 * grow + 1)));
+  }
+  auto inHull = [&](const Eigen::Vector3d& q) {
+    if (hull_mask.empty())
+      return true;
+    const int x = static_cast<int>(std::floor((e1.dot(q) - hull_lo.x()) / kHullCell));
+    const int y = static_cast<int>(std::floor((e2.dot(q) - hull_lo.y()) / kHullCell));
+    return x >= 0 && y >= 0 && x < hull_mask.cols && y < hull_mask.rows &&
+           hull_mask.at<std::uint8_t>(y, x) != 0;
+  };
   const double smooth =
       p.smoothing_radius_px > 0 && cloud.organized() ? 1.0 / (2 * p.smoothing_radius_px + 1) : 1.0;
   for (std::size_t i = 0; i < pts.size(); ++i) {
@@ -476,17 +997,23 @@ Segmentation segmentImpl(const ColorCloud& cloud, const SegmentationParams& p,
     const Eigen::Vector3d q = pts[i].cast<double>();
     const Eigen::Vector3d ray = q.normalized();
     bool on_plane = false, above = false;
-    for (const SupportPlane& pl : out.planes) {
+    for (std::size_t k = 0; k < out.planes.size(); ++k) {
+      const SupportPlane& pl = out.planes[k];
       const double sig_raw = depthSigma(p, pts[i].z()) * std::fabs(pl.normal.dot(ray));
       const double h = pl.height(q);
-      if (std::fabs(h) < std::max(p.plane_distance_m, p.plane_noise_sigmas * sig_raw * smooth))
-        on_plane = true;
-      if (h > std::max(p.min_height_m, p.height_noise_sigmas * sig_raw * smooth))
-        above = true;
+      const bool on =
+          std::fabs(h) < std::max(p.plane_distance_m, p.plane_noise_sigmas * sig_raw * smooth);
+      on_plane = on_plane || on;
+      if (k == 0 && on)
+        on_support[i] = 1;
+      if (k == 0 && h > std::max(p.min_height_m, p.height_noise_sigmas * sig_raw * smooth))
+        above = inHull(q);
     }
     if (!on_plane && above)
       label[i] = 0;
   }
+  if (cloud.organized() && p.support_color_max_height_m > 0.0)
+    dropSupportColoured(cloud, pts, out.planes[0], on_support, p, &label);
   std::vector<std::vector<int>> comps;
   std::vector<int> comp_mask;
   if (masks) {
@@ -507,55 +1034,47 @@ Segmentation segmentImpl(const ColorCloud& cloud, const SegmentationParams& p,
   } else {
     // Euclidean clusters in 3D (not image connectivity): they bridge the holes a real stereo
     // sensor leaves inside an object.
-    comps = euclideanComponents(pts, label, p);
+    std::vector<std::uint8_t> edge;
+    if (cloud.organized()) {
+      std::vector<float> z(cloud.xyz.size());
+      for (std::size_t i = 0; i < z.size(); ++i)
+        z[i] = cloud.xyz[i].z();
+      edge = occlusionEdges(z, cloud.width, cloud.height, p);
+    }
+    if (edge.empty()) {
+      comps = euclideanComponents(pts, label, p);
+    } else {
+      std::vector<int> inner(label);
+      for (std::size_t i = 0; i < inner.size(); ++i)
+        if (edge[i])
+          inner[i] = -1;
+      comps = euclideanComponents(pts, inner, p);
+      std::vector<std::uint8_t> edge_candidate(edge.size(), 0);
+      for (std::size_t i = 0; i < edge.size(); ++i)
+        edge_candidate[i] = edge[i] && label[i] >= 0;
+      reattachEdges(pts, cloud.width, cloud.height, edge_candidate, p, &comps);
+    }
   }
-  // Split two-coloured clusters.
+  // Split clusters of touching objects by colour.
   if (p.split_by_color && !masks) {
     std::vector<std::vector<int>> split;
     for (std::vector<int>& c : comps) {
-      const std::vector<int> lab = colorSplit(cloud, c, p);
-      if (lab.empty()) {
+      if (static_cast<int>(c.size()) < 2 * p.min_cluster_points) {
         split.push_back(std::move(c));
         continue;
       }
-      std::fill(label.begin(), label.end(), -1);
-      for (std::size_t k = 0; k < c.size(); ++k)
-        label[c[k]] = lab[k];
-      std::vector<std::vector<int>> parts = euclideanComponents(pts, label, p);
-      // Two objects side by side give two compact parts; a printed texture gives confetti.
-      std::size_t in_big = 0;
-      for (const std::vector<int>& part : parts)
-        if (part.size() >= static_cast<std::size_t>(p.min_cluster_points))
-          in_big += part.size();
-      if (static_cast<double>(in_big) < 0.8 * static_cast<double>(c.size())) {
-        split.push_back(std::move(c));
-        continue;
-      }
-      // ... and two objects stand apart: a two-tone object has overlapping colour parts.
-      if (parts.size() >= 2) {
-        std::sort(parts.begin(), parts.end(),
-                  [](const auto& x, const auto& y) { return x.size() > y.size(); });
-        auto stats = [&](const std::vector<int>& part, Eigen::Vector3d* mean) {
-          *mean = Eigen::Vector3d::Zero();
-          for (int i : part)
-            *mean += pts[i].cast<double>();
-          *mean /= static_cast<double>(part.size());
-          double r2 = 0.0;
-          for (int i : part)
-            r2 += (pts[i].cast<double>() - *mean).squaredNorm();
-          return std::sqrt(r2 / part.size());
-        };
-        Eigen::Vector3d m0, m1;
-        const double r0 = stats(parts[0], &m0), r1 = stats(parts[1], &m1);
-        if ((m0 - m1).norm() < 0.75 * (r0 + r1)) {
-          split.push_back(std::move(c));
-          continue;
-        }
-      }
-      for (std::vector<int>& part : parts)
+      for (std::vector<int>& part : splitByColor(cloud, pts, c, p))
         split.push_back(std::move(part));
     }
     comps = std::move(split);
+  }
+  {
+    std::vector<std::vector<int>> large, rest;
+    for (std::vector<int>& c : comps)
+      (static_cast<int>(c.size()) >= p.min_cluster_points ? large : rest).push_back(std::move(c));
+    comps = mergeStacked(std::move(large), pts, cloud.organized() ? cloud.width : 0, out.planes[0]);
+    for (std::vector<int>& c : rest)
+      comps.push_back(std::move(c));
   }
   int too_small = 0, too_large = 0, unsupported = 0;
   for (std::size_t ci = 0; ci < comps.size(); ++ci) {
@@ -567,7 +1086,7 @@ Segmentation segmentImpl(const ColorCloud& cloud, const SegmentationParams& p,
     // The support: the plane its lowest points rest on.
     int best = -1;
     double best_gap = std::numeric_limits<double>::infinity();
-    for (std::size_t k = 0; k < out.planes.size(); ++k) {
+    for (std::size_t k = 0; k < 1; ++k) {  // objects stand on the support, planes[0]
       std::vector<double> h;
       h.reserve(c.size());
       for (int i : c)
@@ -576,8 +1095,10 @@ Segmentation segmentImpl(const ColorCloud& cloud, const SegmentationParams& p,
       std::nth_element(h.begin(), h.begin() + lo, h.end());
       const double z = pts[c[0]].z();
       const double gap = h[lo];
-      if (gap > -0.02 && gap < p.support_gap_m + 3.0 * depthSigma(p, static_cast<float>(z)) &&
-          gap < best_gap) {
+      // An object's foot may be hidden (behind another object, or it stands on one): only a
+      // cluster reaching below the support is refused.
+      (void)z;
+      if (gap > -0.02 && gap < best_gap) {
         best_gap = gap;
         best = static_cast<int>(k);
       }
@@ -631,6 +1152,20 @@ Segmentation segmentImpl(const ColorCloud& cloud, const SegmentationParams& p,
     s.centroid_m = mean;
     s.color = robustColor(cloud, c);
     s.color_name = colorName(s.color);
+    s.color_shares = colorShares(cloud, c);
+    {
+      std::vector<double> h(c.size());
+      for (std::size_t k = 0; k < c.size(); ++k)
+        h[k] = pl.height(pts[c[k]].cast<double>());
+      std::vector<double> hs(h);
+      const std::size_t k98 = hs.size() * 98 / 100;
+      std::nth_element(hs.begin(), hs.begin() + k98, hs.end());
+      std::vector<int> top;
+      for (std::size_t k = 0; k < c.size(); ++k)
+        if (h[k] >= 0.75 * hs[k98])
+          top.push_back(c[k]);
+      s.top_color_shares = colorShares(cloud, top);
+    }
     if (cloud.organized()) {
       s.u_min = cloud.width;
       s.v_min = cloud.height;

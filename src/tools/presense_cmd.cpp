@@ -75,12 +75,17 @@ json presenseCmd(const Args& args) {
   out["latency_ms"] = r.latency_ms;
   out["candidates"] = d.candidates;
   out["all_candidates"] = json::array();
-  for (const CandidateSummary& c : d.all)
+  for (const CandidateSummary& c : d.all) {
+    json colors = json::object();
+    for (const auto& [name, share] : c.color_shares)
+      colors[name] = share;
     out["all_candidates"].push_back({{"label", c.label},
                                      {"center", vec(c.center_m)},
                                      {"size", vec(c.size_m)},
                                      {"probability", c.probability},
-                                     {"points", c.points}});
+                                     {"points", c.points},
+                                     {"colors", colors}});
+  }
   if (!d.found) {
     out["reason"] = d.reason;
     return out;

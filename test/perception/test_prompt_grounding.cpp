@@ -73,9 +73,9 @@ TEST(ParsePromptTest, ColourShapeSizeAndSpatialWords) {
 
 std::vector<GroundingCandidate> scene() {
   // red box left-near, blue can right, large brown box behind.
-  return {{"red", ShapeClass::kBox, {0.16, 0.1, 0.1}, {-0.2, 0.0, 1.0}, 900},
-          {"blue", ShapeClass::kCylinder, {0.08, 0.08, 0.14}, {0.2, 0.0, 1.1}, 700},
-          {"brown", ShapeClass::kBox, {0.4, 0.3, 0.3}, {0.0, -0.1, 1.8}, 1200}};
+  return {{"red", ShapeClass::kBox, {0.16, 0.1, 0.1}, {-0.2, 0.0, 1.0}, 900, {}, {}},
+          {"blue", ShapeClass::kCylinder, {0.08, 0.08, 0.14}, {0.2, 0.0, 1.1}, 700, {}, {}},
+          {"brown", ShapeClass::kBox, {0.4, 0.3, 0.3}, {0.0, -0.1, 1.8}, 1200, {}, {}}};
 }
 
 int best(const std::string& prompt) {

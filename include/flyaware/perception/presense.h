@@ -35,6 +35,7 @@ struct CandidateSummary {
   Eigen::Vector3d size_m = Eigen::Vector3d::Zero();
   double probability = 0.0;  ///< grounding share [0, 1]
   int points = 0;
+  std::vector<std::pair<std::string, double>> color_shares;  ///< colour name -> share
 };
 
 /// The detected object.

@@ -20,34 +20,51 @@ struct SegmentationParams {
   double max_depth_m = 4.0;             ///< farther returns are ignored [m]
   double flying_pixel_jump = 0.03;      ///< a pixel between a nearer and a farther neighbour,
                                         ///< both this fraction of z away, is a flying pixel [-]
-  int smoothing_radius_px = 2;          ///< edge-aware mean filter of the depth (0 = off) [px]
-  double plane_distance_m = 0.012;      ///< RANSAC inlier distance, at least [m]
-  double plane_noise_sigmas = 3.0;      ///< ... and this many sigma(z) in the refinement [-]
-  int plane_max_iterations = 300;       ///< RANSAC iterations per plane
-  int max_planes = 3;                   ///< horizontal planes extracted (table, floor, shelf)
-  double min_plane_fraction = 0.05;     ///< a plane holds at least this share of valid points [-]
-  double gravity_eps_deg = 15.0;        ///< plane normal within this of gravity, when known [deg]
-  int plane_subsample_px = 3;           ///< RANSAC on every n-th row and column [px]
-  double min_height_m = 0.008;          ///< objects start this far above their plane, at least [m]
-  double height_noise_sigmas = 2.5;     ///< ... and this many (smoothed) height sigmas [-]
-  double cluster_tolerance_m = 0.02;    ///< neighbour distance within one object [m]
-  int min_cluster_points = 40;          ///< smaller clusters are noise [points]
-  double max_object_extent_m = 0.6;     ///< larger clusters are furniture, not objects [m]
-  double support_gap_m = 0.04;  ///< an object's lowest points are this close to its plane [m]
-  bool split_by_color = true;   ///< split a cluster of two distinct colours [-]
+  /// A depth slope steeper than this share of z per pixel is an occlusion edge (0: off) [-]
+  double edge_slope_per_px = 0.02;
+  int smoothing_radius_px = 2;        ///< edge-aware mean filter of the depth (0 = off) [px]
+  double plane_distance_m = 0.012;    ///< RANSAC inlier distance, at least [m]
+  double plane_noise_sigmas = 3.0;    ///< ... and this many sigma(z) in the refinement [-]
+  int plane_max_iterations = 300;     ///< RANSAC iterations per plane
+  int max_planes = 3;                 ///< horizontal planes extracted (table, floor, shelf)
+  double min_plane_fraction = 0.05;   ///< a plane holds at least this share of valid points [-]
+  double gravity_eps_deg = 15.0;      ///< plane normal within this of gravity, when known [deg]
+  int plane_subsample_px = 3;         ///< RANSAC on every n-th row and column [px]
+  double min_height_m = 0.008;        ///< objects start this far above their plane, at least [m]
+  double height_noise_sigmas = 2.5;   ///< ... and this many (smoothed) height sigmas [-]
+  double cluster_tolerance_m = 0.02;  ///< neighbour distance within one object [m]
+  int min_cluster_points = 40;        ///< smaller clusters are noise [points]
+  double max_object_extent_m = 0.6;   ///< larger clusters are furniture, not objects [m]
+  double support_gap_m = 0.04;        ///< an object's lowest points are this close to its plane [m]
+  bool split_by_color = true;         ///< split a cluster of two distinct colours [-]
   double color_split_min_share = 0.2;  ///< each colour holds at least this share [-]
+  double support_cell_m = 0.02;        ///< grid cell of a plane's connected inlier region [m]
+  double support_margin_m = 0.03;    ///< objects stand within the support's hull grown by this [m]
+  double plane_separation_m = 0.04;  ///< a further plane clears the support's region by this [m]
+  /// Points lower than this, coloured like the support, are the support's depth smear (0: off) [m]
+  double support_color_max_height_m = 0.06;
+  /// White balance of the colours (bright neutral pixels as white), each channel's gain within
+  /// [1/g, g] (1: off) [-]
+  double white_balance_max_gain = 1.5;
   /// Empty when valid, else the offending key.
   std::string validate() const;
 };
 
 /// A support plane n.p + d = 0 in the camera frame, n pointing up (against gravity, or towards
-/// the camera when gravity is unknown).
+/// the camera when gravity is unknown), with the extent of its largest connected inlier region.
 struct SupportPlane {
   Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
   double offset = 0.0;  ///< d [m]
   int inliers = 0;      ///< points of the full cloud on it
+  /// Convex hull of the largest connected inlier region, in planeCoords [m] (empty: unbounded).
+  std::vector<Eigen::Vector2d> hull_m;
+  double span_m = 0.0;  ///< diagonal of that region's minimum-area rectangle [m]
   /// Signed height of p above the plane [m].
   double height(const Eigen::Vector3d& p) const { return normal.dot(p) + offset; }
+  /// Coordinates of p's foot on the plane along e1 = normal.unitOrthogonal(), e2 = n x e1 [m].
+  Eigen::Vector2d planeCoords(const Eigen::Vector3d& p) const;
+  /// Signed distance of a foot point inside the hull (negative outside) [m]; +inf when unbounded.
+  double insideDistance(const Eigen::Vector2d& q) const;
 };
 
 /// One object candidate.
@@ -59,10 +76,21 @@ struct Segment {
   Eigen::Vector3d centroid_m = Eigen::Vector3d::Zero();
   int u_min = 0, v_min = 0, u_max = -1, v_max = -1;  ///< pixel bounds (organized clouds)
   int source_mask = -1;  ///< the external mask it came from (-1: classical clustering)
+  /// Share of its points per colour name (colorName), largest first.
+  std::vector<std::pair<std::string, double>> color_shares;
+  /// The same for its top part (points above 3/4 of its height): a lid, a cap.
+  std::vector<std::pair<std::string, double>> top_color_shares;
 };
+
+/// Share of the points per colour name, largest first.
+std::vector<std::pair<std::string, double>> colorShares(const ColorCloud& cloud,
+                                                        const std::vector<int>& indices);
 
 /// The segmentation of one frame. No segments means nothing was found; `reason` says why.
 struct Segmentation {
+  /// planes[0] is the support the objects stand on: the nearest to the camera of the horizontal
+  /// planes whose connected region is larger than any object. The others (a floor below, a table
+  /// behind) only bound it.
   std::vector<SupportPlane> planes;
   std::vector<Segment> segments;
   std::string reason;
