@@ -7,6 +7,7 @@ segmentation:
   flying_pixel_jump: 0.03       # between a nearer and a farther neighbour by 3 % of z: dropped
   smoothing_radius_px: 2        # edge-aware 5x5 mean of the depth
   plane_distance_m: 0.012       # RANSAC inlier distance
+  plane_subsample_px: 3         # RANSAC on every 3rd row and column (of the decimated frame)
   max_planes: 3                 # table, floor, shelf
   gravity_eps_deg: 15.0         # support normal within 15 deg of up (when tf gives gravity)
   min_height_m: 0.008

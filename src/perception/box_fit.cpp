@@ -216,7 +216,11 @@ Result<BoxFit> fitBox(const ColorCloud& cloud, const Segmentation& seg, int inde
   if (foot.size() < 3)
     return makeError(ErrorCode::kInvalidArgument, "too few points for a footprint");
   const std::vector<Eigen::Vector2d> foot_s = subsample(foot, 4 * p.max_shape_points);
-  Rect2 rect = minAreaRobustRect(foot_s, p.extent_percentile);
+  // The orientation from at most kAngleSearchPoints of the footprint, the extents from all of it.
+  constexpr int kAngleSearchPoints = 1500;
+  Rect2 rect = robustRect(
+      foot_s, minAreaRobustRect(subsample(foot_s, kAngleSearchPoints), p.extent_percentile).angle,
+      p.extent_percentile);
 
   // Rectangularity of the top silhouette.
   if (fit.top_face) {

@@ -16,6 +16,12 @@ std::string PresenseParams::validate() const {
     return "segmentation." + e;
   if (std::string e = box.validate(); !e.empty())
     return "box." + e;
+  if (decimation < 1 || decimation > 4)
+    return "decimation must be in [1, 4]";
+  if (decimation_min_width < 1)
+    return "decimation_min_width must be >= 1";
+  if (!(std::isfinite(decimation_max_depth_m) && decimation_max_depth_m > 0.0))
+    return "decimation_max_depth_m must be positive";
   return {};
 }
 
@@ -66,6 +72,9 @@ Result<PresenseParams> loadPresenseParams(const std::string& path) {
   f.number("segmentation.plane_separation_m", false, &s.plane_separation_m);
   f.number("segmentation.support_color_max_height_m", false, &s.support_color_max_height_m);
   f.number("segmentation.white_balance_max_gain", false, &s.white_balance_max_gain);
+  integer("decimation", &p.decimation);
+  integer("decimation_min_width", &p.decimation_min_width);
+  f.number("decimation_max_depth_m", false, &p.decimation_max_depth_m);
   BoxFitParams& b = p.box;
   f.number("box.extent_percentile", false, &b.extent_percentile);
   f.number("box.top_min_fraction", false, &b.top_min_fraction);
@@ -84,7 +93,90 @@ Result<PresenseParams> loadPresenseParams(const std::string& path) {
 
 namespace {
 
+// Every n-th pixel of every n-th row of an organized cloud, with its intrinsics.
+ColorCloud decimated(const ColorCloud& c, int n) {
+  ColorCloud out;
+  out.width = (c.width + n - 1) / n;
+  out.height = (c.height + n - 1) / n;
+  out.intrinsics = c.intrinsics;
+  out.intrinsics.fx /= n;
+  out.intrinsics.fy /= n;
+  out.intrinsics.cx /= n;
+  out.intrinsics.cy /= n;
+  out.xyz.reserve(static_cast<std::size_t>(out.width) * out.height);
+  out.rgb.reserve(out.xyz.capacity());
+  for (int v = 0; v < c.height; v += n)
+    for (int u = 0; u < c.width; u += n) {
+      const std::size_t i = static_cast<std::size_t>(v) * c.width + u;
+      out.xyz.push_back(c.xyz[i]);
+      out.rgb.push_back(c.rgb[i]);
+    }
+  return out;
+}
+
+std::vector<ObjectMask> decimated(const std::vector<ObjectMask>& masks, int width, int height,
+                                  int n) {
+  std::vector<ObjectMask> out = masks;
+  for (ObjectMask& m : out) {
+    std::vector<std::uint8_t> small;
+    for (int v = 0; v < height; v += n)
+      for (int u = 0; u < width; u += n)
+        small.push_back(m.mask[static_cast<std::size_t>(v) * width + u]);
+    m.mask = std::move(small);
+  }
+  return out;
+}
+
+Detection detectFull(const ColorCloud& cloud, const std::string& prompt,
+                     const PresenseParams& params, const std::optional<Eigen::Vector3d>& up,
+                     const std::vector<ObjectMask>* masks);
+
+// Detection on the frame decimated by params.decimation when it is at least
+// params.decimation_min_width wide and its median depth is at most decimation_max_depth_m (a
+// 640 x 480 frame at 320 x 240: a quarter of the points); the pixel bounds come back in the full
+// frame's pixels.
 Detection detectImpl(const ColorCloud& cloud, const std::string& prompt,
+                     const PresenseParams& params, const std::optional<Eigen::Vector3d>& up,
+                     const std::vector<ObjectMask>* masks) {
+  const int n = params.decimation;
+  if (n <= 1 || !cloud.organized() || cloud.width < params.decimation_min_width ||
+      cloud.xyz.size() != static_cast<std::size_t>(cloud.width) * cloud.height ||
+      cloud.rgb.size() != cloud.xyz.size())
+    return detectFull(cloud, prompt, params, up, masks);
+  // A far scene keeps every pixel: its objects are few pixels wide already.
+  std::vector<float> z;
+  for (std::size_t i = 0; i < cloud.xyz.size(); i += 97)
+    if (std::isfinite(cloud.xyz[i].z()) && cloud.xyz[i].z() > 0.0f)
+      z.push_back(cloud.xyz[i].z());
+  if (z.empty())
+    return detectFull(cloud, prompt, params, up, masks);
+  std::nth_element(z.begin(), z.begin() + z.size() / 2, z.end());
+  if (z[z.size() / 2] > params.decimation_max_depth_m)
+    return detectFull(cloud, prompt, params, up, masks);
+  const ColorCloud small = decimated(cloud, n);
+  std::vector<ObjectMask> small_masks;
+  if (masks) {
+    for (const ObjectMask& m : *masks)
+      if (m.mask.size() != cloud.xyz.size())
+        return detectFull(cloud, prompt, params, up, masks);  // it reports the bad mask
+    small_masks = decimated(*masks, cloud.width, cloud.height, n);
+  }
+  // Pixel-counted parameters scale with the decimation.
+  PresenseParams q = params;
+  SegmentationParams& sp = q.segmentation;
+  sp.min_cluster_points = std::max(10, sp.min_cluster_points / (n * n));
+  sp.smoothing_radius_px = std::max(1, sp.smoothing_radius_px / n);
+  Detection d = detectFull(small, prompt, q, up, masks ? &small_masks : nullptr);
+  if (d.found) {
+    d.u_min *= n;
+    d.v_min *= n;
+    d.u_max = std::min(cloud.width - 1, d.u_max * n + n - 1);
+    d.v_max = std::min(cloud.height - 1, d.v_max * n + n - 1);
+  }
+  return d;
+}
+
+Detection detectFull(const ColorCloud& cloud, const std::string& prompt,
                      const PresenseParams& params, const std::optional<Eigen::Vector3d>& up,
                      const std::vector<ObjectMask>* masks) {
   Detection d;

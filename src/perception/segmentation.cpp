@@ -358,6 +358,8 @@ std::vector<int> planeRegion(const std::vector<Eigen::Vector3f>& pts, const std:
                       std::clamp(static_cast<int>((uv[k].y() - lo.y()) / cell) + 1, 0, gh - 1));
     occ.at<std::uint8_t>(at[k]) = 1;
   }
+  // Close one-cell gaps: a far or steeply seen surface samples the grid sparsely.
+  cv::morphologyEx(occ, occ, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_RECT, {3, 3}));
   cv::Mat labels, stats, centroids;
   const int n = cv::connectedComponentsWithStats(occ, labels, stats, centroids, 8, CV_32S);
   // The largest region by its points (its share of the image), not by its area on the plane:
@@ -459,10 +461,11 @@ std::vector<SupportPlane> findPlanes(const std::vector<Eigen::Vector3f>& pts, in
   Eigen::Vector3d axis = up.value_or(Eigen::Vector3d::UnitZ());
   const std::size_t min_sample =
       static_cast<std::size_t>(p.min_plane_fraction * static_cast<double>(sample->size()));
-  // Plane refinement and regions on every second row and column: a quarter of the points.
+  // Plane refinement and regions on every second row and column of a frame at least 400 px wide:
+  // a quarter of the points.
   std::vector<int> fit_points;
   for (std::size_t i = 0; i < pts.size(); ++i) {
-    const bool kept = height <= 1 || ((i % width) % 2 == 0 && (i / width) % 2 == 0);
+    const bool kept = height <= 1 || width < 400 || ((i % width) % 2 == 0 && (i / width) % 2 == 0);
     if (kept && pts[i].allFinite())
       fit_points.push_back(static_cast<int>(i));
   }
@@ -713,7 +716,7 @@ std::vector<std::vector<int>> mergeStacked(std::vector<std::vector<int>> parts,
                                            const std::vector<Eigen::Vector3f>& pts, int width,
                                            const SupportPlane& plane) {
   constexpr double kStackMargin = 0.02, kInside = 0.7;
-  constexpr std::size_t kMaxPts = 400;
+  constexpr std::size_t kMaxPts = 150;
   const Eigen::Vector3d e1 = plane.normal.unitOrthogonal(), e2 = plane.normal.cross(e1);
   const int m = static_cast<int>(parts.size());
   if (m < 2)

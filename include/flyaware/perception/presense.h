@@ -21,11 +21,15 @@ namespace flyaware::perception {
 struct PresenseParams {
   SegmentationParams segmentation;
   BoxFitParams box;
+  int decimation = 2;              ///< organized frames are segmented at 1/n of their pixels [-]
+  int decimation_min_width = 600;  ///< ... when at least this wide [px]
+  double decimation_max_depth_m = 1.6;  ///< ... and its median depth at most this [m]
   std::string validate() const;
 };
 
-/// Loads config/presensing.yaml-style YAML (keys segmentation.*, box.*); optional keys keep
-/// their defaults. Errors name the key.
+/// Loads config/presensing.yaml-style YAML (keys decimation, decimation_min_width,
+/// decimation_max_depth_m, segmentation.*, box.*); optional keys keep their defaults. Errors name
+/// the key.
 Result<PresenseParams> loadPresenseParams(const std::string& path);
 
 /// One candidate the grounding weighed.
