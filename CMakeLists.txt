@@ -147,7 +147,8 @@ if(benchmark_FOUND)
   add_executable(flyaware_core_bench bench/core_bench.cpp)
   target_link_libraries(flyaware_core_bench flyaware_core benchmark::benchmark)
   add_executable(flyaware_perception_bench bench/perception_bench.cpp)
-  target_link_libraries(flyaware_perception_bench flyaware_sim flyaware_perception benchmark::benchmark)
+  target_link_libraries(flyaware_perception_bench flyaware_sim flyaware_perception benchmark::benchmark
+    nlohmann_json::nlohmann_json)
   target_compile_definitions(flyaware_perception_bench PRIVATE FLYAWARE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     FLYAWARE_SHARED_DATA_DIR="${FLYAWARE_SHARED_DATA_DIR}")
 endif()
