@@ -167,7 +167,8 @@ if(CATKIN_ENABLE_TESTING)
     target_compile_definitions(test_${name} PRIVATE
       FLYAWARE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   endforeach()
-  foreach(name segmentation prompt_grounding physical_prior mask_client)
+  foreach(name segmentation instance_segmentation real_frames prompt_grounding physical_prior
+      mask_client)
     catkin_add_gtest(test_${name} test/perception/test_${name}.cpp)
     target_link_libraries(test_${name} flyaware_perception nlohmann_json::nlohmann_json gtest_main)
     target_compile_definitions(test_${name} PRIVATE FLYAWARE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

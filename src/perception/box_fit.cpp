@@ -322,8 +322,10 @@ Result<BoxFit> fitBox(const ColorCloud& cloud, const Segmentation& seg, int inde
   fit.box.rotation.col(0) = x_axis;
   fit.box.rotation.col(2) = n;
   fit.box.rotation.col(1) = n.cross(x_axis);
-  fit.box.size_m = Eigen::Vector3d(ext.x(), ext.y(), height);
-  fit.box.center_m = origin + c2.x() * e1 + c2.y() * e2 + 0.5 * height * n;
+  // An object on another one starts at the other's top (the support closes the others).
+  const double base = s.base_height_m > 0.0 && s.base_height_m < height ? s.base_height_m : 0.0;
+  fit.box.size_m = Eigen::Vector3d(ext.x(), ext.y(), height - base);
+  fit.box.center_m = origin + c2.x() * e1 + c2.y() * e2 + (base + 0.5 * (height - base)) * n;
   if (!fit.box.size_m.allFinite() || (fit.box.size_m.array() <= 0.0).any())
     return makeError(ErrorCode::kInvalidArgument, "degenerate box (flat or empty cluster)");
   return fit;

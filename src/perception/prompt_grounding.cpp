@@ -279,11 +279,30 @@ double colorMatch(const std::vector<std::string>& asked, const ColorShares& shar
   double m = 1.0;
   for (const std::string& col : asked) {
     double exact = 0.0, near = 0.0;
-    for (const auto& [name, f] : shares)
-      (name == col ? exact : near) += colorAffinity(col, name) * f;
-    m *= std::max({0.02, std::min(1.0, exact / 0.25), 0.3 * std::min(1.0, near / 0.075)});
+    for (const auto& [name, f] : shares) {
+      if (name == col)
+        exact += f;
+      else if (colorAffinity(col, name) >= 0.3)
+        near += f;
+    }
+    m *= std::max({0.02, std::min(1.0, exact / 0.25), 0.3 * std::min(1.0, near / 0.25)});
   }
   return m;
+}
+
+// Whether an asked colour is missing from `shares`: neither it nor a near colour on kPresent of
+// the points.
+bool colorAbsent(const std::vector<std::string>& asked, const ColorShares& shares) {
+  constexpr double kPresent = 0.03;
+  for (const std::string& col : asked) {
+    double seen = 0.0;
+    for (const auto& [name, f] : shares)
+      if (name == col || colorAffinity(col, name) >= 0.3)
+        seen += f;
+    if (seen < kPresent)
+      return true;
+  }
+  return false;
 }
 
 // 1 inside the category's size and elongation ranges, falling off log-normally outside them.
@@ -315,14 +334,19 @@ double sizeLikelihood(const CategoryExpectation& cat, const Eigen::Vector3d& siz
 
 // Scores of the candidates against what the query says of the object itself (colours, part
 // colours, shape, category size), before relative words.
-std::vector<double> attributeScores(const PromptQuery& q,
-                                    const std::vector<GroundingCandidate>& c) {
+// `possible` (when given): false for a candidate missing a colour the prompt names.
+std::vector<double> attributeScores(const PromptQuery& q, const std::vector<GroundingCandidate>& c,
+                                    std::vector<bool>* possible = nullptr) {
   const int n = static_cast<int>(c.size());
   std::vector<double> score(n, 1.0);
+  if (possible)
+    possible->assign(n, true);
   for (int i = 0; i < n; ++i) {
     const ColorShares own =
         c[i].color_shares.empty() ? ColorShares{{c[i].color_name, 1.0}} : c[i].color_shares;
     const ColorShares& top = c[i].top_color_shares.empty() ? own : c[i].top_color_shares;
+    if (possible && (colorAbsent(q.colors, own) || colorAbsent(q.part_colors, own)))
+      (*possible)[i] = false;
     if (!q.colors.empty())
       score[i] *= colorMatch(q.colors, own);
     if (!q.part_colors.empty())
@@ -346,7 +370,19 @@ Grounding groundPrompt(const PromptQuery& q, const std::vector<GroundingCandidat
     g.reason = "no object candidates in view";
     return g;
   }
-  std::vector<double> score = attributeScores(q, c);
+  std::vector<bool> possible;
+  std::vector<double> score = attributeScores(q, c, &possible);
+  if (std::none_of(possible.begin(), possible.end(), [](bool b) { return b; })) {
+    std::string seen;
+    for (int i = 0; i < n; ++i)
+      seen += (i ? ", " : "") + candidateLabel(c[i]);
+    g.reason = "nothing matches the prompt among " + std::to_string(n) +
+               " candidates: no candidate has every colour it names (" + seen + ")";
+    return g;
+  }
+  for (int i = 0; i < n; ++i)
+    if (!possible[i])
+      score[i] *= 0.01;
   // Relative words compare the candidates that fit the rest of the prompt: "the small red
   // container" is the smaller of the red containers, not of everything on the table.
   const double fit_best = *std::max_element(score.begin(), score.end());
@@ -437,7 +473,7 @@ Grounding groundPrompt(const PromptQuery& q, const std::vector<GroundingCandidat
                    [&](int a, int b) { return score[a] > score[b]; });
   const double total = std::accumulate(score.begin(), score.end(), 0.0);
   const int b = g.ranking.front();
-  if (score[b] < 0.05) {
+  if (!(score[b] > 1e-6)) {
     std::string seen;
     for (int i = 0; i < n; ++i)
       seen += (i ? ", " : "") + candidateLabel(c[i]);

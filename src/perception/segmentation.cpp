@@ -708,10 +708,10 @@ std::vector<std::vector<int>> splitByColor(const ColorCloud& cloud,
 }
 
 // Parts stacked on one footprint are one object: a lid and its box, the bands of a label, a
-// box's top and the sides a steep view cut off from it. A part whose footprint lies within
-// another's (its convex hull on the support grown by kStackMargin) and which stands above or
-// below it (one's lower quartile height over the other's median) joins it. Objects standing side
-// by side, or behind one another, keep apart.
+// box's top and the sides a steep view cut off from it. A part below another (the other's lower
+// quartile height over its median) whose footprint lies within the other's (its convex hull on the
+// support grown by kStackMargin) joins it, and so do two parts each within the other's footprint.
+// Objects standing side by side, behind one another, or on top of a larger one keep apart.
 std::vector<std::vector<int>> mergeStacked(std::vector<std::vector<int>> parts,
                                            const std::vector<Eigen::Vector3f>& pts, int width,
                                            const SupportPlane& plane) {
@@ -786,16 +786,18 @@ std::vector<std::vector<int>> mergeStacked(std::vector<std::vector<int>> parts,
     std::nth_element(step.begin(), step.begin() + step.size() / 2, step.end());
     return step[step.size() / 2] > kOcclusion;
   };
+  // The upper part must cover the lower one (a lid over its box, a top over the sides): a part
+  // standing on a larger one (a box on a box) is an object of its own.
   for (int a = 0; a < m; ++a)
     for (int b = 0; b < m; ++b) {
       if (a == b || find(a) == find(b))
         continue;
-      const bool a_below = h25[b] > h50[a], b_below = h25[a] > h50[b];
-      if (!(a_below || b_below) || inside(a, b) < kInside)
-        continue;
-      if ((a_below && occludes(a, b)) || (b_below && occludes(b, a)))
-        continue;
-      group[find(a)] = find(b);
+      const bool a_below = h25[b] > h50[a];
+      const double a_in_b = inside(a, b);
+      // Bands of one label share one footprint, each within the other's.
+      const bool bands = a_in_b >= kInside && inside(b, a) >= kInside;
+      if (((a_below && a_in_b >= kInside) || bands) && !occludes(a, b) && !occludes(b, a))
+        group[find(a)] = find(b);
     }
   std::map<int, std::vector<int>> merged;
   for (int a = 0; a < m; ++a) {
@@ -890,6 +892,46 @@ void dropSupportColoured(const ColorCloud& cloud, const std::vector<Eigen::Vecto
         support.height(pts[i].cast<double>()) < p.support_color_max_height_m)
       (*label)[i] = -1;
   }
+}
+
+// An object standing on another one starts at the other's top: a segment whose footprint lies
+// within another's (convex hull grown by kMargin) and whose low points (10th percentile) are at
+// or above the other's high points (90th, less kMargin) gets the other's top (95th) as its base.
+void standOnOthers(const std::vector<Eigen::Vector3f>& pts, const SupportPlane& plane,
+                   std::vector<Segment>* segments) {
+  constexpr double kMargin = 0.01, kInside = 0.7;
+  constexpr std::size_t kMaxPts = 150;
+  const Eigen::Vector3d e1 = plane.normal.unitOrthogonal(), e2 = plane.normal.cross(e1);
+  const std::size_t m = segments->size();
+  std::vector<std::vector<cv::Point2f>> foot(m), hull(m);
+  std::vector<double> h10(m), h90(m), h95(m);
+  for (std::size_t a = 0; a < m; ++a) {
+    const std::vector<int>& idx = (*segments)[a].indices;
+    std::vector<double> h;
+    h.reserve(idx.size());
+    for (int i : idx)
+      h.push_back(plane.height(pts[i].cast<double>()));
+    const std::size_t step = std::max<std::size_t>(1, idx.size() / kMaxPts);
+    for (std::size_t k = 0; k < idx.size(); k += step) {
+      const Eigen::Vector3d q = pts[idx[k]].cast<double>();
+      foot[a].emplace_back(static_cast<float>(e1.dot(q)), static_cast<float>(e2.dot(q)));
+    }
+    cv::convexHull(foot[a], hull[a]);
+    std::sort(h.begin(), h.end());
+    h10[a] = h[h.size() / 10];
+    h90[a] = h[h.size() * 9 / 10];
+    h95[a] = h[h.size() * 95 / 100];
+  }
+  for (std::size_t a = 0; a < m; ++a)
+    for (std::size_t b = 0; b < m; ++b) {
+      if (a == b || hull[b].size() < 3 || h10[a] < h90[b] - kMargin)
+        continue;
+      int in = 0;
+      for (const cv::Point2f& q : foot[a])
+        in += cv::pointPolygonTest(hull[b], q, true) > -kMargin ? 1 : 0;
+      if (in >= kInside * static_cast<double>(foot[a].size()))
+        (*segments)[a].base_height_m = std::max((*segments)[a].base_height_m, h95[b]);
+    }
 }
 
 }  // namespace
@@ -1183,6 +1225,7 @@ Segmentation segmentImpl(const ColorCloud& raw, const SegmentationParams& p,
     s.source_mask = masks ? comp_mask[ci] : -1;
     out.segments.push_back(std::move(s));
   }
+  standOnOthers(pts, out.planes[0], &out.segments);
   if (out.segments.empty())
     out.reason = "no object on the support plane (" + std::to_string(comps.size()) +
                  " clusters: " + std::to_string(too_small) + " too small, " +

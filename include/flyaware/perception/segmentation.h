@@ -76,6 +76,9 @@ struct Segment {
   Eigen::Vector3d centroid_m = Eigen::Vector3d::Zero();
   int u_min = 0, v_min = 0, u_max = -1, v_max = -1;  ///< pixel bounds (organized clouds)
   int source_mask = -1;  ///< the external mask it came from (-1: classical clustering)
+  /// Height above the support where it starts: 0 on the support, the top of the object it
+  /// stands on otherwise [m].
+  double base_height_m = 0.0;
   /// Share of its points per colour name (colorName), largest first.
   std::vector<std::pair<std::string, double>> color_shares;
   /// The same for its top part (points above 3/4 of its height): a lid, a cap.
