@@ -6,6 +6,7 @@ string reason
 string prompt                   # the text prompt that selected it
 string label                    # the grounded description (e.g. "red cylinder")
 float32 confidence              # grounding confidence [0, 1]
+string answered_by              # classical | mask_server: which segmentation answered
 geometry_msgs/Pose pose         # box centre and axes (O_O before adaptation) [m]
 geometry_msgs/Vector3 size      # box extents l, w, h along its x, y, z axes [m]
 string shape                    # box | cylinder | sphere

@@ -6,7 +6,8 @@
 // absent or fails), and computes its mass and MoI by Eq. (3). It publishes ObjectEstimate on
 // object_estimate (latched), a MarkerArray (box, label, CoM) on object_markers, and the tf frame
 // `object` (under world when tf knows the camera, else under the camera frame). With
-// ~mask_server_url set, a Grounded-SAM-style server segments instead (classical fallback).
+// ~mask_server_url set, a Grounded-SAM-style server answers when the classical grounding is
+// unsure (confidence below mask_server_below_confidence of presensing.yaml, or nothing found).
 #include <geometry_msgs/TransformStamped.h>
 #include <ros/ros.h>
 #include <sensor_msgs/CameraInfo.h>
@@ -95,7 +96,7 @@ class PresensingNode {
         throw std::invalid_argument("parameter '" + pnh.resolveName("mask_server_url") +
                                     "': " + c.error().message);
       masks_.emplace(std::move(c).value());
-      ROS_INFO("presensing: segmentation by the mask server at %s (classical fallback)",
+      ROS_INFO("presensing: the mask server at %s answers when the classical grounding is unsure",
                mask_url.c_str());
     }
     estimate_pub_ = nh.advertise<ObjectEstimate>("object_estimate", 2, true);
@@ -384,25 +385,20 @@ class PresensingNode {
     else
       FLYAWARE_WARN_THROTTLE(5.0, "presensing: no tf %s -> %s; fitting without gravity",
                              world_frame_.c_str(), out.header.frame_id.c_str());
-    std::optional<std::vector<perception::ObjectMask>> masks;
-    if (masks_) {
-      perception::RgbImage img{c->width, c->height, {}};
-      img.rgb.reserve(3 * c->size());
-      for (const auto& px : c->rgb)
-        img.rgb.insert(img.rgb.end(), px.begin(), px.end());
-      Result<std::vector<perception::ObjectMask>> m = masks_->segment(img, prompt);
-      if (m)
-        masks = std::move(m).value();
-      else
-        ROS_WARN("presensing: %s; falling back to the classical segmentation",
-                 m.error().message.c_str());
-    }
+    perception::MaskSource mask_server;
+    if (masks_)
+      mask_server = [this](const perception::RgbImage& img, const std::string& p) {
+        return masks_->segment(img, p);
+      };
     const ObjectEstimateData r = perception::presense(
-        *c, prompt, params_, [this](const PriorQuery& q) { return prior(q); }, up,
-        masks ? &*masks : nullptr);
+        *c, prompt, params_, [this](const PriorQuery& q) { return prior(q); }, up, mask_server);
+    if (!r.mask_server_error.empty())
+      ROS_WARN("presensing: the mask server did not answer '%s' (%s); the classical answer stands",
+               prompt.c_str(), r.mask_server_error.c_str());
     const perception::Detection& d = r.detection;
     out.found = d.found;
     out.reason = d.reason;
+    out.answered_by = r.answered_by;
     if (!d.found)
       return out;
     out.label = d.label;

@@ -22,6 +22,8 @@ std::string PresenseParams::validate() const {
     return "decimation_min_width must be >= 1";
   if (!(std::isfinite(decimation_max_depth_m) && decimation_max_depth_m > 0.0))
     return "decimation_max_depth_m must be positive";
+  if (!(mask_server_below_confidence >= 0.0 && mask_server_below_confidence <= 1.0))
+    return "mask_server_below_confidence must be in [0, 1]";
   return {};
 }
 
@@ -75,6 +77,7 @@ Result<PresenseParams> loadPresenseParams(const std::string& path) {
   integer("decimation", &p.decimation);
   integer("decimation_min_width", &p.decimation_min_width);
   f.number("decimation_max_depth_m", false, &p.decimation_max_depth_m);
+  f.number("mask_server_below_confidence", false, &p.mask_server_below_confidence);
   BoxFitParams& b = p.box;
   f.number("box.extent_percentile", false, &b.extent_percentile);
   f.number("box.top_min_fraction", false, &b.top_min_fraction);
@@ -362,6 +365,41 @@ ObjectEstimateData presense(const ColorCloud& cloud, const std::string& prompt,
       out.mass_properties = *eq3;
       out.mass_stddev_kg = 0.25 * (out.prior.density_max_kg_m3 - out.prior.density_min_kg_m3) *
                            out.mass_properties.volume_m3;
+    }
+  }
+  out.latency_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  return out;
+}
+
+RgbImage colorImage(const ColorCloud& cloud) {
+  RgbImage img{cloud.width, cloud.height, {}};
+  img.rgb.reserve(3 * cloud.rgb.size());
+  for (const auto& px : cloud.rgb)
+    img.rgb.insert(img.rgb.end(), px.begin(), px.end());
+  return img;
+}
+
+ObjectEstimateData presense(const ColorCloud& cloud, const std::string& prompt,
+                            const PresenseParams& params, const PriorSource& prior,
+                            const std::optional<Eigen::Vector3d>& up,
+                            const MaskSource& mask_server) {
+  const auto t0 = std::chrono::steady_clock::now();
+  ObjectEstimateData out = presense(cloud, prompt, params, prior, up);
+  const bool sure =
+      out.detection.found && out.detection.confidence >= params.mask_server_below_confidence;
+  if (sure || !mask_server || !cloud.organized())
+    return out;
+  Result<std::vector<ObjectMask>> masks = mask_server(colorImage(cloud), prompt);
+  if (!masks) {
+    out.mask_server_error = masks.error().message;
+  } else {
+    ObjectEstimateData m = presense(cloud, prompt, params, prior, up, &*masks);
+    if (m.detection.found) {
+      out = std::move(m);
+      out.answered_by = "mask_server";
+    } else {
+      out.mask_server_error = m.detection.reason;
     }
   }
   out.latency_ms =

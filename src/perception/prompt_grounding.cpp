@@ -486,6 +486,11 @@ Grounding groundPrompt(const PromptQuery& q, const std::vector<GroundingCandidat
     g.probability[i] = score[i] / total;
   g.best = b;
   g.confidence = g.probability[b];
+  // A prompt with no word the grounding understands (a brand, a name) is answered by the
+  // nearest-object default alone: half the confidence, so a mask server is asked when there is one.
+  if (q.colors.empty() && q.part_colors.empty() && !q.shape && !q.category && q.size_word.empty() &&
+      q.spatial_word.empty() && q.relation.empty())
+    g.confidence *= 0.5;
   return g;
 }
 

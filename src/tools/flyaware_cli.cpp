@@ -34,7 +34,8 @@ constexpr const char* kUsage = R"(usage: flyaware SUBCOMMAND [--platform FILE] [
                                                         rate-loop margins and mu (Eq. 13b)
   presense        --prompt TEXT (--color PNG --depth PNG --intrinsics fx,fy,cx,cy
                   [--depth-scale 0.001] | --cloud PCD) [--up x,y,z] [--config FILE]
-                  [--knowledge-base FILE]               pre-sensing: 9D box, prior, Eq. (3)
+                  [--knowledge-base FILE] [--mask-server URL [--mask-server-timeout S]]
+                                                        pre-sensing: 9D box, prior, Eq. (3)
 The platform is config/platform.yaml unless --platform FILE (or $FLYAWARE_PLATFORM) is given.)";
 
 json toJson(const Eigen::Vector3d& v) {

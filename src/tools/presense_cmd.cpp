@@ -38,7 +38,7 @@ T need(Result<T> r) {
 
 json presenseCmd(const Args& args) {
   args.allowOnly({"color", "depth", "intrinsics", "depth-scale", "cloud", "prompt", "up", "config",
-                  "knowledge-base"});
+                  "knowledge-base", "mask-server", "mask-server-timeout"});
   const std::string prompt = args.text("prompt");
   ColorCloud cloud;
   if (args.has("cloud")) {
@@ -67,11 +67,29 @@ json presenseCmd(const Args& args) {
     if (up->norm() < 1e-9)
       throw InputError("--up must be a non-zero direction");
   }
-  const ObjectEstimateData r = presense(cloud, prompt, params, estimator, up);
+  MaskSource mask_server;
+  if (args.has("mask-server")) {
+    MaskServerParams mp;
+    mp.base_url = args.text("mask-server");
+    if (args.has("mask-server-timeout"))
+      mp.timeout_s = args.number("mask-server-timeout");
+    Result<MaskClient> client = MaskClient::create(mp);
+    if (!client)
+      throw InputError("--mask-server: " + client.error().message);
+    mask_server = [c = std::move(client).value()](const RgbImage& img, const std::string& p) {
+      return c.segment(img, p);
+    };
+  }
+  const ObjectEstimateData r = presense(
+      cloud, prompt, params, [&](const PriorQuery& q) { return estimator.estimate(q); }, up,
+      mask_server);
   const Detection& d = r.detection;
   json out;
   out["found"] = d.found;
   out["prompt"] = prompt;
+  out["answered_by"] = r.answered_by;
+  if (!r.mask_server_error.empty())
+    out["mask_server_error"] = r.mask_server_error;
   out["latency_ms"] = r.latency_ms;
   out["candidates"] = d.candidates;
   out["all_candidates"] = json::array();

@@ -133,8 +133,8 @@ TEST(InstanceSegmentationTest, ATopFaceIsNoSupport) {
   const ColorCloud cloud = test::render(s, cam, 0.0025, 26);
   const Segmentation seg = segmentTabletop(cloud, defaults().segmentation, cam.up());
   ASSERT_FALSE(seg.planes.empty()) << seg.reason;
-  EXPECT_NEAR(seg.planes[0].height(cam.T_world_optical.inverse() * Eigen::Vector3d(0, 0, 0)),
-              0.0, 0.005);  // the table, not a box top
+  EXPECT_NEAR(seg.planes[0].height(cam.T_world_optical.inverse() * Eigen::Vector3d(0, 0, 0)), 0.0,
+              0.005);  // the table, not a box top
   EXPECT_GE(seg.segments.size(), 1u);
 }
 

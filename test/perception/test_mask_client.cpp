@@ -138,5 +138,48 @@ TEST(MaskDetectionTest, EmptyOrUselessMasksAreNotFound) {
   EXPECT_FALSE(detectObjectWithMasks(f.cloud, "x", *p, f.cam.up(), {wrong}).found);
 }
 
+TEST(MaskFallbackTest, TheMaskServerAnswersOnlyWhenTheGroundingIsUnsure) {
+  SceneFixture f;
+  LocalHttpServer server;
+  Result<MaskClient> c = MaskClient::create({server.baseUrl(), 2.0, 0});
+  ASSERT_TRUE(c.ok()) << c.error().message;
+  const MaskSource masks = [&](const RgbImage& img, const std::string& prompt) {
+    return c->segment(img, prompt);
+  };
+  Result<PresenseParams> p = loadPresenseParams(FLYAWARE_SOURCE_DIR "/config/presensing.yaml");
+  ASSERT_TRUE(p.ok());
+  const PriorSource prior = [](const PriorQuery&) {
+    PhysicalPrior pp;
+    pp.density_kg_m3 = pp.density_min_kg_m3 = pp.density_max_kg_m3 = 500.0;
+    pp.beta = 1.0;
+    pp.alpha = Eigen::Vector3d::Ones();
+    pp.backend = "test";
+    return pp;
+  };
+  // A clear prompt: the classical grounding answers and the server is not asked.
+  const ObjectEstimateData sure = presense(f.cloud, "the blue can", *p, prior, f.cam.up(), masks);
+  ASSERT_TRUE(sure.detection.found) << sure.detection.reason;
+  EXPECT_EQ(sure.answered_by, "classical");
+  EXPECT_TRUE(server.requests().empty());
+  // A name only a learned model can ground: the classical confidence is low, the server answers.
+  server.push(
+      {200, json{{"masks",
+                  {{{"mask", f.maskOf({200, 30, 30})}, {"score", 0.8}, {"label", "cereal box"}}}}}
+                .dump()});
+  const ObjectEstimateData named =
+      presense(f.cloud, "the Brand-X cereal", *p, prior, f.cam.up(), masks);
+  ASSERT_EQ(server.requests().size(), 1u);
+  ASSERT_TRUE(named.detection.found) << named.detection.reason;
+  EXPECT_EQ(named.answered_by, "mask_server");
+  EXPECT_EQ(named.detection.color_name, "red");
+  EXPECT_NE(named.detection.label.find("cereal box"), std::string::npos);
+  // A failing server leaves the classical answer and says why.
+  server.push({503, "{}"});
+  const ObjectEstimateData down = presense(f.cloud, "the thing", *p, prior, f.cam.up(), masks);
+  EXPECT_EQ(down.answered_by, "classical");
+  EXPECT_TRUE(down.detection.found);
+  EXPECT_NE(down.mask_server_error.find("503"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace flyaware::perception

@@ -55,8 +55,8 @@ TEST(RealFramesTest, AtLeast19Of20PromptsFindTheirObject) {
     const Eigen::Vector3d& s = det.fit.box.size_m;
     plausible += hit && s.minCoeff() >= 0.015 && s.maxCoeff() <= 0.45 ? 1 : 0;
     if (!hit)
-      std::printf("[%s] '%s': box centre at (%.0f, %.0f), outside the annotation (%s)\n",
-                  f.c_str(), prompt.c_str(), u, v, det.label.c_str());
+      std::printf("[%s] '%s': box centre at (%.0f, %.0f), outside the annotation (%s)\n", f.c_str(),
+                  prompt.c_str(), u, v, det.label.c_str());
   }
   EXPECT_GE(grounded, 19) << grounded << " of " << n << " grounded";
   EXPECT_GE(plausible, grounded - 1) << plausible << " of the grounded boxes have a plausible size";

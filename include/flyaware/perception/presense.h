@@ -24,6 +24,9 @@ struct PresenseParams {
   int decimation = 2;              ///< organized frames are segmented at 1/n of their pixels [-]
   int decimation_min_width = 600;  ///< ... when at least this wide [px]
   double decimation_max_depth_m = 1.6;  ///< ... and its median depth at most this [m]
+  /// Below this grounding confidence (or when nothing is found) a mask server, when there is
+  /// one, is asked instead [0, 1].
+  double mask_server_below_confidence = 0.5;
   std::string validate() const;
 };
 
@@ -79,9 +82,11 @@ std::vector<std::uint8_t> encodePng(const RgbImage& image);
 struct ObjectEstimateData {
   Detection detection;
   PhysicalPrior prior;
-  ObjectPrior mass_properties;  ///< Eq. (3) about O_O in box axes
-  double mass_stddev_kg = 0.0;  ///< from the density range (range / 4 as 1 sigma)
-  double latency_ms = 0.0;      ///< segmentation + box fit + prior
+  ObjectPrior mass_properties;            ///< Eq. (3) about O_O in box axes
+  double mass_stddev_kg = 0.0;            ///< from the density range (range / 4 as 1 sigma)
+  double latency_ms = 0.0;                ///< segmentation + box fit + prior
+  std::string answered_by = "classical";  ///< "classical" or "mask_server"
+  std::string mask_server_error;          ///< why the mask server's answer was not used
 };
 
 /// Where the physical prior comes from: a local estimator or a service.
@@ -93,6 +98,22 @@ ObjectEstimateData presense(const ColorCloud& cloud, const std::string& prompt,
                             const PresenseParams& params, const PriorSource& prior,
                             const std::optional<Eigen::Vector3d>& up_camera = std::nullopt,
                             const std::vector<ObjectMask>* masks = nullptr);
+
+/// A segmentation backend (a Grounded-SAM-style mask server): masks for a prompt in an image.
+using MaskSource =
+    std::function<Result<std::vector<ObjectMask>>(const RgbImage&, const std::string&)>;
+
+/// Full pre-sensing with a mask server as the second opinion: the classical detection first; when
+/// it finds nothing or its confidence is below params.mask_server_below_confidence, the mask
+/// server's masks, whose detection answers if it finds the object (`answered_by`). A failing or
+/// empty mask server leaves the classical answer, with the reason in `mask_server_error`.
+ObjectEstimateData presense(const ColorCloud& cloud, const std::string& prompt,
+                            const PresenseParams& params, const PriorSource& prior,
+                            const std::optional<Eigen::Vector3d>& up,
+                            const MaskSource& mask_server);
+
+/// The colour image of an organized cloud.
+RgbImage colorImage(const ColorCloud& cloud);
 
 /// Full pre-sensing: detectObject, then the prior from `estimator`, then Eq. (3).
 ObjectEstimateData presense(const ColorCloud& cloud, const std::string& prompt,
