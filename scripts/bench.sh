@@ -47,12 +47,17 @@ echo "== post-grasp adaptation (the eight objects, prior 10 % light) =="
 /usr/bin/python3 -c "import json; d=json.load(open('$results/adaptation.json')); print('final |m_t| error mean %.3f %%, |J_t| error max %.2f %%, convergence max %.2f s' % (100*d['final_mass_abs_mean'], 100*d['final_inertia_abs_max'], d['convergence_s_max']))"
 
 echo
-echo "== pre-sensing latency: segmentation + box fit per 640x480 frame (Google Benchmark, medians of 10) =="
+echo "== pre-sensing latency per 640x480 frame, renders and real frames (Google Benchmark, medians of 10) =="
 "$build/devel/lib/flyaware/flyaware_perception_bench" \
   --benchmark_repetitions=10 --benchmark_report_aggregates_only=true \
   --benchmark_out="$results/perception_bench.json" --benchmark_out_format=json > /dev/null
 /usr/bin/python3 "$here/scripts/summarize_core_bench.py" "$results/perception_bench.json" \
   | tee "$results/perception_bench.md"
+
+echo
+echo "== pre-sensing on the real RealSense frames of ../shared/data/real_rgbd =="
+/usr/bin/python3 "$here/scripts/real_frames_eval.py" > "$results/real_frames.json"
+/usr/bin/python3 -c "import json; d=json.load(open('$results/real_frames.json')); print('%d of %d prompts grounded, latency median %.0f ms' % (d['grounded'], d['cases'], d['latency_ms_median']))"
 
 echo
 echo "== pre-sensing accuracy on simulator renders (8 objects x 0.5-3 m x 3 yaws, noise on) =="

@@ -29,7 +29,7 @@ MARKS = ((OPTIONS_ON_SINCE, FLIGHT_RESULTS, "without the tracking options"),
 
 
 # The sections of RESULTS.md in order, and the names (prefixes) of the files each is made from.
-SECTIONS = (("## Pre-sensing", ("presense_eval.", "perception_bench.")),
+SECTIONS = (("## Pre-sensing", ("presense_eval.", "perception_bench.", "real_frames.")),
             ("## Table III:", ("inertia.", "adaptation.")),
             ("## Rate-loop", ("margins.", "sysid.")),
             ("## Table II:", ("hover_",)),
@@ -242,6 +242,20 @@ def main(results, keep=False):
         out.append("| segmentation + fit + prior, median per view | %.0f ms | - |\n" % pe["latency_ms_median"])
     else:
         out.append("not run\n")
+    rf = load(results, "real_frames.json")
+    if rf:
+        out.append("Real RealSense frames (`../shared/data/real_rgbd`, 5 cluttered tabletops, no gravity "
+                   "given; `scripts/real_frames_eval.py`): **%d of %d** prompts grounded (the box centre "
+                   "projects into the annotated object), %.0f %% of them with an everyday object's size "
+                   "(1.5-45 cm), latency median %.0f ms per `scripts/flyaware presense` call (one process "
+                   "each, first call).\n" % (rf["grounded"], rf["cases"], 100 * rf["plausible_size_share"],
+                                             rf["latency_ms_median"]))
+        out.append("| frame | prompt | grounded | label | size [m] |\n|---|---|---|---|---|")
+        for c in rf["detail"]:
+            size = " x ".join("%.3f" % v for v in sorted(c["size"], reverse=True)) if c.get("size") else "-"
+            out.append("| %s | %s | %s | %s | %s |" % (c["frame"], c["prompt"], "yes" if c["grounded"] else "**no**",
+                                                      c.get("label", c.get("reason", "")), size))
+        out.append("")
     pb = os.path.join(results, "perception_bench.md")
     if os.path.exists(pb):
         out.append("Latency (Google Benchmark, 640x480, this machine):\n")
