@@ -286,8 +286,12 @@ Result<BoxFit> fitBox(const ColorCloud& cloud, const Segmentation& seg, int inde
   const bool sphere_ok = sphere.values.size() == 4 && fit.scores.sphere >= p.sphere_min_fraction &&
                          std::fabs(2.0 * sphere.values[3] - height_hi) < 0.25 * height_hi;
   if (fit.top_face) {
-    fit.shape = fit.scores.rectangularity < p.cylinder_max_rectangularity ? ShapeClass::kCylinder
-                                                                          : ShapeClass::kBox;
+    // The top silhouette's roundness, and with enough side points the side fits too: a top that
+    // is not flat (a toy brick's studs) or a few pixels wide is rounded by its hull alone.
+    double round = 2.0 * (p.cylinder_max_rectangularity - fit.scores.rectangularity);
+    if (side->size() >= 30)
+      round += fit.scores.cylinder - fit.scores.box;
+    fit.shape = round > 0.0 ? ShapeClass::kCylinder : ShapeClass::kBox;
   } else if (sphere_ok && fit.scores.sphere > fit.scores.cylinder) {
     fit.shape = ShapeClass::kSphere;
   } else {
