@@ -503,11 +503,16 @@ std::vector<SupportPlane> findPlanes(const std::vector<Eigen::Vector3f>& pts, in
     }
     plane = refinePlane(pts, plane, p, &fit_points);
     // Refit on the largest connected region only: a plane's stray inliers (object sides at its
-    // height) must not tilt it.
-    const std::vector<int> region = planeRegion(pts, fit_points, &plane, p);
-    if (region.size() >= 3) {
-      plane = refinePlane(pts, plane, p, &region);
-      planeRegion(pts, fit_points, &plane, p);
+    // height) must not tilt it. Too few inliers or too small a patch: no support, no region.
+    const bool candidate = static_cast<double>(plane.inliers) >= p.min_plane_fraction * fit_valid &&
+                           planeSpan(*sample, inl, plane) > p.max_object_extent_m;
+    if (candidate) {
+      const std::vector<int> region = planeRegion(pts, fit_points, &plane, p);
+      // A region of nearly all the inliers would refit to the same plane.
+      if (region.size() >= 3 && region.size() < 0.95 * static_cast<double>(plane.inliers)) {
+        plane = refinePlane(pts, plane, p, &region);
+        planeRegion(pts, fit_points, &plane, p);
+      }
     }
     // A support is larger than any object: a small horizontal patch is an object's top face, and
     // scattered inliers (carpet texture, object sides) have no large connected region.
@@ -515,8 +520,7 @@ std::vector<SupportPlane> findPlanes(const std::vector<Eigen::Vector3f>& pts, in
     for (const SupportPlane& q : planes)
       clear = clear && !planesMeet(q, plane, p.plane_separation_m) &&
               !planesMeet(plane, q, p.plane_separation_m);
-    if (static_cast<double>(plane.inliers) >= p.min_plane_fraction * fit_valid &&
-        planeSpan(*sample, inl, plane) > p.max_object_extent_m &&
+    if (candidate && static_cast<double>(plane.inliers) >= p.min_plane_fraction * fit_valid &&
         plane.span_m > p.max_object_extent_m && clear)
       planes.push_back(plane);
 
