@@ -88,7 +88,8 @@ add_library(flyaware_sim
   sim/src/sim_config_yaml.cpp
   sim/src/hover_controller.cpp
   sim/src/inprocess_flight.cpp
-  sim/src/presense_views.cpp)
+  sim/src/presense_views.cpp
+  sim/src/clutter_views.cpp)
 target_include_directories(flyaware_sim PUBLIC sim/include PRIVATE src/config)
 target_compile_definitions(flyaware_sim PRIVATE FLYAWARE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # No GL library is linked: the renderer opens EGL (or, failing that, OSMesa) at run time and

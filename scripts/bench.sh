@@ -55,6 +55,11 @@ echo "== pre-sensing latency per 640x480 frame, renders and real frames (Google 
   | tee "$results/perception_bench.md"
 
 echo
+echo "== pre-sensing on cluttered tabletop renders (300 views, 4-10 objects, D435i artefacts) =="
+"$build/devel/lib/flyaware/flyaware_presense_eval" --scenes clutter --views 300 --seed 1 > "$results/presense_clutter.json"
+/usr/bin/python3 -c "import json; d=json.load(open('$results/presense_clutter.json')); print('grounding %.1f %%, size %.1f %%, shape %.1f %% over %d targets, latency median %.0f ms' % (100*d['grounding_accuracy'], 100*d['size_accuracy'], 100*d['shape_accuracy'], d['targets'], d['latency_ms_median']))"
+
+echo
 echo "== pre-sensing on the real RealSense frames of ../shared/data/real_rgbd =="
 /usr/bin/python3 "$here/scripts/real_frames_eval.py" > "$results/real_frames.json"
 /usr/bin/python3 -c "import json; d=json.load(open('$results/real_frames.json')); print('%d of %d prompts grounded, latency median %.0f ms' % (d['grounded'], d['cases'], d['latency_ms_median']))"

@@ -29,7 +29,7 @@ MARKS = ((OPTIONS_ON_SINCE, FLIGHT_RESULTS, "without the tracking options"),
 
 
 # The sections of RESULTS.md in order, and the names (prefixes) of the files each is made from.
-SECTIONS = (("## Pre-sensing", ("presense_eval.", "perception_bench.", "real_frames.")),
+SECTIONS = (("## Pre-sensing", ("presense_eval.", "perception_bench.", "real_frames.", "presense_clutter.")),
             ("## Table III:", ("inertia.", "adaptation.")),
             ("## Rate-loop", ("margins.", "sysid.")),
             ("## Table II:", ("hover_",)),
@@ -242,6 +242,16 @@ def main(results, keep=False):
         out.append("| segmentation + fit + prior, median per view | %.0f ms | - |\n" % pe["latency_ms_median"])
     else:
         out.append("not run\n")
+    pc = load(results, "presense_clutter.json")
+    if pc:
+        out.append("Cluttered tabletop renders (`flyaware_presense_eval --scenes clutter`, %d views of 4-10 "
+                   "objects, %d targets named by attribute prompts; grounded: the box centre within the "
+                   "target's footprint + 2 cm; size and shape on the grounded targets):\n" % (pc["views"], pc["targets"]))
+        out.append("| scene type | targets | grounding | size accuracy | shape |\n|---|---:|---:|---:|---:|")
+        for k, t in sorted(pc["per_scene_type"].items()) + [("**all**", pc)]:
+            out.append("| %s | %d | %.1f %% | %.1f %% | %.1f %% |" % (k, t["targets"], 100 * t["grounding_accuracy"],
+                                                                  100 * t["size_accuracy"], 100 * t["shape_accuracy"]))
+        out.append("\nLatency median %.0f ms per target (issue targets: grounding 95 %%, size 93 %%).\n" % pc["latency_ms_median"])
     rf = load(results, "real_frames.json")
     if rf:
         out.append("Real RealSense frames (`../shared/data/real_rgbd`, 5 cluttered tabletops, no gravity "

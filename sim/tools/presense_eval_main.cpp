@@ -2,9 +2,13 @@
 // object set (the evaluation): each object on the table, seen from 0.5 to 3 m at several
 // yaw angles, with sensor noise. Size accuracy per view is the mean over l, w, h of
 // 1 - |estimate - truth| / truth (0 when not found); mass uses the offline knowledge base.
-// Prints one JSON object. Usage:
+// With --scenes clutter, cluttered tabletops instead (sim/include/flyaware/sim/clutter_views.h):
+// per view, each object an unambiguous attribute prompt names (at most two per view) is a target;
+// it is grounded when the estimated box's centre lies within the target's footprint (grown by
+// 2 cm); size and shape accuracy are taken on the grounded ones. Prints one JSON object. Usage:
 //   flyaware_presense_eval [--objects a,b] [--distances 0.5,1] [--yaws 0,30] [--seed N]
-//                          [--save-dir DIR]
+//                          [--save-dir DIR] [--config FILE]
+//   flyaware_presense_eval --scenes clutter [--views 300] [--seed N] [--config FILE]
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -18,6 +22,7 @@
 
 #include "flyaware/perception/cloud_io.h"
 #include "flyaware/perception/presense.h"
+#include "flyaware/sim/clutter_views.h"
 #include "flyaware/sim/presense_views.h"
 #include "flyaware/sim/sim_config_yaml.h"
 
@@ -50,6 +55,106 @@ double mean(const std::vector<double>& v) {
   return v.empty() ? NAN : s / v.size();
 }
 
+// Size accuracy: the mean over l, w, h of 1 - |estimate - truth| / truth (l >= w).
+double sizeAccuracy(const Eigen::Vector3d& est, Eigen::Vector3d truth) {
+  if (truth.x() < truth.y())
+    std::swap(truth.x(), truth.y());
+  double acc = 0.0;
+  for (int k = 0; k < 3; ++k)
+    acc += std::max(0.0, 1.0 - std::fabs(est[k] - truth[k]) / truth[k]) / 3.0;
+  return acc;
+}
+
+// Whether a world point lies within an object's footprint grown by `margin` [m].
+bool inFootprint(const sim::ClutterObject& o, const Eigen::Vector3d& p, double margin) {
+  const Eigen::Vector2d d = p.head<2>() - o.center_world_m.head<2>();
+  if (o.shape == ShapeClass::kCylinder && !o.lying)
+    return d.norm() <= 0.5 * o.size_m.x() + margin;
+  const Eigen::Vector2d a(std::cos(o.yaw_rad), std::sin(o.yaw_rad)), b(-a.y(), a.x());
+  // A lying cylinder's length lies along its yaw axis' normal (MuJoCo's euler 90 about x).
+  const double la = o.lying ? o.size_m.y() : o.size_m.x(),
+               lb = o.lying ? o.size_m.x() : o.size_m.y();
+  return std::fabs(a.dot(d)) <= 0.5 * la + margin && std::fabs(b.dot(d)) <= 0.5 * lb + margin;
+}
+
+int clutterEval(std::uint64_t seed, int views, const perception::PresenseParams& params,
+                const perception::PhysicalPriorEstimator& estimator) {
+  struct Tally {
+    int targets = 0, grounded = 0, shape_ok = 0;
+    std::vector<double> size;
+  };
+  std::map<std::string, Tally> per_type;
+  Tally all;
+  std::vector<double> latency;
+  json detail = json::array();
+  for (int v = 0; v < views; ++v) {
+    Result<sim::ClutterView> view = sim::renderClutterView(seed + v);
+    if (!view) {
+      std::fprintf(stderr, "error: %s\n", view.error().message.c_str());
+      return 1;
+    }
+    int asked = 0;
+    for (int t = 0; t < static_cast<int>(view->objects.size()) && asked < 2; ++t) {
+      const std::string prompt = sim::clutterPrompt(*view, t);
+      if (prompt.empty())
+        continue;
+      ++asked;
+      const sim::ClutterObject& o = view->objects[t];
+      const perception::ObjectEstimateData r =
+          perception::presense(view->cloud, prompt, params, estimator, view->up_optical);
+      latency.push_back(r.latency_ms);
+      json rec = {{"view", v},
+                  {"scene_type", view->scene_type},
+                  {"prompt", prompt},
+                  {"objects", view->objects.size()},
+                  {"found", r.detection.found}};
+      bool hit = false;
+      Tally& tt = per_type[view->scene_type];
+      ++tt.targets;
+      ++all.targets;
+      if (r.detection.found) {
+        const Eigen::Vector3d c = view->T_world_optical * r.detection.fit.box.center_m;
+        hit = inFootprint(o, c, 0.02);
+        rec["label"] = r.detection.label;
+        rec["size"] = {r.detection.fit.box.size_m.x(), r.detection.fit.box.size_m.y(),
+                       r.detection.fit.box.size_m.z()};
+        if (hit) {
+          const double acc = sizeAccuracy(r.detection.fit.box.size_m, o.size_m);
+          const bool shape = r.detection.fit.shape == o.shape;
+          for (Tally* x : {&tt, &all}) {
+            ++x->grounded;
+            x->size.push_back(acc);
+            x->shape_ok += shape ? 1 : 0;
+          }
+          rec["size_accuracy"] = acc;
+        }
+      } else {
+        rec["reason"] = r.detection.reason;
+      }
+      rec["grounded"] = hit;
+      detail.push_back(rec);
+    }
+  }
+  auto summary = [](const Tally& t) {
+    return json{{"targets", t.targets},
+                {"grounding_accuracy", t.targets ? double(t.grounded) / t.targets : 0.0},
+                {"size_accuracy", t.size.empty() ? 0.0 : mean(t.size)},
+                {"shape_accuracy", t.grounded ? double(t.shape_ok) / t.grounded : 0.0}};
+  };
+  json types = json::object();
+  for (const auto& [k, t] : per_type)
+    types[k] = summary(t);
+  json out = summary(all);
+  out["scenes"] = "clutter";
+  out["views"] = views;
+  out["seed"] = seed;
+  out["latency_ms_median"] = median(latency);
+  out["per_scene_type"] = types;
+  out["detail"] = detail;
+  std::cout << out.dump() << std::endl;
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -59,7 +164,8 @@ int main(int argc, char** argv) {
   std::vector<double> distances = {0.5, 1.0, 1.5, 2.0, 2.5, 3.0};
   std::vector<double> yaws_deg = {0.0, 30.0, 60.0};
   std::uint64_t seed = 1;
-  std::string save_dir, config;
+  std::string save_dir, config, scenes;
+  int clutter_views = 300;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string k = argv[i], v = argv[i + 1];
     if (k == "--objects") {
@@ -78,6 +184,10 @@ int main(int argc, char** argv) {
       save_dir = v;
     } else if (k == "--config") {
       config = v;
+    } else if (k == "--scenes") {
+      scenes = v;
+    } else if (k == "--views") {
+      clutter_views = std::stoi(v);
     } else {
       std::fprintf(stderr, "error: unknown option %s\n", k.c_str());
       return 2;
@@ -93,6 +203,13 @@ int main(int argc, char** argv) {
     return 2;
   }
   const perception::PhysicalPriorEstimator estimator(std::move(kb).value(), nullptr);
+  if (!scenes.empty()) {
+    if (scenes != "clutter" || clutter_views < 1) {
+      std::fprintf(stderr, "error: --scenes takes clutter, --views a positive count\n");
+      return 2;
+    }
+    return clutterEval(seed, clutter_views, *params, estimator);
+  }
   json views = json::array();
   std::vector<double> acc_all, mass_err, latency;
   std::map<std::string, std::vector<double>> acc_obj, mass_obj;

@@ -152,6 +152,26 @@ class CliContractTest(unittest.TestCase):
         prefix = os.path.join(d, "%s_%sm_0deg" % (obj, distance.rstrip("0").rstrip(".")))
         return prefix + "_color.png", prefix + "_depth.png", truth
 
+    def test_presense_eval_clutter_scenes(self):
+        """The clutter benchmark's interface: fractions in [0, 1], a latency, per scene type."""
+        tool = os.path.join(BUILD_LIB, "flyaware_presense_eval")
+        p = subprocess.run([tool, "--scenes", "clutter", "--views", "5", "--seed", "3"],
+                           capture_output=True, text=True, timeout=300)
+        self.assertEqual(p.returncode, 0, p.stderr)
+        out = json.loads(p.stdout)
+        self.assertEqual(out["views"], 5)
+        self.assertGreater(out["targets"], 0)
+        for key in ("grounding_accuracy", "size_accuracy", "shape_accuracy"):
+            self.assertGreaterEqual(out[key], 0.0)
+            self.assertLessEqual(out[key], 1.0)
+        self.assertGreater(out["latency_ms_median"], 0.0)
+        self.assertEqual(set(out["per_scene_type"]), {"touching", "stacked", "lying", "mugs", "labels"})
+        # A grounded target counts; the views' prompts name attributes of their targets.
+        self.assertTrue(all(r["prompt"].startswith("the ") for r in out["detail"]))
+        bad = subprocess.run([tool, "--scenes", "rubble"], capture_output=True, text=True, timeout=60)
+        self.assertEqual(bad.returncode, 2)
+        self.assertIn("error:", bad.stderr)
+
     def test_presense_from_png(self):
         color, depth, truth = self._render()
         out = ok("presense", "--color", color, "--depth", depth, "--intrinsics", SIM_K,
