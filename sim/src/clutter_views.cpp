@@ -28,11 +28,11 @@ struct Colour {
 
 // Colours that read as their name under the scene's light.
 const std::vector<Colour>& palette() {
-  static const std::vector<Colour> p = {
-      {"red", 0.80, 0.08, 0.08},    {"green", 0.10, 0.60, 0.15}, {"blue", 0.10, 0.20, 0.80},
-      {"yellow", 0.90, 0.80, 0.10}, {"orange", 0.95, 0.45, 0.05}, {"purple", 0.50, 0.15, 0.70},
-      {"white", 0.92, 0.92, 0.92},  {"black", 0.06, 0.06, 0.06}, {"pink", 0.95, 0.45, 0.65},
-      {"cyan", 0.10, 0.70, 0.75}};
+  static const std::vector<Colour> p = {{"red", 0.80, 0.08, 0.08},    {"green", 0.10, 0.60, 0.15},
+                                        {"blue", 0.10, 0.20, 0.80},   {"yellow", 0.90, 0.80, 0.10},
+                                        {"orange", 0.95, 0.45, 0.05}, {"purple", 0.50, 0.15, 0.70},
+                                        {"white", 0.92, 0.92, 0.92},  {"black", 0.06, 0.06, 0.06},
+                                        {"pink", 0.95, 0.45, 0.65},   {"cyan", 0.10, 0.70, 0.75}};
   return p;
 }
 
@@ -48,16 +48,16 @@ struct Builder {
   void box(const Eigen::Vector3d& c, const Eigen::Vector3d& size, double yaw, const Colour& col) {
     geoms << "<geom name=\"g" << n++ << "\" type=\"box\" pos=\"" << c.x() << " " << c.y() << " "
           << c.z() << "\" size=\"" << 0.5 * size.x() << " " << 0.5 * size.y() << " "
-          << 0.5 * size.z() << "\" euler=\"0 0 " << yaw * 180.0 / M_PI << "\" rgba=\""
-          << rgba(col) << "\"/>\n";
+          << 0.5 * size.z() << "\" euler=\"0 0 " << yaw * 180.0 / M_PI << "\" rgba=\"" << rgba(col)
+          << "\"/>\n";
   }
-  // A cylinder of radius r and length len along its axis, standing or lying along yaw.
+  // A cylinder of radius r and length len along its axis: vertical, or lying along yaw.
   void cylinder(const Eigen::Vector3d& c, double r, double len, double yaw, bool lying,
                 const Colour& col) {
     geoms << "<geom name=\"g" << n++ << "\" type=\"cylinder\" pos=\"" << c.x() << " " << c.y()
-          << " " << c.z() << "\" size=\"" << r << " " << 0.5 * len << "\" euler=\""
-          << (lying ? 90.0 : 0.0) << " 0 " << yaw * 180.0 / M_PI << "\" rgba=\"" << rgba(col)
-          << "\"/>\n";
+          << " " << c.z() << "\" size=\"" << r << " " << 0.5 * len << "\" zaxis=\""
+          << (lying ? std::cos(yaw) : 0.0) << " " << (lying ? std::sin(yaw) : 0.0) << " "
+          << (lying ? 0.0 : 1.0) << "\" rgba=\"" << rgba(col) << "\"/>\n";
   }
 };
 
@@ -123,7 +123,10 @@ Result<ClutterView> renderClutterView(std::uint64_t seed) {
     o.yaw_rad = uniform(rng, 0.0, M_PI);
     const std::string& type = view.scene_type;
     // The scene type's feature on the first objects, everyday objects after them.
-    const int kind = k < 2 ? (type == "lying" ? 5 : type == "mugs" ? 3 : type == "labels" ? 6 : 0)
+    const int kind = k < 2 ? (type == "lying"    ? 5
+                              : type == "mugs"   ? 3
+                              : type == "labels" ? 6
+                                                 : 0)
                            : static_cast<int>(rng() % 5);
     double r = 0.0, h = 0.0;
     if (kind == 0) {  // box
@@ -192,13 +195,15 @@ Result<ClutterView> renderClutterView(std::uint64_t seed) {
       top.noun = "box";
       const int ct = pick(c0);
       top.colors = {pal[ct].name};
-      top.size_m = Eigen::Vector3d(uniform(rng, 0.05, 0.6 * o.size_m.x()),
-                                   uniform(rng, 0.04, 0.8 * o.size_m.y()), uniform(rng, 0.04, 0.08));
+      top.size_m =
+          Eigen::Vector3d(uniform(rng, 0.05, 0.6 * o.size_m.x()),
+                          uniform(rng, 0.04, 0.8 * o.size_m.y()), uniform(rng, 0.04, 0.08));
       if (top.size_m.y() > top.size_m.x())
         std::swap(top.size_m.x(), top.size_m.y());
       top.yaw_rad = o.yaw_rad;
       top.on_other = true;
-      top.center_world_m = Eigen::Vector3d(c.x(), c.y(), c.z() + 0.5 * (o.size_m.z() + top.size_m.z()));
+      top.center_world_m =
+          Eigen::Vector3d(c.x(), c.y(), c.z() + 0.5 * (o.size_m.z() + top.size_m.z()));
       b.box(top.center_world_m, top.size_m, top.yaw_rad, pal[ct]);
       objs.push_back(top);
     }
@@ -230,8 +235,8 @@ Result<ClutterView> renderClutterView(std::uint64_t seed) {
       << " " << 0.40 * wood << " " << 0.25 * wood
       << "\" markrgb=\"0.45 0.32 0.2\" width=\"512\" height=\"512\"/>\n"
       << "<material name=\"wood\" texture=\"wood\" texrepeat=\"4 3\"/>\n</asset>\n<worldbody>\n"
-      << "<light directional=\"true\" pos=\"0 0 5\" dir=\"" << light_dir.x() << " "
-      << light_dir.y() << " -1\" diffuse=\"" << light << " " << light << " " << light
+      << "<light directional=\"true\" pos=\"0 0 5\" dir=\"" << light_dir.x() << " " << light_dir.y()
+      << " -1\" diffuse=\"" << light << " " << light << " " << light
       << "\" castshadow=\"false\"/>\n"
       << "<geom type=\"plane\" size=\"10 10 0.1\" material=\"carpet\"/>\n"
       << "<geom type=\"box\" pos=\"0 0 " << 0.5 * kTableTopZ << "\" size=\"0.6 0.4 "
@@ -325,8 +330,7 @@ std::string clutterPrompt(const ClutterView& view, int target) {
     colours += " and " + t.colors[1];
   std::vector<int> alike;  // others of its noun and main colour
   for (int j = 0; j < static_cast<int>(view.objects.size()); ++j)
-    if (j != target && view.objects[j].noun == t.noun &&
-        view.objects[j].colors[0] == t.colors[0])
+    if (j != target && view.objects[j].noun == t.noun && view.objects[j].colors[0] == t.colors[0])
       alike.push_back(j);
   const std::string base = "the " + colours + " " + t.noun;
   if (alike.empty())

@@ -70,11 +70,10 @@ bool inFootprint(const sim::ClutterObject& o, const Eigen::Vector3d& p, double m
   const Eigen::Vector2d d = p.head<2>() - o.center_world_m.head<2>();
   if (o.shape == ShapeClass::kCylinder && !o.lying)
     return d.norm() <= 0.5 * o.size_m.x() + margin;
+  // A box's length, and a lying cylinder's axis, lie along its yaw.
   const Eigen::Vector2d a(std::cos(o.yaw_rad), std::sin(o.yaw_rad)), b(-a.y(), a.x());
-  // A lying cylinder's length lies along its yaw axis' normal (MuJoCo's euler 90 about x).
-  const double la = o.lying ? o.size_m.y() : o.size_m.x(),
-               lb = o.lying ? o.size_m.x() : o.size_m.y();
-  return std::fabs(a.dot(d)) <= 0.5 * la + margin && std::fabs(b.dot(d)) <= 0.5 * lb + margin;
+  return std::fabs(a.dot(d)) <= 0.5 * o.size_m.x() + margin &&
+         std::fabs(b.dot(d)) <= 0.5 * o.size_m.y() + margin;
 }
 
 int clutterEval(std::uint64_t seed, int views, const perception::PresenseParams& params,
