@@ -305,9 +305,42 @@ Result<BoxFit> fitBox(const ColorCloud& cloud, const Segmentation& seg, int inde
     std::swap(ext.x(), ext.y());
     angle += M_PI / 2.0;
   }
-  if (circle.values.size() == 3)
+  // A cylinder lying along the footprint's long side: across it, the points (across, height) lie
+  // on a circle of the height's diameter resting on the support. Its box keeps x along the axis.
+  if (fit.shape != ShapeClass::kSphere && ext.x() > 1.05 * height) {
+    const Eigen::Vector2d along(std::cos(angle), std::sin(angle)), across(-along.y(), along.x());
+    pcl::PointCloud<pcl::PointXYZ>::Ptr section(new pcl::PointCloud<pcl::PointXYZ>);
+    std::vector<int> all_k(N);
+    for (int k = 0; k < N; ++k)
+      all_k[k] = k;
+    for (int k : subsample(all_k, p.max_shape_points)) {
+      const Eigen::Vector3d d = pts[k] - origin;
+      const Eigen::Vector2d f(e1.dot(d), e2.dot(d));
+      section->push_back(
+          pcl::PointXYZ(static_cast<float>(across.dot(f)), static_cast<float>(h[k]), 0.0f));
+    }
+    pcl::ModelCoefficients arc;
+    const double lying = consensusFraction(section, pcl::SACMODEL_CIRCLE2D, thr, 0.3 * height,
+                                           0.7 * height, &arc, &inl);
+    fit.scores.lying_cylinder = lying;
+    if (arc.values.size() == 3 && lying > 0.6 && lying > fit.scores.box &&
+        std::fabs(arc.values[1] - arc.values[2]) < 0.25 * arc.values[2] &&
+        std::fabs(2.0 * arc.values[2] - height) < 0.25 * height &&
+        (!fit.top_face || fit.scores.rectangularity < 0.97)) {
+      fit.shape = ShapeClass::kCylinder;
+      fit.lying = true;
+      fit.cylinder_radius_m = arc.values[2];
+      height = 2.0 * arc.values[2];
+      // The axis through the arc's centre (across the footprint), the length along it.
+      c2 = c2 - across * across.dot(c2) + across * arc.values[0];
+      ext = Eigen::Vector2d(ext.x(), height);
+    }
+  }
+  if (circle.values.size() == 3 && !fit.lying)
     fit.cylinder_radius_m = circle.values[2];
-  if (fit.shape == ShapeClass::kCylinder) {
+  if (fit.lying) {
+    // Box set above: length along x, the diameter across and up.
+  } else if (fit.shape == ShapeClass::kCylinder) {
     double d = 0.5 * (ext.x() + ext.y());
     if (!fit.top_face && circle_ok) {  // open or hidden top: the side's circle
       d = 2.0 * circle.values[2];

@@ -355,6 +355,14 @@ ObjectEstimateData presense(const ColorCloud& cloud, const std::string& prompt,
     q.crop = cropRgb(cloud, out.detection);
     q.crop_png = encodePng(q.crop);
     out.prior = prior(q);
+    // The knowledge base's cylinder factors take the axis along h; a lying one's is along l.
+    if (out.detection.fit.lying && out.prior.backend == "knowledge_base") {
+      const Eigen::Vector3d& l = q.size_m;
+      Result<ShapeFactors> f =
+          analyticShapeFactors(ShapeClass::kCylinder, Eigen::Vector3d(l.y(), l.z(), l.x()));
+      if (f)
+        out.prior.alpha = Eigen::Vector3d(f->alpha.z(), f->alpha.x(), f->alpha.y());
+    }
     Result<ObjectPrior> eq3 = objectPrior(q.size_m, out.prior.density_kg_m3, out.prior.beta,
                                           out.prior.alpha);  // Eq. (3)
     if (!eq3) {

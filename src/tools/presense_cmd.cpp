@@ -120,6 +120,7 @@ json presenseCmd(const Args& args) {
                          {"rectangularity", d.fit.scores.rectangularity}};
   out["cylinder_radius"] = d.fit.cylinder_radius_m;
   out["top_face"] = d.fit.top_face;
+  out["lying"] = d.fit.lying;
   out["label"] = d.label;
   out["confidence"] = d.confidence;
   out["alternatives"] = json::array();

@@ -38,6 +38,7 @@ struct ShapeScores {
   double cylinder = 0.0;        ///< a vertical cylinder (a circle in the footprint) [-]
   double sphere = 0.0;          ///< a sphere [-]
   double rectangularity = 1.0;  ///< top face: convex-hull area / rectangle area [-]
+  double lying_cylinder = 0.0;  ///< a circle across the footprint's long side [-]
 };
 
 /// The fitted box, its shape and how it was found.
@@ -47,6 +48,7 @@ struct BoxFit {
   ShapeScores scores;
   double cylinder_radius_m = 0.0;  ///< of the circle fit (0 when none)
   bool top_face = false;           ///< a flat top was found and used for the footprint
+  bool lying = false;  ///< a cylinder lying along the box's x axis (else a cylinder's axis is z)
   int points = 0;
 };
 
