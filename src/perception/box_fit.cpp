@@ -313,7 +313,8 @@ Result<BoxFit> fitBox(const ColorCloud& cloud, const Segmentation& seg, int inde
     std::vector<int> all_k(N);
     for (int k = 0; k < N; ++k)
       all_k[k] = k;
-    for (int k : subsample(all_k, p.max_shape_points)) {
+    constexpr int kSectionPoints = 800;  // an arc needs few points
+    for (int k : subsample(all_k, std::min(p.max_shape_points, kSectionPoints))) {
       const Eigen::Vector3d d = pts[k] - origin;
       const Eigen::Vector2d f(e1.dot(d), e2.dot(d));
       section->push_back(
