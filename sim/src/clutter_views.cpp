@@ -135,27 +135,22 @@ Result<ClutterView> renderClutterView(std::uint64_t seed) {
                                  uniform(rng, 0.04, 0.18));
       if (o.size_m.y() > o.size_m.x())
         std::swap(o.size_m.x(), o.size_m.y());
-    } else if (kind == 1 || kind == 6) {  // can, or a labelled can
-      o.noun = "can";
-      r = uniform(rng, 0.03, 0.05);
-      h = uniform(rng, 0.08, 0.15);
-    } else if (kind == 2) {
-      o.noun = "cup";
-      r = uniform(rng, 0.035, 0.045);
-      h = uniform(rng, 0.07, 0.10);
-    } else if (kind == 3) {
-      o.noun = "mug";
-      r = uniform(rng, 0.038, 0.045);
-      h = uniform(rng, 0.08, 0.10);
-    } else if (kind == 4) {
-      o.noun = "bottle";
-      r = uniform(rng, 0.03, 0.042);
-      h = uniform(rng, 0.18, 0.26);
-    } else {  // a can lying on its side
-      o.noun = "can";
-      o.lying = true;
-      r = uniform(rng, 0.03, 0.045);
-      h = uniform(rng, 0.09, 0.14);
+    } else {
+      // Cylinders: radius and height ranges [m] of a can (1), cup (2), mug (3), bottle (4), a can
+      // lying on its side (5) and a labelled can (6).
+      struct Cyl {
+        const char* noun;
+        double r_lo, r_hi, h_lo, h_hi;
+      };
+      static const Cyl kCyl[] = {
+          {"can", 0.03, 0.05, 0.08, 0.15},   {"cup", 0.035, 0.045, 0.07, 0.10},
+          {"mug", 0.038, 0.045, 0.08, 0.10}, {"bottle", 0.03, 0.042, 0.18, 0.26},
+          {"can", 0.03, 0.045, 0.09, 0.14},  {"can", 0.03, 0.05, 0.08, 0.15}};
+      const Cyl& cy = kCyl[kind - 1];
+      o.noun = cy.noun;
+      o.lying = kind == 5;
+      r = uniform(rng, cy.r_lo, cy.r_hi);
+      h = uniform(rng, cy.h_lo, cy.h_hi);
     }
     if (o.noun != "box") {
       o.shape = ShapeClass::kCylinder;
