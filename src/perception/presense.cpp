@@ -64,7 +64,6 @@ Result<PresenseParams> loadPresenseParams(const std::string& path) {
   f.number("segmentation.cluster_tolerance_m", false, &s.cluster_tolerance_m);
   integer("segmentation.min_cluster_points", &s.min_cluster_points);
   f.number("segmentation.max_object_extent_m", false, &s.max_object_extent_m);
-  f.number("segmentation.support_gap_m", false, &s.support_gap_m);
   f.boolean("segmentation.split_by_color", false, &split);
   s.split_by_color = split;
   f.number("segmentation.color_split_min_share", false, &s.color_split_min_share);

@@ -155,14 +155,6 @@ bool isPartNoun(const std::string& w) {
   return parts.count(w) > 0;
 }
 
-// Words that open a phrase about another object or a part.
-bool isRelationWord(const std::string& w) {
-  static const std::set<std::string> r = {"with", "next",   "beside", "besides", "near",
-                                          "by",   "behind", "of",     "on",      "under",
-                                          "in",   "to",     "left",   "right",   "front"};
-  return r.count(w) > 0;
-}
-
 }  // namespace
 
 PromptQuery parsePrompt(const std::string& prompt) {

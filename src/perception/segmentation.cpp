@@ -45,8 +45,8 @@ std::string SegmentationParams::validate() const {
     return "min_height_m, height_noise_sigmas and cluster_tolerance_m must be positive";
   if (min_cluster_points < 3)
     return "min_cluster_points must be >= 3";
-  if (!positive(max_object_extent_m) || !positive(support_gap_m))
-    return "max_object_extent_m and support_gap_m must be positive";
+  if (!positive(max_object_extent_m))
+    return "max_object_extent_m must be positive";
   if (!(color_split_min_share > 0.0 && color_split_min_share < 0.5))
     return "color_split_min_share must be in (0, 0.5)";
   if (!(support_cell_m >= 0.005 && support_cell_m <= 0.1))
@@ -65,20 +65,12 @@ std::string SegmentationParams::validate() const {
   return {};
 }
 
-Eigen::Vector2d SupportPlane::planeCoords(const Eigen::Vector3d& p) const {
+Eigen::Matrix<double, 2, 3> SupportPlane::basis() const {
   const Eigen::Vector3d e1 = normal.unitOrthogonal();
-  return Eigen::Vector2d(e1.dot(p), normal.cross(e1).dot(p));
-}
-
-double SupportPlane::insideDistance(const Eigen::Vector2d& q) const {
-  if (hull_m.size() < 3)
-    return std::numeric_limits<double>::infinity();
-  std::vector<cv::Point2f> poly;
-  poly.reserve(hull_m.size());
-  for (const Eigen::Vector2d& h : hull_m)
-    poly.emplace_back(static_cast<float>(h.x()), static_cast<float>(h.y()));
-  return cv::pointPolygonTest(
-      poly, cv::Point2f(static_cast<float>(q.x()), static_cast<float>(q.y())), true);
+  Eigen::Matrix<double, 2, 3> b;
+  b.row(0) = e1.transpose();
+  b.row(1) = normal.cross(e1).transpose();
+  return b;
 }
 
 std::vector<std::pair<std::string, double>> colorShares(const ColorCloud& cloud,
@@ -331,7 +323,7 @@ std::vector<int> planeRegion(const std::vector<Eigen::Vector3f>& pts, const std:
   std::vector<Eigen::Vector2d> uv;
   Eigen::Vector2d lo = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity());
   Eigen::Vector2d hi = -lo;
-  const Eigen::Vector3d e1 = plane->normal.unitOrthogonal(), e2 = plane->normal.cross(e1);
+  const Eigen::Matrix<double, 2, 3> basis = plane->basis();
   for (int i : among) {
     const Eigen::Vector3f& pf = pts[i];
     if (!pf.allFinite())
@@ -341,7 +333,7 @@ std::vector<int> planeRegion(const std::vector<Eigen::Vector3f>& pts, const std:
     if (std::fabs(plane->height(q)) > std::max(p.plane_distance_m, p.plane_noise_sigmas * sig))
       continue;
     in.push_back(i);
-    uv.emplace_back(e1.dot(q), e2.dot(q));
+    uv.push_back(basis * q);
     lo = lo.cwiseMin(uv.back());
     hi = hi.cwiseMax(uv.back());
   }
@@ -399,10 +391,10 @@ std::vector<int> planeRegion(const std::vector<Eigen::Vector3f>& pts, const std:
 // sides, or the same surface again): some hull corner of a lies within `sep` of b, or corners lie
 // on both sides of it.
 bool planesMeet(const SupportPlane& a, const SupportPlane& b, double sep) {
-  const Eigen::Vector3d e1 = a.normal.unitOrthogonal(), e2 = a.normal.cross(e1);
+  const Eigen::Matrix<double, 2, 3> basis = a.basis();
   bool pos = false, neg = false;
   for (const Eigen::Vector2d& h : a.hull_m) {
-    const Eigen::Vector3d q = h.x() * e1 + h.y() * e2 - a.offset * a.normal;
+    const Eigen::Vector3d q = basis.transpose() * h - a.offset * a.normal;
     const double d = b.height(q);
     if (std::fabs(d) < sep)
       return true;
@@ -414,14 +406,15 @@ bool planesMeet(const SupportPlane& a, const SupportPlane& b, double sep) {
 // Robust diagonal of a plane's inlier patch [m] (2nd to 98th percentile in the plane).
 double planeSpan(const pcl::PointCloud<pcl::PointXYZ>& sample, const pcl::PointIndices& inl,
                  const SupportPlane& plane) {
-  const Eigen::Vector3d e1 = plane.normal.unitOrthogonal(), e2 = plane.normal.cross(e1);
+  const Eigen::Matrix<double, 2, 3> basis = plane.basis();
   std::vector<double> a, b;
   a.reserve(inl.indices.size());
   b.reserve(inl.indices.size());
   for (int i : inl.indices) {
     const Eigen::Vector3d q = sample[i].getVector3fMap().cast<double>();
-    a.push_back(e1.dot(q));
-    b.push_back(e2.dot(q));
+    const Eigen::Vector2d f = basis * q;
+    a.push_back(f.x());
+    b.push_back(f.y());
   }
   if (a.size() < 10)
     return 0.0;
@@ -721,7 +714,7 @@ std::vector<std::vector<int>> mergeStacked(std::vector<std::vector<int>> parts,
                                            const SupportPlane& plane) {
   constexpr double kStackMargin = 0.02, kInside = 0.7;
   constexpr std::size_t kMaxPts = 150;
-  const Eigen::Vector3d e1 = plane.normal.unitOrthogonal(), e2 = plane.normal.cross(e1);
+  const Eigen::Matrix<double, 2, 3> basis = plane.basis();
   const int m = static_cast<int>(parts.size());
   if (m < 2)
     return parts;
@@ -733,7 +726,8 @@ std::vector<std::vector<int>> mergeStacked(std::vector<std::vector<int>> parts,
     std::vector<double> h;
     for (std::size_t k = 0; k < part.size(); k += step) {
       const Eigen::Vector3d q = pts[part[k]].cast<double>();
-      foot[a].emplace_back(static_cast<float>(e1.dot(q)), static_cast<float>(e2.dot(q)));
+      const Eigen::Vector2d f = basis * q;
+      foot[a].emplace_back(static_cast<float>(f.x()), static_cast<float>(f.y()));
       h.push_back(plane.height(q));
     }
     std::sort(h.begin(), h.end());
@@ -905,7 +899,7 @@ void standOnOthers(const std::vector<Eigen::Vector3f>& pts, const SupportPlane& 
                    std::vector<Segment>* segments) {
   constexpr double kMargin = 0.01, kInside = 0.7;
   constexpr std::size_t kMaxPts = 150;
-  const Eigen::Vector3d e1 = plane.normal.unitOrthogonal(), e2 = plane.normal.cross(e1);
+  const Eigen::Matrix<double, 2, 3> basis = plane.basis();
   const std::size_t m = segments->size();
   std::vector<std::vector<cv::Point2f>> foot(m), hull(m);
   std::vector<double> h10(m), h90(m), h95(m);
@@ -918,7 +912,8 @@ void standOnOthers(const std::vector<Eigen::Vector3f>& pts, const SupportPlane& 
     const std::size_t step = std::max<std::size_t>(1, idx.size() / kMaxPts);
     for (std::size_t k = 0; k < idx.size(); k += step) {
       const Eigen::Vector3d q = pts[idx[k]].cast<double>();
-      foot[a].emplace_back(static_cast<float>(e1.dot(q)), static_cast<float>(e2.dot(q)));
+      const Eigen::Vector2d f = basis * q;
+      foot[a].emplace_back(static_cast<float>(f.x()), static_cast<float>(f.y()));
     }
     cv::convexHull(foot[a], hull[a]);
     std::sort(h.begin(), h.end());
@@ -1003,8 +998,7 @@ Segmentation segmentImpl(const ColorCloud& raw, const SegmentationParams& p,
   // Candidate points: off every plane and above at least one of them (in its noise).
   std::vector<int> label(pts.size(), -1);
   std::vector<std::uint8_t> on_support(pts.size(), 0);
-  const Eigen::Vector3d e1 = out.planes[0].normal.unitOrthogonal();
-  const Eigen::Vector3d e2 = out.planes[0].normal.cross(e1);
+  const Eigen::Matrix<double, 2, 3> basis = out.planes[0].basis();
   // The support's hull grown by support_margin_m, rasterised on a 1 cm grid.
   constexpr double kHullCell = 0.01;
   cv::Mat hull_mask;
@@ -1033,8 +1027,9 @@ Segmentation segmentImpl(const ColorCloud& raw, const SegmentationParams& p,
   auto inHull = [&](const Eigen::Vector3d& q) {
     if (hull_mask.empty())
       return true;
-    const int x = static_cast<int>(std::floor((e1.dot(q) - hull_lo.x()) / kHullCell));
-    const int y = static_cast<int>(std::floor((e2.dot(q) - hull_lo.y()) / kHullCell));
+    const Eigen::Vector2d f = basis * q - hull_lo;
+    const int x = static_cast<int>(std::floor(f.x() / kHullCell));
+    const int y = static_cast<int>(std::floor(f.y() / kHullCell));
     return x >= 0 && y >= 0 && x < hull_mask.cols && y < hull_mask.rows &&
            hull_mask.at<std::uint8_t>(y, x) != 0;
   };
@@ -1132,29 +1127,20 @@ Segmentation segmentImpl(const ColorCloud& raw, const SegmentationParams& p,
       ++too_small;
       continue;
     }
-    // The support: the plane its lowest points rest on.
-    int best = -1;
-    double best_gap = std::numeric_limits<double>::infinity();
-    for (std::size_t k = 0; k < 1; ++k) {  // objects stand on the support, planes[0]
+    // Objects stand on the support, planes[0]. Their foot may be hidden (behind another object,
+    // or it stands on one): only a cluster reaching below the support is refused.
+    const int best = 0;
+    {
       std::vector<double> h;
       h.reserve(c.size());
       for (int i : c)
-        h.push_back(out.planes[k].height(pts[i].cast<double>()));
+        h.push_back(out.planes[0].height(pts[i].cast<double>()));
       const std::size_t lo = h.size() / 50;
       std::nth_element(h.begin(), h.begin() + lo, h.end());
-      const double z = pts[c[0]].z();
-      const double gap = h[lo];
-      // An object's foot may be hidden (behind another object, or it stands on one): only a
-      // cluster reaching below the support is refused.
-      (void)z;
-      if (gap > -0.02 && gap < best_gap) {
-        best_gap = gap;
-        best = static_cast<int>(k);
+      if (h[lo] <= -0.02) {
+        ++unsupported;
+        continue;
       }
-    }
-    if (best < 0) {
-      ++unsupported;
-      continue;
     }
     // It must stand clearly out of the (smoothed) height noise of its support: noise blobs on a
     // far floor poke 2.5 to 4 sigma out of it, objects many sigma.

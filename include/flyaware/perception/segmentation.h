@@ -22,21 +22,20 @@ struct SegmentationParams {
                                         ///< both this fraction of z away, is a flying pixel [-]
   /// A depth slope steeper than this share of z per pixel is an occlusion edge (0: off) [-]
   double edge_slope_per_px = 0.02;
-  int smoothing_radius_px = 2;        ///< edge-aware mean filter of the depth (0 = off) [px]
-  double plane_distance_m = 0.012;    ///< RANSAC inlier distance, at least [m]
-  double plane_noise_sigmas = 3.0;    ///< ... and this many sigma(z) in the refinement [-]
-  int plane_max_iterations = 300;     ///< RANSAC iterations per plane
-  int max_planes = 3;                 ///< horizontal planes extracted (table, floor, shelf)
-  double min_plane_fraction = 0.05;   ///< a plane holds at least this share of valid points [-]
-  double gravity_eps_deg = 15.0;      ///< plane normal within this of gravity, when known [deg]
-  int plane_subsample_px = 3;         ///< RANSAC on every n-th row and column [px]
-  double min_height_m = 0.008;        ///< objects start this far above their plane, at least [m]
-  double height_noise_sigmas = 2.5;   ///< ... and this many (smoothed) height sigmas [-]
-  double cluster_tolerance_m = 0.02;  ///< neighbour distance within one object [m]
-  int min_cluster_points = 40;        ///< smaller clusters are noise [points]
-  double max_object_extent_m = 0.6;   ///< larger clusters are furniture, not objects [m]
-  double support_gap_m = 0.04;        ///< an object's lowest points are this close to its plane [m]
-  bool split_by_color = true;         ///< split a cluster of two distinct colours [-]
+  int smoothing_radius_px = 2;         ///< edge-aware mean filter of the depth (0 = off) [px]
+  double plane_distance_m = 0.012;     ///< RANSAC inlier distance, at least [m]
+  double plane_noise_sigmas = 3.0;     ///< ... and this many sigma(z) in the refinement [-]
+  int plane_max_iterations = 300;      ///< RANSAC iterations per plane
+  int max_planes = 3;                  ///< horizontal planes extracted (table, floor, shelf)
+  double min_plane_fraction = 0.05;    ///< a plane holds at least this share of valid points [-]
+  double gravity_eps_deg = 15.0;       ///< plane normal within this of gravity, when known [deg]
+  int plane_subsample_px = 3;          ///< RANSAC on every n-th row and column [px]
+  double min_height_m = 0.008;         ///< objects start this far above their plane, at least [m]
+  double height_noise_sigmas = 2.5;    ///< ... and this many (smoothed) height sigmas [-]
+  double cluster_tolerance_m = 0.02;   ///< neighbour distance within one object [m]
+  int min_cluster_points = 40;         ///< smaller clusters are noise [points]
+  double max_object_extent_m = 0.6;    ///< larger clusters are furniture, not objects [m]
+  bool split_by_color = true;          ///< split a cluster of two distinct colours [-]
   double color_split_min_share = 0.2;  ///< each colour holds at least this share [-]
   double support_cell_m = 0.02;        ///< grid cell of a plane's connected inlier region [m]
   double support_margin_m = 0.03;    ///< objects stand within the support's hull grown by this [m]
@@ -56,15 +55,15 @@ struct SupportPlane {
   Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
   double offset = 0.0;  ///< d [m]
   int inliers = 0;      ///< points of the full cloud on it
-  /// Convex hull of the largest connected inlier region, in planeCoords [m] (empty: unbounded).
+  /// Convex hull of the largest connected inlier region, in basis() coordinates [m] (empty:
+  /// unbounded).
   std::vector<Eigen::Vector2d> hull_m;
   double span_m = 0.0;  ///< diagonal of that region's minimum-area rectangle [m]
   /// Signed height of p above the plane [m].
   double height(const Eigen::Vector3d& p) const { return normal.dot(p) + offset; }
-  /// Coordinates of p's foot on the plane along e1 = normal.unitOrthogonal(), e2 = n x e1 [m].
-  Eigen::Vector2d planeCoords(const Eigen::Vector3d& p) const;
-  /// Signed distance of a foot point inside the hull (negative outside) [m]; +inf when unbounded.
-  double insideDistance(const Eigen::Vector2d& q) const;
+  /// Rows e1 = normal.unitOrthogonal() and e2 = normal x e1: basis * p are the coordinates of
+  /// p's foot on the plane [m].
+  Eigen::Matrix<double, 2, 3> basis() const;
 };
 
 /// One object candidate.
