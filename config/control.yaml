@@ -25,8 +25,7 @@ rate:
   dgyro_cutoff_hz: 30.0
 mixer:                      # the simulated airframe (config/sim.yaml motor section)
   arm_xy_m: 0.0849
-  thrust_coefficient: 1.81712e-6
-  torque_coefficient: 2.9074e-8
+  torque_coefficient: 2.9074e-8   # (c_T is the vehicle's: platform.yaml)
   min_speed_rad_s: 100.0
   max_speed_rad_s: 2500.0
 l1:

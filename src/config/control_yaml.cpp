@@ -48,7 +48,8 @@ std::string defaultControlFile() {
   return std::string(FLYAWARE_SOURCE_DIR) + "/config/control.yaml";
 }
 
-Result<ControlParams> parseControlYaml(const std::string& text, const std::string& source) {
+Result<ControlParams> parseControlYaml(const std::string& text, const std::string& source,
+                                       const PlatformParams& platform) {
   Result<YAML::Node> parsed = parseYamlMapping(text, source);
   if (!parsed)
     return parsed.error();
@@ -76,7 +77,10 @@ Result<ControlParams> parseControlYaml(const std::string& text, const std::strin
   f.vector3("rate.torque_scale_nm", false, &c.rate.torque_scale_nm);
   f.number("rate.dgyro_cutoff_hz", false, &c.rate.dgyro_cutoff_hz);
   f.number("mixer.arm_xy_m", false, &c.mixer.arm_xy_m);
-  f.number("mixer.thrust_coefficient", false, &c.mixer.thrust_coefficient);
+  if (root["mixer"] && root["mixer"]["thrust_coefficient"])
+    f.fail("mixer.thrust_coefficient",
+           "c_T is the vehicle's: set thrust_coefficient in platform.yaml");
+  c.mixer.thrust_coefficient = platform.thrust_coefficient;
   f.number("mixer.torque_coefficient", false, &c.mixer.torque_coefficient);
   f.number("mixer.min_speed_rad_s", false, &c.mixer.min_speed_rad_s);
   f.number("mixer.max_speed_rad_s", false, &c.mixer.max_speed_rad_s);
@@ -105,11 +109,11 @@ Result<ControlParams> parseControlYaml(const std::string& text, const std::strin
   return c;
 }
 
-Result<ControlParams> loadControlFile(const std::string& path) {
+Result<ControlParams> loadControlFile(const std::string& path, const PlatformParams& platform) {
   Result<std::string> text = readTextFile(path, "control config");
   if (!text)
     return text.error();
-  return parseControlYaml(text.value(), path);
+  return parseControlYaml(text.value(), path, platform);
 }
 
 }  // namespace flyaware

@@ -30,12 +30,14 @@ Result<LoadedPlatform> parsePlatformYaml(const std::string& yaml_text,
   f.matrix3("inertia_kg_m2", true, &p.inertia_kg_m2);
   f.vector3("p_MB_m", true, &p.p_mb_m);
   f.vector3("kk_bounds", false, &p.kk_bounds);
+  f.number("thrust_coefficient", false, &p.thrust_coefficient);
   f.number("delta.base_radius_m", false, &p.delta.base_radius_m);
   f.number("delta.platform_radius_m", false, &p.delta.platform_radius_m);
   f.number("delta.upper_arm_m", false, &p.delta.upper_arm_m);
   f.number("delta.forearm_m", false, &p.delta.forearm_m);
   f.number("delta.theta_min_rad", false, &p.delta.theta_min_rad);
   f.number("delta.theta_max_rad", false, &p.delta.theta_max_rad);
+  f.number("delta.suction_depth_m", false, &p.suction_depth_m);
   f.boolean("arm_mass.include", false, &p.arm_mass.include);
   f.number("arm_mass.end_effector_kg", false, &p.arm_mass.end_effector_kg);
   f.number("arm_mass.upper_arm_kg", false, &p.arm_mass.upper_arm_kg);

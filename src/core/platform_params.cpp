@@ -50,6 +50,10 @@ std::string PlatformParams::validate() const {
   if (!kk_bounds.allFinite() || (kk_bounds.array() < 1.0).any()) {
     return "kk_bounds must be finite and at least 1 (K_k = I when unloaded)";
   }
+  if (!std::isfinite(thrust_coefficient) || thrust_coefficient <= 0.0)
+    return "thrust_coefficient must be a positive number";
+  if (!std::isfinite(suction_depth_m) || suction_depth_m < 0.0 || suction_depth_m > 0.2)
+    return "delta.suction_depth_m must be a number in [0, 0.2] m";
   std::string e = delta.validate();
   if (!e.empty())
     return e;

@@ -7,7 +7,7 @@ namespace {
 
 TEST(ControlYamlTest, ShippedFileLoadsEverySection) {
   Result<ControlParams> c =
-      loadControlFile(std::string(FLYAWARE_SOURCE_DIR) + "/config/control.yaml");
+      loadControlFile(std::string(FLYAWARE_SOURCE_DIR) + "/config/control.yaml", PlatformParams{});
   ASSERT_TRUE(c.ok()) << c.error().message;
   EXPECT_EQ(c->mode, RateMode::kIags);
   EXPECT_DOUBLE_EQ(c->rate.P.x(), 0.15);
@@ -16,20 +16,34 @@ TEST(ControlYamlTest, ShippedFileLoadsEverySection) {
 }
 
 TEST(ControlYamlTest, ValuesAreReadAndErrorsNameTheKey) {
-  Result<ControlParams> c = parseControlYaml(
-      "mode: px4\nplant: {K_m: 0.9, tau_m_s: 0.02}\nrate: {P: [0.1, 0.1, 0.1]}\n", "c.yaml");
+  Result<ControlParams> c =
+      parseControlYaml("mode: px4\nplant: {K_m: 0.9, tau_m_s: 0.02}\nrate: {P: [0.1, 0.1, 0.1]}\n",
+                       "c.yaml", PlatformParams{});
   ASSERT_TRUE(c.ok()) << c.error().message;
   EXPECT_EQ(c->mode, RateMode::kPx4);
   EXPECT_DOUBLE_EQ(c->plant.K_m, 0.9);
   EXPECT_DOUBLE_EQ(c->plant.tau_m_s, 0.02);
   EXPECT_DOUBLE_EQ(c->rate.P.z(), 0.1);
-  EXPECT_NE(parseControlYaml("mode: pid\n", "c.yaml").error().message.find("'mode'"),
+  EXPECT_NE(parseControlYaml("mode: pid\n", "c.yaml", {}).error().message.find("'mode'"),
             std::string::npos);
-  EXPECT_NE(parseControlYaml("rate: {I: [1, 2]}\n", "c.yaml").error().message.find("rate.I"),
+  EXPECT_NE(parseControlYaml("rate: {I: [1, 2]}\n", "c.yaml", {}).error().message.find("rate.I"),
             std::string::npos);
-  EXPECT_NE(parseControlYaml("plant: {K_m: -1}\n", "c.yaml").error().message.find("plant"),
+  EXPECT_NE(parseControlYaml("plant: {K_m: -1}\n", "c.yaml", {}).error().message.find("plant"),
             std::string::npos);
-  EXPECT_FALSE(loadControlFile("/nonexistent/control.yaml").ok());
+  EXPECT_FALSE(loadControlFile("/nonexistent/control.yaml", {}).ok());
+}
+
+TEST(ControlYamlTest, TheMixersThrustCoefficientIsThePlatforms) {
+  PlatformParams platform;
+  platform.thrust_coefficient = 2.0e-6;
+  Result<ControlParams> c = parseControlYaml("mode: px4\n", "c.yaml", platform);
+  ASSERT_TRUE(c.ok()) << c.error().message;
+  EXPECT_EQ(c->mixer.thrust_coefficient, 2.0e-6);
+  // Written in the control file it would be a second source: refused, naming where it goes.
+  Result<ControlParams> bad =
+      parseControlYaml("mixer: {thrust_coefficient: 1.9e-6}\n", "c.yaml", platform);
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.error().message.find("platform.yaml"), std::string::npos) << bad.error().message;
 }
 
 }  // namespace

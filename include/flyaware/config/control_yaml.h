@@ -5,6 +5,7 @@
 
 #include "flyaware/core/attitude_controller.h"
 #include "flyaware/core/mixer.h"
+#include "flyaware/core/platform_params.h"
 #include "flyaware/core/position_controller.h"
 #include "flyaware/core/rate_augmentation.h"
 #include "flyaware/core/rate_controller.h"
@@ -28,8 +29,11 @@ struct ControlParams {
   ActuatorModel plant;  ///< G_m of Eq. (12), from system identification
 };
 
-Result<ControlParams> loadControlFile(const std::string& path);
-Result<ControlParams> parseControlYaml(const std::string& text, const std::string& source_name);
+/// The control parameters of config/control.yaml for the vehicle `platform`: the mixer's c_T is
+/// the platform's (a mixer.thrust_coefficient in the file is an error naming platform.yaml).
+Result<ControlParams> loadControlFile(const std::string& path, const PlatformParams& platform);
+Result<ControlParams> parseControlYaml(const std::string& text, const std::string& source_name,
+                                       const PlatformParams& platform);
 std::string defaultControlFile();
 
 }  // namespace flyaware

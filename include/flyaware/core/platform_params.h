@@ -32,7 +32,12 @@ struct PlatformParams {
   Eigen::Vector3d p_mb_m = Eigen::Vector3d(0.0, 0.0, 0.06);  ///< ^M p_B: O_M to O_B [m]
   /// Upper clamp of diag(K_k) verified by the robustness analysis (paper's values) [-].
   Eigen::Vector3d kk_bounds = Eigen::Vector3d(3.52, 3.79, 1.61);
+  /// c_T: each rotor's thrust T = c_T w^2 [N/(rad/s)^2]. The mixer and the DOB use it; the
+  /// in-situ calibration refines the DOB's in flight.
+  double thrust_coefficient = 1.81712e-6;
   DeltaGeometry delta;
+  /// The suction face below O_E: where the object's top is when it is held [m].
+  double suction_depth_m = 0.012;
   ArmMassModel arm_mass;
 
   /// Empty when valid, else a message naming the offending key (as in platform.yaml).
