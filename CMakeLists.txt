@@ -10,7 +10,8 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 add_compile_options(-Wall -Wextra -Wpedantic)
 
 find_package(catkin REQUIRED COMPONENTS
-  roscpp std_msgs geometry_msgs sensor_msgs nav_msgs rosgraph_msgs tf2_ros urdf visualization_msgs message_generation)
+  roscpp std_msgs geometry_msgs sensor_msgs nav_msgs rosgraph_msgs tf2_ros urdf visualization_msgs message_generation
+  nodelet pluginlib)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json REQUIRED)
@@ -34,7 +35,7 @@ generate_messages(DEPENDENCIES std_msgs geometry_msgs sensor_msgs)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES flyaware_core flyaware_config flyaware_perception flyaware_ros
+  LIBRARIES flyaware_core flyaware_config flyaware_perception flyaware_ros flyaware_perception_ros
   CATKIN_DEPENDS roscpp std_msgs geometry_msgs sensor_msgs nav_msgs rosgraph_msgs tf2_ros visualization_msgs
     message_runtime
   DEPENDS EIGEN3)
@@ -55,6 +56,8 @@ add_library(flyaware_core
   src/core/robustness.cpp
   src/core/rate_loop.cpp
   src/core/post_grasp.cpp
+  src/core/post_grasp_estimator.cpp
+  src/core/grasp_mission.cpp
   src/core/hover_thrust_estimator.cpp)
 target_link_libraries(flyaware_core PUBLIC Eigen3::Eigen)
 
@@ -89,7 +92,8 @@ add_library(flyaware_sim
   sim/src/hover_controller.cpp
   sim/src/inprocess_flight.cpp
   sim/src/presense_views.cpp
-  sim/src/clutter_views.cpp)
+  sim/src/clutter_views.cpp
+  sim/src/render_worker.cpp)
 target_include_directories(flyaware_sim PUBLIC sim/include PRIVATE src/config)
 target_compile_definitions(flyaware_sim PRIVATE FLYAWARE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # No GL library is linked: the renderer opens EGL (or, failing that, OSMesa) at run time and
@@ -97,13 +101,16 @@ target_compile_definitions(flyaware_sim PRIVATE FLYAWARE_SOURCE_DIR="${PROJECT_S
 target_link_libraries(flyaware_sim PUBLIC flyaware_config flyaware_perception PRIVATE mujoco::mujoco yaml-cpp ${CMAKE_DL_LIBS})
 
 # --- ROS glue shared by the nodes -------------------------------------------------------------
-add_library(flyaware_ros src/ros/params_ros.cpp src/ros/tf_wait.cpp)
+add_library(flyaware_ros src/ros/params_ros.cpp src/ros/tf_wait.cpp src/ros/message_conversions.cpp)
 target_link_libraries(flyaware_ros PUBLIC flyaware_config ${catkin_LIBRARIES})
 add_dependencies(flyaware_ros ${PROJECT_NAME}_generate_messages_cpp)
 
 # --- Simulator nodes -------------------------------------------------------------------------------
+add_library(flyaware_sim_ros sim/src/ros/sim_ros.cpp)
+target_link_libraries(flyaware_sim_ros PUBLIC flyaware_sim flyaware_ros ${catkin_LIBRARIES})
+add_dependencies(flyaware_sim_ros ${PROJECT_NAME}_generate_messages_cpp)
 add_executable(mujoco_sim sim/src/nodes/mujoco_sim_node.cpp)
-target_link_libraries(mujoco_sim flyaware_sim flyaware_ros ${catkin_LIBRARIES})
+target_link_libraries(mujoco_sim flyaware_sim_ros ${catkin_LIBRARIES})
 add_executable(flyaware_sysid sim/tools/sysid_main.cpp)
 target_link_libraries(flyaware_sysid flyaware_sim)
 add_executable(flyaware_presense_eval sim/tools/presense_eval_main.cpp)
@@ -118,12 +125,25 @@ foreach(node rate_controller flight_controller delta_arm inertia_aggregator miss
 endforeach()
 
 # --- Pre-sensing nodes (paper Sec. III-A) ----------------------------------------------------------
+add_library(flyaware_perception_ros src/ros/perception_conversions.cpp src/ros/rgbd_frames.cpp)
+target_link_libraries(flyaware_perception_ros PUBLIC flyaware_perception flyaware_ros ${catkin_LIBRARIES})
+add_dependencies(flyaware_perception_ros ${PROJECT_NAME}_generate_messages_cpp)
 foreach(node presensing physical_prior_server)
   add_executable(${node} src/nodes/${node}_node.cpp)
-  target_link_libraries(${node} flyaware_perception flyaware_ros ${catkin_LIBRARIES})
+  target_link_libraries(${node} flyaware_perception_ros ${catkin_LIBRARIES})
   target_compile_definitions(${node} PRIVATE FLYAWARE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_dependencies(${node} ${PROJECT_NAME}_generate_messages_cpp)
 endforeach()
+
+# --- The onboard nodes as nodelets (nodelet_plugins.xml): the same sources, FLYAWARE_NODELET ----
+add_library(flyaware_nodelets
+  src/nodes/flight_controller_node.cpp src/nodes/rate_controller_node.cpp src/nodes/delta_arm_node.cpp
+  src/nodes/inertia_aggregator_node.cpp src/nodes/mission_node.cpp src/nodes/presensing_node.cpp
+  src/nodes/physical_prior_server_node.cpp)
+target_compile_definitions(flyaware_nodelets PRIVATE FLYAWARE_NODELET
+  FLYAWARE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(flyaware_nodelets flyaware_perception_ros ${catkin_LIBRARIES})
+add_dependencies(flyaware_nodelets ${PROJECT_NAME}_generate_messages_cpp)
 
 # --- The `flyaware` command-line tool (no ROS master) -------------------------------------------
 add_executable(flyaware_cli src/tools/flyaware_cli.cpp src/tools/cli_args.cpp src/tools/presense_cmd.cpp)
@@ -162,14 +182,16 @@ if(CATKIN_ENABLE_TESTING)
   foreach(name delta_kinematics inertia_model platform_params platform_yaml rate_controller
       attitude_controller position_controller mixer rate_augmentation robustness
       external_force_observer grasp_detector mass_observer thrust_calibrator control_yaml
-      hover_thrust_estimator)
+      hover_thrust_estimator post_grasp_estimator
+      grasp_mission onboard_yaml rate_loop)
     catkin_add_gtest(test_${name} test/core/test_${name}.cpp)
     target_link_libraries(test_${name} flyaware_config gtest_main)
     target_compile_definitions(test_${name} PRIVATE
       FLYAWARE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   endforeach()
+  target_link_libraries(test_onboard_yaml yaml-cpp)
   foreach(name segmentation instance_segmentation real_frames prompt_grounding physical_prior
-      mask_client)
+      mask_client point_cloud box_fit detection cloud_io)
     catkin_add_gtest(test_${name} test/perception/test_${name}.cpp)
     target_link_libraries(test_${name} flyaware_perception nlohmann_json::nlohmann_json gtest_main)
     target_compile_definitions(test_${name} PRIVATE FLYAWARE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -903,6 +903,7 @@ GroundTruth Simulator::groundTruth() const {
   g.system_mass_kg = mass;
   g.system_com_m_m = R.transpose() * (com - g.position_m) - s.p_b_m;
   g.system_inertia_kg_m2 = R.transpose() * J * R;
+  g.gain = inertiaAwareGain(s.platform.inertia_kg_m2, g.system_inertia_kg_m2, s.platform.kk_bounds);
   if (s.scenario_object >= 0) {
     const int b = s.object_body[s.scenario_object];
     g.object_position_m = vec3(s.d->xpos + 3 * b);

@@ -27,7 +27,7 @@ struct Flight {
 
 Flight fly(RateMode mode) {
   const PlatformParams platform = loadPlatformFile(kRoot + "/config/platform.yaml")->params;
-  const ControlParams control = loadControlFile(kRoot + "/config/control.yaml").value();
+  const ControlParams control = loadControlFile(kRoot + "/config/control.yaml", platform).value();
   SimConfig c = loadSimConfigFile(kRoot + "/config/sim.yaml").value();
   c.model_file = kRoot + "/sim/models/scene_hover.xml";
   c.camera.enabled = false;
@@ -87,7 +87,7 @@ TEST(ClosedLoopTest, ThePx4BaselineAlsoFliesTheWorstCase) {
 // and 3 m/s^2; the largest position error from its start to 2 s after its end [m].
 double transportError(RateMode mode, bool rate_feedforward) {
   const PlatformParams platform = loadPlatformFile(kRoot + "/config/platform.yaml")->params;
-  ControlParams params = loadControlFile(kRoot + "/config/control.yaml").value();
+  ControlParams params = loadControlFile(kRoot + "/config/control.yaml", platform).value();
   params.mode = mode;
   params.position.rate_feedforward = rate_feedforward;
   SimConfig c = loadSimConfigFile(kRoot + "/config/sim.yaml").value();

@@ -23,7 +23,7 @@ int main(int argc, char** argv) {
   }
   const std::string root = sim::packageRoot();
   const PlatformParams platform = loadPlatformFile(root + "/config/platform.yaml").value().params;
-  ControlParams control = loadControlFile(root + "/config/control.yaml").value();
+  ControlParams control = loadControlFile(root + "/config/control.yaml", platform).value();
   control.mode = RateMode::kPx4;
   sim::SimConfig c = sim::loadSimConfigFile(root + "/config/sim.yaml").value();
   c.model_file = root + "/sim/models/scene_hover.xml";

@@ -12,6 +12,7 @@
 #include "flyaware/ServoCommand.h"
 #include "flyaware/core/delta_kinematics.h"
 #include "flyaware/ros/log_throttle.h"
+#include "flyaware/ros/node_nodelet.h"
 #include "flyaware/ros/params_ros.h"
 #include "flyaware/ros/stamped_queue.h"
 
@@ -20,6 +21,12 @@ namespace {
 
 class ArmNode {
  public:
+  ArmNode(ros::NodeHandle& nh, ros::NodeHandle& pnh)
+      : ArmNode(nh, pnh, orConfigError(loadPlatformFromRos(pnh)).params) {
+    std::string why;
+    if (!valid(&why))
+      throw ConfigError(why);
+  }
   ArmNode(ros::NodeHandle& nh, ros::NodeHandle& pnh, const PlatformParams& platform)
       : kin_(platform.delta) {
     center_ = kin_.forward(Eigen::Vector3d::Constant(0.5)).value();
@@ -149,20 +156,4 @@ class ArmNode {
 }  // namespace
 }  // namespace flyaware
 
-int main(int argc, char** argv) {
-  ros::init(argc, argv, "delta_arm");
-  ros::NodeHandle nh, pnh("~");
-  auto platform = flyaware::loadPlatformFromRos(pnh);
-  if (!platform) {
-    ROS_FATAL("delta_arm: %s", platform.error().message.c_str());
-    return 1;
-  }
-  flyaware::ArmNode node(nh, pnh, platform->params);
-  std::string why;
-  if (!node.valid(&why)) {
-    ROS_FATAL("delta_arm: %s", why.c_str());
-    return 1;
-  }
-  ros::spin();
-  return 0;
-}
+FLYAWARE_NODE(flyaware::ArmNode, DeltaArm, "delta_arm", 1)

@@ -27,6 +27,7 @@
 #include "flyaware/config/control_yaml.h"
 #include "flyaware/core/hover_thrust_estimator.h"
 #include "flyaware/ros/log_throttle.h"
+#include "flyaware/ros/node_nodelet.h"
 #include "flyaware/ros/params_ros.h"
 #include "flyaware/ros/stamped_queue.h"
 
@@ -35,6 +36,10 @@ namespace {
 
 class FlightNode {
  public:
+  FlightNode(ros::NodeHandle& nh, ros::NodeHandle& pnh)
+      : FlightNode(nh, pnh, orConfigError(loadPlatformFromRos(pnh)).params) {}
+  FlightNode(ros::NodeHandle& nh, ros::NodeHandle& pnh, const PlatformParams& platform)
+      : FlightNode(nh, pnh, platform, orConfigError(loadControlFromRos(pnh, platform))) {}
   FlightNode(ros::NodeHandle& nh, ros::NodeHandle& pnh, const PlatformParams& platform,
              const ControlParams& c)
       : mass_(platform.mass_kg), ctl_(c.position), hte_(HoverThrustParams{}, platform.mass_kg) {
@@ -186,20 +191,4 @@ class FlightNode {
 }  // namespace
 }  // namespace flyaware
 
-int main(int argc, char** argv) {
-  ros::init(argc, argv, "flight_controller");
-  ros::NodeHandle nh, pnh("~");
-  auto platform = flyaware::loadPlatformFromRos(pnh);
-  if (!platform) {
-    ROS_FATAL("flight_controller: %s", platform.error().message.c_str());
-    return 1;
-  }
-  auto control = flyaware::loadControlFromRos(pnh);
-  if (!control) {
-    ROS_FATAL("flight_controller: %s", control.error().message.c_str());
-    return 1;
-  }
-  flyaware::FlightNode node(nh, pnh, platform->params, *control);
-  ros::spin();
-  return 0;
-}
+FLYAWARE_NODE(flyaware::FlightNode, FlightController, "flight_controller", 1)

@@ -13,6 +13,8 @@
 #include "flyaware/EstimatePhysicalPrior.h"
 #include "flyaware/perception/physical_prior.h"
 #include "flyaware/perception/presense.h"
+#include "flyaware/ros/node_nodelet.h"
+#include "flyaware/ros/perception_conversions.h"
 
 namespace flyaware {
 namespace {
@@ -24,8 +26,12 @@ using perception::PriorQuery;
 using perception::VlmClient;
 using perception::VlmParams;
 
+Result<std::unique_ptr<PhysicalPriorEstimator>> fromParams(const ros::NodeHandle& pnh);
+
 class PriorServer {
  public:
+  PriorServer(ros::NodeHandle& nh, ros::NodeHandle& pnh)
+      : PriorServer(nh, orConfigError(fromParams(pnh))) {}
   PriorServer(ros::NodeHandle& nh, std::unique_ptr<PhysicalPriorEstimator> est)
       : est_(std::move(est)) {
     srv_ = nh.advertiseService("estimate_physical_prior", &PriorServer::onRequest, this);
@@ -64,18 +70,8 @@ class PriorServer {
       }
     }
     std::string why;
-    const PhysicalPrior p = est_->estimate(q, &why);
-    res.success = p.backend != "none";
+    toPriorResponse(est_->estimate(q, &why), &res);
     res.message = why;
-    res.beta = p.beta;
-    for (int k = 0; k < 3; ++k)
-      res.alpha[k] = p.alpha[k];
-    res.density_kg_m3 = p.density_kg_m3;
-    res.density_min_kg_m3 = p.density_min_kg_m3;
-    res.density_max_kg_m3 = p.density_max_kg_m3;
-    res.confidence = static_cast<float>(p.confidence);
-    res.rationale = p.rationale;
-    res.backend = p.backend;
     if (!why.empty())
       ROS_WARN("physical_prior_server: %s", why.c_str());
     return true;
@@ -130,15 +126,4 @@ Result<std::unique_ptr<PhysicalPriorEstimator>> fromParams(const ros::NodeHandle
 }  // namespace
 }  // namespace flyaware
 
-int main(int argc, char** argv) {
-  ros::init(argc, argv, "physical_prior_server");
-  ros::NodeHandle nh, pnh("~");
-  auto est = flyaware::fromParams(pnh);
-  if (!est) {
-    ROS_FATAL("physical_prior_server: %s", est.error().message.c_str());
-    return 1;
-  }
-  flyaware::PriorServer server(nh, std::move(est).value());
-  ros::spin();
-  return 0;
-}
+FLYAWARE_NODE(flyaware::PriorServer, PhysicalPriorServer, "physical_prior_server", 1)

@@ -18,6 +18,7 @@
 #include "flyaware/SystemInertia.h"
 #include "flyaware/config/control_yaml.h"
 #include "flyaware/ros/log_throttle.h"
+#include "flyaware/ros/node_nodelet.h"
 #include "flyaware/ros/params_ros.h"
 #include "flyaware/ros/stamped_queue.h"
 
@@ -26,11 +27,16 @@ namespace {
 
 class RateNode {
  public:
+  RateNode(ros::NodeHandle& nh, ros::NodeHandle& pnh)
+      : RateNode(nh, pnh, orConfigError(loadPlatformFromRos(pnh)).params) {}
+  RateNode(ros::NodeHandle& nh, ros::NodeHandle& pnh, const PlatformParams& platform)
+      : RateNode(nh, pnh, platform, orConfigError(loadControlFromRos(pnh, platform))) {}
   RateNode(ros::NodeHandle& nh, ros::NodeHandle& pnh, const PlatformParams& platform,
            const ControlParams& c)
       : platform_(platform),
         c_(c),
         loop_(c.mode, platform.inertia_kg_m2, c.attitude, c.rate, c.mixer, c.l1, c.dob) {
+    ROS_INFO("rate_controller: mode %s", rateModeName(c.mode));
     pnh.param("target_timeout_s", target_timeout_s_, 1.0);
     std::string inertia_topic = "system_inertia";
     pnh.param("inertia_topic", inertia_topic, inertia_topic);
@@ -163,22 +169,4 @@ class RateNode {
 }  // namespace
 }  // namespace flyaware
 
-int main(int argc, char** argv) {
-  ros::init(argc, argv, "rate_controller");
-  ros::NodeHandle nh, pnh("~");
-  auto platform = flyaware::loadPlatformFromRos(pnh);
-  if (!platform) {
-    ROS_FATAL("rate_controller: %s", platform.error().message.c_str());
-    return 1;
-  }
-  auto control = flyaware::loadControlFromRos(pnh);
-  if (!control) {
-    ROS_FATAL("rate_controller: %s", control.error().message.c_str());
-    return 1;
-  }
-  const flyaware::ControlParams params = control.value();
-  ROS_INFO("rate_controller: mode %s", flyaware::rateModeName(params.mode));
-  flyaware::RateNode node(nh, pnh, platform->params, params);
-  ros::spin();
-  return 0;
-}
+FLYAWARE_NODE(flyaware::RateNode, RateController, "rate_controller", 1)

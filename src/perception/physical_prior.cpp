@@ -417,4 +417,19 @@ PhysicalPrior PhysicalPriorEstimator::estimate(const PriorQuery& q, std::string*
   return p;
 }
 
+PhysicalPrior choosePrior(const std::optional<Result<PhysicalPrior>>& remote,
+                          const PhysicalPriorEstimator& local, const PriorQuery& q,
+                          std::string* why_local) {
+  why_local->clear();
+  if (remote && remote->ok()) {
+    const std::string e = checkPhysicalBounds(remote->value());
+    if (e.empty())
+      return remote->value();
+    *why_local = "answered an implausible prior (" + e + ")";
+  } else if (remote) {
+    *why_local = "failed (" + remote->error().message + ")";
+  }
+  return local.estimate(q);
+}
+
 }  // namespace flyaware::perception

@@ -1,5 +1,7 @@
 #include "flyaware/perception/point_cloud.h"
 
+#include <cstring>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -77,6 +79,42 @@ Result<ColorCloud> cloudFromRgbdMeters(int width, int height, const std::vector<
                                        const PinholeIntrinsics& intrinsics) {
   return backProject(width, height, rgb, depth_m.size(), intrinsics,
                      [&](std::size_t i) { return depth_m[i]; });
+}
+
+Result<ColorCloud> cloudFromImages(const ImageView& c, const ImageView& d, double depth_scale,
+                                   const PinholeIntrinsics& k) {
+  if (c.width != d.width || c.height != d.height)
+    return makeError(ErrorCode::kInvalidArgument, "colour and depth sizes differ");
+  if (c.encoding != "rgb8" && c.encoding != "bgr8")
+    return makeError(ErrorCode::kInvalidArgument,
+                     "colour encoding " + c.encoding + " (need rgb8 or bgr8)");
+  if (c.width <= 0 || c.height <= 0)
+    return makeError(ErrorCode::kInvalidArgument, "empty colour image");
+  const std::size_t n = static_cast<std::size_t>(c.width) * static_cast<std::size_t>(c.height);
+  if (c.step != 3 * static_cast<std::size_t>(c.width) || c.size != 3 * n || !c.data)
+    return makeError(ErrorCode::kInvalidArgument, "malformed colour image");
+  std::vector<std::uint8_t> rgb(c.data, c.data + c.size);
+  if (c.encoding == "bgr8")
+    for (std::size_t i = 0; i < n; ++i)
+      std::swap(rgb[3 * i], rgb[3 * i + 2]);
+  if (d.encoding == "16UC1" || d.encoding == "mono16") {
+    if (d.step != 2 * static_cast<std::size_t>(d.width) || d.size != 2 * n || d.big_endian ||
+        !d.data)
+      return makeError(ErrorCode::kInvalidArgument, "malformed 16UC1 depth image");
+    std::vector<std::uint16_t> depth(n);
+    std::memcpy(depth.data(), d.data, 2 * n);
+    return cloudFromRgbd(c.width, c.height, rgb, depth, depth_scale, k);
+  }
+  if (d.encoding == "32FC1") {
+    if (d.step != 4 * static_cast<std::size_t>(d.width) || d.size != 4 * n || d.big_endian ||
+        !d.data)
+      return makeError(ErrorCode::kInvalidArgument, "malformed 32FC1 depth image");
+    std::vector<float> depth(n);
+    std::memcpy(depth.data(), d.data, 4 * n);
+    return cloudFromRgbdMeters(c.width, c.height, rgb, depth, k);
+  }
+  return makeError(ErrorCode::kInvalidArgument,
+                   "depth encoding " + d.encoding + " (need 16UC1 or 32FC1)");
 }
 
 HsvColor rgbToHsv(const std::array<std::uint8_t, 3>& rgb) {

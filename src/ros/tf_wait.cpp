@@ -9,7 +9,8 @@ namespace flyaware {
 
 std::optional<geometry_msgs::TransformStamped> lookupTransformWall(
     const tf2_ros::Buffer& buffer, const std::string& target, const std::string& source,
-    const ros::Time& stamp, double timeout_s, std::string* error) {
+    const ros::Time& stamp, double timeout_s, std::string* error,
+    const std::function<void()>& on_retry) {
   const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(std::max(0.0, timeout_s));
   std::string last;
   // At a stamp, tf2 returns a sample stamped exactly there as it is while it is the newest, but
@@ -29,12 +30,29 @@ std::optional<geometry_msgs::TransformStamped> lookupTransformWall(
     }
     if (late)
       break;
+    if (on_retry)
+      on_retry();
     ros::WallDuration(0.001).sleep();
   }
   if (error)
     *error = "no tf " + target + " <- " + source + " within " + std::to_string(timeout_s) +
              " s of wall time: " + last;
   return std::nullopt;
+}
+
+std::optional<geometry_msgs::TransformStamped> lookupTransformOrLatest(
+    const tf2_ros::Buffer& buffer, const std::string& target, const std::string& source,
+    const ros::Time& stamp, double timeout_s, std::string* warning) {
+  warning->clear();
+  std::string error;
+  std::optional<geometry_msgs::TransformStamped> t =
+      lookupTransformWall(buffer, target, source, stamp, timeout_s, &error);
+  if (t)
+    return t;
+  t = lookupTransformWall(buffer, target, source, ros::Time(0), 0.0);
+  if (t)
+    *warning = error;
+  return t;
 }
 
 }  // namespace flyaware

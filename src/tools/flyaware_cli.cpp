@@ -7,6 +7,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <sstream>
 #include <string>
 
 #include "cli_args.h"
@@ -212,7 +213,7 @@ json gainBoundsCmd(const Args& args, const PlatformParams& platform) {
 json marginsCmd(const Args& args, const PlatformParams& platform) {
   args.allowOnly({"platform", "control", "bounds", "bode"});
   const std::string file = args.has("control") ? args.text("control") : defaultControlFile();
-  const ControlParams control = orFail(loadControlFile(file));
+  const ControlParams control = orFail(loadControlFile(file, platform));
   const Eigen::Vector3d bounds = args.has("bounds") ? args.vector3("bounds") : platform.kk_bounds;
   if ((bounds.array() < 1.0).any())
     throw InputError("--bounds must be at least 1");
@@ -265,11 +266,35 @@ json marginsCmd(const Args& args, const PlatformParams& platform) {
   return out;
 }
 
+// The usage lines of one subcommand (its line of kUsage and those continuing it); empty when
+// there is no such subcommand.
+std::string usageOf(const std::string& cmd) {
+  std::istringstream in(kUsage);
+  std::string line, out;
+  bool in_cmd = false;
+  while (std::getline(in, line)) {
+    if (line.rfind("  " + cmd + " ", 0) == 0)
+      in_cmd = true;
+    else if (in_cmd && line.rfind("    ", 0) != 0)
+      break;
+    if (in_cmd)
+      out += line + "\n";
+  }
+  return out;
+}
+
 int run(int argc, char** argv) {
   const Args args(argc, argv);
   const std::string& cmd = args.command();
   if (cmd == "help" || cmd == "--help" || cmd == "-h") {
     std::cout << kUsage << std::endl;
+    return 0;
+  }
+  if (args.help()) {
+    const std::string usage = usageOf(cmd);
+    if (usage.empty())
+      throw InputError("unknown subcommand '" + cmd + "' (try 'flyaware help')");
+    std::cout << "usage: flyaware " << usage.substr(2) << "[--platform FILE]" << std::endl;
     return 0;
   }
   json out;

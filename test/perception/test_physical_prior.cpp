@@ -133,6 +133,32 @@ TEST(PhysicalBoundsTest, TheIssueBounds) {
   EXPECT_FALSE(checkPhysicalBounds(p).empty());
 }
 
+TEST(ChoosePriorTest, ARemoteAnswerIsUsedOnlyWhenPlausible) {
+  const PhysicalPriorEstimator local(kb(), nullptr);
+  PriorQuery q;
+  q.description = "a red can of coffee beans";
+  q.size_m = Eigen::Vector3d(0.1, 0.1, 0.15);
+  q.shape = ShapeClass::kCylinder;
+  std::string why;
+  // No service: the local knowledge base, and nothing to say.
+  const PhysicalPrior kb_only = choosePrior(std::nullopt, local, q, &why);
+  EXPECT_EQ(kb_only.backend, "knowledge_base");
+  EXPECT_TRUE(why.empty());
+  PhysicalPrior remote = kb_only;
+  remote.backend = "vlm";
+  remote.density_kg_m3 = 640.0;
+  EXPECT_EQ(choosePrior(Result<PhysicalPrior>(remote), local, q, &why).backend, "vlm");
+  EXPECT_TRUE(why.empty());
+  // Physically absurd (a can denser than osmium): the local prior, and why.
+  remote.density_kg_m3 = 1e6;
+  EXPECT_EQ(choosePrior(Result<PhysicalPrior>(remote), local, q, &why).backend, "knowledge_base");
+  EXPECT_NE(why.find("implausible"), std::string::npos) << why;
+  // The service failed.
+  const Result<PhysicalPrior> failed = makeError(ErrorCode::kInvalidArgument, "timed out");
+  EXPECT_EQ(choosePrior(failed, local, q, &why).backend, "knowledge_base");
+  EXPECT_NE(why.find("timed out"), std::string::npos) << why;
+}
+
 TEST(VlmResponseTest, StrictParsing) {
   Result<PhysicalPrior> ok = parseVlmResponse(completion(kGoodAnswer));
   ASSERT_TRUE(ok.ok()) << ok.error().message;

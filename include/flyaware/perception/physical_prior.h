@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -121,6 +122,13 @@ class PhysicalPriorEstimator {
   KnowledgeBase kb_;
   std::unique_ptr<VlmClient> vlm_;
 };
+
+/// The prior a pre-sensing request uses: the remote service's answer (empty: no service) when
+/// it came and is physically plausible (checkPhysicalBounds), else the local estimator's.
+/// *why_local says why a remote answer was not used (empty when it was, or there was none).
+PhysicalPrior choosePrior(const std::optional<Result<PhysicalPrior>>& remote,
+                          const PhysicalPriorEstimator& local, const PriorQuery& q,
+                          std::string* why_local);
 
 /// Standard base64 (for image data URLs).
 std::string base64Encode(const std::vector<std::uint8_t>& data);

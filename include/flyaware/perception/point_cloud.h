@@ -48,6 +48,22 @@ Result<ColorCloud> cloudFromRgbdMeters(int width, int height, const std::vector<
                                        const std::vector<float>& depth_m,
                                        const PinholeIntrinsics& intrinsics);
 
+/// An image as a camera driver sends it (sensor_msgs/Image's fields), not owned.
+struct ImageView {
+  int width = 0, height = 0;
+  std::size_t step = 0;  ///< bytes per row
+  std::string encoding;  ///< rgb8, bgr8 (colour); 16UC1, mono16, 32FC1 (depth)
+  bool big_endian = false;
+  const std::uint8_t* data = nullptr;
+  std::size_t size = 0;  ///< bytes at data
+};
+
+/// Back-projects an aligned colour (rgb8 or bgr8) and depth (16UC1 or mono16 raw units of
+/// depth_scale metres, or 32FC1 metres) image pair. Fails, saying why, on a size, step or
+/// encoding the pair does not match.
+Result<ColorCloud> cloudFromImages(const ImageView& color, const ImageView& depth,
+                                   double depth_scale, const PinholeIntrinsics& intrinsics);
+
 /// Colour of a point set in HSV: hue [deg, 0..360), saturation and value [0, 1].
 /// An 8-bit RGB image, row-major.
 struct RgbImage {

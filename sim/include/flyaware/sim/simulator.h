@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "flyaware/core/inertia_model.h"
 #include "flyaware/core/platform_params.h"
 #include "flyaware/core/result.h"
 #include "flyaware/sim/sim_config.h"
@@ -68,6 +69,8 @@ struct GroundTruth {
   double system_mass_kg = 0.0;
   Eigen::Vector3d system_com_m_m = Eigen::Vector3d::Zero();
   Eigen::Matrix3d system_inertia_kg_m2 = Eigen::Matrix3d::Zero();
+  /// K_k of the true inertia (Eq. 14): J_a^-1 J_t, its diagonal clamped to kk_bounds.
+  InertiaAwareGain gain;
   Eigen::Vector3d object_position_m = Eigen::Vector3d::Zero();  ///< scenario object, world
   Eigen::Quaterniond object_orientation = Eigen::Quaterniond::Identity();
 };

@@ -1,0 +1,39 @@
+// The core's outputs as the project's messages (and back): one converter per message, so the
+// nodes only call them.
+#pragma once
+
+#include <visualization_msgs/Marker.h>
+
+#include "flyaware/MassEstimate.h"
+#include "flyaware/MissionStatus.h"
+#include "flyaware/SwitchCommand.h"
+#include "flyaware/SystemInertia.h"
+#include "flyaware/TrajectorySetpoint.h"
+#include "flyaware/core/grasp_mission.h"
+#include "flyaware/core/min_jerk.h"
+#include "flyaware/core/post_grasp_estimator.h"
+
+namespace flyaware {
+
+/// The estimator's mass, grasp state and DOB force (kReleasing reads GRASPED), stamped t.
+MassEstimate toMassEstimateMsg(const PostGraspOutput& out, const ros::Time& t);
+
+/// The system inertia and K_k (Eq. 6-8, 14), stamped t, in base_link axes.
+SystemInertia toSystemInertiaMsg(const PostGraspOutput::System& sys, const ros::Time& t);
+
+/// The system CoM c_t as an rviz sphere in the manipulator frame (red when loaded).
+visualization_msgs::Marker comMarker(const SystemInertia& si, bool loaded);
+
+/// A MassEstimate's grasp state as the core's (GRASPED covers the release's persistence).
+GraspState graspStateOf(const MassEstimate& m);
+
+/// A flat-output reference stamped t in the world frame.
+TrajectorySetpoint toSetpointMsg(const FlatSample& s, const ros::Time& t);
+
+MissionStatus toMissionStatusMsg(const MissionStatusData& s);
+
+/// An on/off command taking effect at `at`; follows: another comes before the receiver could
+/// act past this one.
+SwitchCommand toSwitchCommandMsg(const ros::Time& at, bool on, bool follows);
+
+}  // namespace flyaware

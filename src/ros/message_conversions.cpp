@@ -1,0 +1,95 @@
+#include "flyaware/ros/message_conversions.h"
+
+#include "flyaware/ros/conversions.h"
+
+namespace flyaware {
+
+MassEstimate toMassEstimateMsg(const PostGraspOutput& out, const ros::Time& t) {
+  MassEstimate me;
+  me.header.stamp = t;
+  me.header.frame_id = "world";
+  const bool holding =
+      out.grasp_state == GraspState::kGrasped || out.grasp_state == GraspState::kReleasing;
+  me.grasp_state = holding ? MassEstimate::GRASPED
+                           : (out.grasp_state == GraspState::kContact ? MassEstimate::CONTACT
+                                                                      : MassEstimate::FREE);
+  me.mass_kg = out.object_mass_kg;
+  me.external_force_n = toVector3Msg(out.external_force_n);
+  me.thrust_coefficient = out.thrust_coefficient;
+  me.converged = out.converged;
+  me.inputs_valid = out.inputs_valid;
+  return me;
+}
+
+SystemInertia toSystemInertiaMsg(const PostGraspOutput::System& sys, const ros::Time& t) {
+  SystemInertia si;
+  si.header.stamp = t;
+  si.header.frame_id = "base_link";
+  constexpr std::uint8_t kStage[] = {SystemInertia::UNLOADED, SystemInertia::PRESENSED,
+                                     SystemInertia::GRASPED, SystemInertia::ADAPTED};
+  si.stage = kStage[static_cast<int>(sys.stage)];
+  si.mass_kg = sys.model.system.mass_kg;
+  si.com_m = toPointMsg(sys.model.system.com_m_m);
+  toArray9(sys.model.system.inertia_kg_m2, &si.inertia_kg_m2);
+  toArray9(sys.model.gain.K_k, &si.K_k);
+  si.K_k_diag = toVector3Msg(sys.model.gain.diag);
+  si.clamped = sys.model.gain.clamped;
+  si.object_mass_kg = sys.payload_mass_kg;
+  return si;
+}
+
+visualization_msgs::Marker comMarker(const SystemInertia& si, bool loaded) {
+  visualization_msgs::Marker mk;
+  mk.header.stamp = si.header.stamp;
+  mk.header.frame_id = "manipulator";
+  mk.ns = "system_com";
+  mk.type = visualization_msgs::Marker::SPHERE;
+  mk.action = visualization_msgs::Marker::ADD;
+  mk.pose.position = si.com_m;
+  mk.pose.orientation.w = 1.0;
+  mk.scale.x = mk.scale.y = mk.scale.z = 0.03;
+  mk.color.r = loaded ? 1.0f : 0.2f;
+  mk.color.g = loaded ? 0.3f : 0.8f;
+  mk.color.b = 0.2f;
+  mk.color.a = 0.9f;
+  return mk;
+}
+
+GraspState graspStateOf(const MassEstimate& m) {
+  return m.grasp_state == MassEstimate::GRASPED   ? GraspState::kGrasped
+         : m.grasp_state == MassEstimate::CONTACT ? GraspState::kContact
+                                                  : GraspState::kFree;
+}
+
+TrajectorySetpoint toSetpointMsg(const FlatSample& s, const ros::Time& t) {
+  TrajectorySetpoint sp;
+  sp.header.stamp = t;
+  sp.header.frame_id = "world";
+  sp.position_m = toPointMsg(s.p);
+  sp.velocity_m_s = toVector3Msg(s.v);
+  sp.acceleration_m_s2 = toVector3Msg(s.a);
+  sp.jerk_m_s3 = toVector3Msg(s.j);
+  return sp;
+}
+
+MissionStatus toMissionStatusMsg(const MissionStatusData& s) {
+  MissionStatus st;
+  st.header.stamp = ros::Time(s.t_s);
+  st.phase = phaseName(s.phase);
+  st.phase_time_s = s.phase_time_s;
+  st.failed = s.failed;
+  st.reason = s.reason;
+  st.object_label = s.label;
+  st.object_mass_kg = s.object_mass_kg;
+  return st;
+}
+
+SwitchCommand toSwitchCommandMsg(const ros::Time& at, bool on, bool follows) {
+  SwitchCommand c;
+  c.header.stamp = at;
+  c.on = on;
+  c.follows = follows;
+  return c;
+}
+
+}  // namespace flyaware
