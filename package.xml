@@ -28,9 +28,15 @@
   <exec_depend>rosbag</exec_depend>  <!-- rosbag record: the experiments' bag option -->
   <depend>eigen</depend>
   <depend>yaml-cpp</depend>
+  <depend>nodelet</depend>
+  <depend>pluginlib</depend>
 
   <test_depend>rostest</test_depend>
   <test_depend>topic_tools</test_depend>
   <test_depend>urdf</test_depend>
   <test_depend>rosunit</test_depend>
+
+  <export>
+    <nodelet plugin="${prefix}/nodelet_plugins.xml"/>
+  </export>
 </package>

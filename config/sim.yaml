@@ -12,8 +12,10 @@ object_position_m: [3.0, 0.0, 0.75]    # bottom centre: on the table 3 m ahead
 object_yaw_rad: 0.0
 
 motor:
-  # T = c_T w^2. The paper's c_T = 18.1712 has no units; read as 1.81712e-6 N/(rad/s)^2 it
-  # gives an unloaded hover at 1364 rad/s (13 000 rpm), plausible for 6-inch props on 240 mm.
+  # The simulated rotors' true T = c_T w^2: the physics, not the flight stack's belief (the
+  # nominal c_T the mixer and the DOB use is platform.yaml's; make it differ to exercise the
+  # in-situ calibration). The paper's c_T = 18.1712 has no units; read as 1.81712e-6 N/(rad/s)^2
+  # it gives an unloaded hover at 1364 rad/s (13 000 rpm), plausible for 6-inch props on 240 mm.
   thrust_coefficient: 1.81712e-6
   torque_coefficient: 2.9074e-8   # c_Q = 0.016 m x c_T (typical torque-to-thrust ratio)
   time_constant_s: 0.030          # ESC + motor first-order response (20-40 ms is typical)

@@ -3,6 +3,7 @@
        object from t = 0 (contact), the aggregator starts from the given prior. -->
   <arg name="object" default="coffee_can"/>
   <arg name="seed" default="1"/>
+  <arg name="nodelets" default="false"/>  <!-- the onboard nodes as nodelets in one manager -->
   <arg name="bag" default=""/>                          <!-- optional: a path; record every topic to this rosbag -->
   <arg name="output" default="/tmp/flyaware_adaptation.json"/>
   <arg name="initial_rotor_speed" default="1460.0"/>
@@ -21,6 +22,7 @@
     <arg name="initial_rotor_speed" value="$(arg initial_rotor_speed)"/>
   </include>
   <include file="$(find flyaware)/launch/onboard.launch">
+    <arg name="nodelets" value="$(arg nodelets)"/>
     <arg name="sim_lockstep" value="true"/>
     <arg name="presensing" value="false"/>
     <arg name="mode" value="iags"/>

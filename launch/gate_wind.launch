@@ -9,6 +9,7 @@
   <arg name="rate_feedforward" default=""/>               <!-- true/false: override control.yaml's position.rate_feedforward -->
   <arg name="object" default="coffee_can"/>
   <arg name="seed" default="1"/>
+  <arg name="nodelets" default="false"/>  <!-- the onboard nodes as nodelets in one manager -->
   <arg name="output" default="/tmp/flyaware_gate.json"/>
   <arg name="record" default=""/>                       <!-- optional: the error time series (JSON) -->
   <arg name="bag" default=""/>                          <!-- optional: a path; record every topic to this rosbag -->
@@ -41,6 +42,7 @@
     <arg name="initial_rotor_speed" value="$(arg initial_rotor_speed)"/>
   </include>
   <include file="$(find flyaware)/launch/onboard.launch">
+    <arg name="nodelets" value="$(arg nodelets)"/>
     <arg name="sim_lockstep" value="true"/>
     <arg name="aggregator_launch_prefix" value="$(find flyaware)/scripts/start_after $(arg aggregator_start_delay)"/>
     <arg name="esc_topic" value="$(eval 'esc/rotor_speeds' if esc_relay_start_delay == '' else 'esc/rotor_speeds_relayed')"/>

@@ -13,6 +13,7 @@
   <arg name="place_position" default="[8.0, 0.0, 0.75]"/>
   <arg name="initial_position" default="[0.0, 0.0, 1.0]"/>
   <arg name="rviz" default="false"/>
+  <arg name="nodelets" default="false"/>                  <!-- the onboard nodes as nodelets in one manager -->
   <arg name="backend" default="knowledge_base"/>
   <arg name="grasp_offset" default="[0.0, 0.0]"/>          <!-- grasp this far off the top's centre [m] -->
   <arg name="estimate_com_offset" default="true"/>
@@ -26,7 +27,7 @@
   <arg name="rate_feedforward" default=""/>               <!-- true/false: override control.yaml's position.rate_feedforward -->
   <arg name="use_object_estimate" default="true"/>
   <arg name="object_offset" default="[0.0, 0.0]"/>         <!-- move the object on its table [m] -->
-  <arg name="thrust_coefficient" default="1.81712e-6"/>   <!-- the aggregator's starting c_T -->
+  <arg name="thrust_coefficient" default=""/>             <!-- the aggregator's starting c_T; empty: platform.yaml's -->
   <arg name="calibrate_thrust" default="true"/>           <!-- in-situ c_T calibration before the grasp -->
   <arg name="bag" default=""/>                            <!-- a path: record every topic to this rosbag -->
   <arg name="output" default=""/>                         <!-- a JSON path: run the metrics probe -->
@@ -54,6 +55,7 @@
   </include>
   <include file="$(find flyaware)/launch/onboard.launch">
     <arg name="sim_lockstep" value="true"/>
+    <arg name="nodelets" value="$(arg nodelets)"/>
     <arg name="aggregator_launch_prefix" value="$(find flyaware)/scripts/start_after $(arg aggregator_start_delay)"/>
     <arg name="presensing_launch_prefix" value="$(find flyaware)/scripts/start_after $(arg presensing_start_delay)"/>
     <arg name="release_camera_when_idle" value="$(arg release_camera_when_idle)"/>
@@ -78,7 +80,8 @@
     <arg name="prior_delay" value="1.5"/>
     <arg name="input_timeout" value="15.0"/>              <!-- the mission holds the simulator while pre-sensing finishes -->
   </include>
-  <node name="mission" pkg="flyaware" type="mission" output="screen" required="true">
+  <node name="mission" pkg="$(eval 'nodelet' if nodelets else 'flyaware')" type="$(eval 'nodelet' if nodelets else 'mission')"
+        args="$(eval 'load flyaware/mission onboard_manager' if nodelets else '')" output="screen" required="true">
     <param name="platform_file" value="$(find flyaware)/config/platform.yaml"/>
     <param name="prompt" value="$(arg prompt)"/>
     <rosparam param="presense_position" subst_value="true">$(arg presense_position)</rosparam>

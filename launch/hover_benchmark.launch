@@ -4,6 +4,7 @@
   <arg name="mode" default="iags"/>
   <arg name="object" default="iron_disc_400g"/>
   <arg name="seed" default="1"/>
+  <arg name="nodelets" default="false"/>  <!-- the onboard nodes as nodelets in one manager -->
   <arg name="bag" default=""/>                          <!-- optional: a path; record every topic to this rosbag -->
   <arg name="output" default="/tmp/flyaware_hover.json"/>
   <arg name="inertia_topic" default="system_inertia"/>   <!-- or ground_truth/system_inertia (oracle) -->
@@ -26,6 +27,7 @@
     <arg name="initial_rotor_speed" value="$(arg initial_rotor_speed)"/>
   </include>
   <include file="$(find flyaware)/launch/onboard.launch">
+    <arg name="nodelets" value="$(arg nodelets)"/>
     <arg name="sim_lockstep" value="true"/>
     <arg name="presensing" value="false"/>
     <arg name="mode" value="$(arg mode)"/>

@@ -38,7 +38,7 @@
   <arg name="prior_delay" default="0.0"/>
   <arg name="input_timeout" default="1.0"/>               <!-- wall seconds the loops wait for an input of a sample -->                 <!-- take the ObjectEstimate this long after its frame (lockstep: the mission's presense_wait_s) -->
   <arg name="prompt" default="the red can of coffee beans"/>
-  <arg name="thrust_coefficient" default="1.81712e-6"/>   <!-- c_T the DOB starts from (calibrated in flight) -->
+  <arg name="thrust_coefficient" default=""/>             <!-- c_T the DOB starts from (calibrated in flight); empty: platform.yaml's -->
   <arg name="prior_at_attach" default="true"/>            <!-- true: from the mission's "attached" until the grasp is confirmed, the pre-sensed payload stands in -->
   <arg name="unload_at_let_go" default="true"/>            <!-- true: once the mission lets go ("attached" off), a load below the release threshold leaves the system at once, not after the detector's 0.5 s -->
   <arg name="integral_mass_handover" default=""/>          <!-- true/false: a mass step takes the weight it explains out of the position loop's z integral (empty: control.yaml) -->
@@ -50,7 +50,18 @@
   <arg name="fuse_prior" default="true"/>                 <!-- variance-weighted prior + DOB (else Eq. 4 alone) -->
   <arg name="estimate_com_offset" default="true"/>        <!-- lateral object CoM from the residual torque -->
 
-  <node name="flight_controller" pkg="flyaware" type="flight_controller" output="screen" required="true">
+  <!-- nodelets:=true: the nodes below run as nodelets in one manager (onboard_manager), their
+       messages passed in process; the same parameters, topics and results. -->
+  <arg name="nodelets" default="false"/>
+  <node if="$(arg nodelets)" name="onboard_manager" pkg="nodelet" type="nodelet" args="manager"
+        output="screen" required="true">
+    <param name="num_worker_threads" value="8"/>  <!-- a lockstep wait holds a thread each -->
+  </node>
+  <!-- Every node's parameters with their defaults; the nodes below set only what differs. -->
+  <rosparam command="load" file="$(find flyaware)/config/onboard.yaml"/>
+
+  <node name="flight_controller" pkg="$(eval 'nodelet' if nodelets else 'flyaware')" type="$(eval 'nodelet' if nodelets else 'flight_controller')"
+        args="$(eval 'load flyaware/flight_controller onboard_manager' if nodelets else '')" output="screen" required="true">
     <param name="platform_file" value="$(arg platform_file)"/>
     <param name="control_file" value="$(arg control_file)"/>
     <param name="inertia_topic" value="$(arg inertia_topic)"/>
@@ -64,7 +75,8 @@
     <rosparam param="hold_position" subst_value="true">$(arg hold_position)</rosparam>
     <remap from="mocap/odom" to="$(arg odom_topic)"/>
   </node>
-  <node name="rate_controller" pkg="flyaware" type="rate_controller" output="screen" required="true">
+  <node name="rate_controller" pkg="$(eval 'nodelet' if nodelets else 'flyaware')" type="$(eval 'nodelet' if nodelets else 'rate_controller')"
+        args="$(eval 'load flyaware/rate_controller onboard_manager' if nodelets else '')" output="screen" required="true">
     <param name="platform_file" value="$(arg platform_file)"/>
     <param name="control_file" value="$(arg control_file)"/>
     <param name="mode" value="$(arg mode)"/>
@@ -74,13 +86,15 @@
     <remap from="imu/data_raw" to="$(arg imu_topic)"/>
     <remap from="mocap/odom" to="$(arg odom_topic)"/>
   </node>
-  <node name="delta_arm" pkg="flyaware" type="delta_arm" output="screen" required="true">
+  <node name="delta_arm" pkg="$(eval 'nodelet' if nodelets else 'flyaware')" type="$(eval 'nodelet' if nodelets else 'delta_arm')"
+        args="$(eval 'load flyaware/delta_arm onboard_manager' if nodelets else '')" output="screen" required="true">
     <param name="platform_file" value="$(arg platform_file)"/>
     <param name="trajectory" value="$(arg arm_trajectory)"/>
     <param name="start_time_s" value="$(arg arm_start_time)"/>
     <param name="cycles" value="$(arg arm_cycles)"/>
   </node>
-  <node if="$(arg aggregator)" name="inertia_aggregator" pkg="flyaware" type="inertia_aggregator" output="screen" required="true"
+  <node if="$(arg aggregator)" name="inertia_aggregator" pkg="$(eval 'nodelet' if nodelets else 'flyaware')" type="$(eval 'nodelet' if nodelets else 'inertia_aggregator')"
+        args="$(eval 'load flyaware/inertia_aggregator onboard_manager' if nodelets else '')" output="screen" required="true"
         launch-prefix="$(arg aggregator_launch_prefix)">
     <param name="platform_file" value="$(arg platform_file)"/>
     <param name="prior_mass_kg" value="$(arg prior_mass)"/>
@@ -89,7 +103,7 @@
     <param name="fuse_prior" value="$(arg fuse_prior)"/>
     <param name="adapt_mass" value="$(arg adapt_mass)"/>
     <param name="use_object_estimate" value="$(arg use_object_estimate)"/>
-    <param name="thrust_coefficient" value="$(arg thrust_coefficient)"/>
+    <param if="$(eval arg('thrust_coefficient') != '')" name="thrust_coefficient" type="double" value="$(arg thrust_coefficient)"/>
     <param name="estimate_com_offset" value="$(arg estimate_com_offset)"/>
     <param name="prior_delay_s" value="$(arg prior_delay)"/>
     <param name="prior_at_attach" value="$(arg prior_at_attach)"/>
@@ -101,12 +115,14 @@
     <remap from="esc/rotor_speeds" to="$(arg esc_topic)"/>
   </node>
   <include if="$(arg presensing)" file="$(find flyaware)/launch/presensing.launch">
+    <arg name="nodelets" value="$(arg nodelets)"/>
     <arg name="backend" value="$(arg backend)"/>
     <arg name="mask_server_url" value="$(arg mask_server_url)"/>
     <arg name="launch_prefix" value="$(arg presensing_launch_prefix)"/>
     <arg name="release_camera_when_idle" value="$(arg release_camera_when_idle)"/>
   </include>
-  <node if="$(arg mission)" name="mission" pkg="flyaware" type="mission" output="screen" required="true">
+  <node if="$(arg mission)" name="mission" pkg="$(eval 'nodelet' if nodelets else 'flyaware')" type="$(eval 'nodelet' if nodelets else 'mission')"
+        args="$(eval 'load flyaware/mission onboard_manager' if nodelets else '')" output="screen" required="true">
     <param name="platform_file" value="$(arg platform_file)"/>
     <param name="prompt" value="$(arg prompt)"/>
     <param name="lockstep" value="$(arg lockstep)"/>

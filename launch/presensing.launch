@@ -14,10 +14,12 @@
   <arg name="mask_server_url" default=""/>                 <!-- a Grounded-SAM-style server (mask_client.h); "" = classical -->
   <arg name="config_file" default="$(find flyaware)/config/presensing.yaml"/>
   <arg name="knowledge_base_file" default="$(find flyaware)/config/knowledge_base.yaml"/>
+  <arg name="nodelets" default="false"/>                    <!-- as nodelets in onboard_manager -->
   <arg name="launch_prefix" default=""/>                    <!-- the presensing node's (e.g. a start delay, for tests) -->
   <arg name="release_camera_when_idle" default="false"/>   <!-- drop the image subscriptions between requests -->
 
-  <node name="physical_prior_server" pkg="flyaware" type="physical_prior_server" output="screen" required="true">
+  <node name="physical_prior_server" pkg="$(eval 'nodelet' if nodelets else 'flyaware')" type="$(eval 'nodelet' if nodelets else 'physical_prior_server')"
+        args="$(eval 'load flyaware/physical_prior_server onboard_manager' if nodelets else '')" output="screen" required="true">
     <param name="backend" value="$(arg backend)"/>
     <param name="knowledge_base_file" value="$(arg knowledge_base_file)"/>
     <param name="base_url" value="$(arg base_url)"/>
@@ -27,7 +29,8 @@
     <param name="timeout_s" value="$(arg timeout_s)"/>
     <param name="retries" value="$(arg retries)"/>
   </node>
-  <node name="presensing" pkg="flyaware" type="presensing" output="screen" required="true"
+  <node name="presensing" pkg="$(eval 'nodelet' if nodelets else 'flyaware')" type="$(eval 'nodelet' if nodelets else 'presensing')"
+        args="$(eval 'load flyaware/presensing onboard_manager' if nodelets else '')" output="screen" required="true"
         launch-prefix="$(arg launch_prefix)">
     <param name="config_file" value="$(arg config_file)"/>
     <param name="knowledge_base_file" value="$(arg knowledge_base_file)"/>

@@ -11,7 +11,8 @@ PACKAGES=(
   librostest-dev python3-rostest python3-roslaunch rosbash python3-nose
   libtf2-ros-dev libtf2-eigen-dev libtf2-geometry-msgs-dev libsensor-msgs-dev
   libgeometry-msgs-dev libvisualization-msgs-dev libstd-srvs-dev libnav-msgs-dev
-  libmessage-filters-dev libnodeletlib-dev libnodeletlib-tools liburdf-dev
+  libmessage-filters-dev libnodeletlib-dev libnodeletlib-tools libnodelet-dev pluginlib-dev
+  liburdf-dev
   ros-robot-state-publisher tf2-tools python3-geometry-msgs python3-sensor-msgs
   python3-visualization-msgs python3-tf2-msgs python3-std-srvs python3-nav-msgs
   rviz librosbag-dev python3-rosbag topic-tools

@@ -1,0 +1,103 @@
+// config/onboard.yaml holds every onboard node's parameters with their defaults: the estimator's
+// and the mission's parameter structs default to exactly the file's values, and the file names
+// every one of their keys.
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include <functional>
+#include <map>
+#include <string>
+
+#include "flyaware/core/grasp_mission.h"
+#include "flyaware/core/post_grasp_estimator.h"
+
+namespace flyaware {
+namespace {
+
+YAML::Node section(const std::string& name) {
+  const YAML::Node root = YAML::LoadFile(FLYAWARE_SOURCE_DIR "/config/onboard.yaml");
+  EXPECT_TRUE(root[name].IsMap()) << name;
+  return root[name];
+}
+
+// Each key of a section against the code's default; every key checked must be in the file.
+void expectDefaults(const YAML::Node& s,
+                    const std::map<std::string, std::function<void(const YAML::Node&)>>& keys) {
+  for (const auto& [key, check] : keys) {
+    ASSERT_TRUE(s[key].IsDefined()) << "config/onboard.yaml lacks " << key;
+    SCOPED_TRACE(key);
+    check(s[key]);
+  }
+}
+
+auto number(double v) {
+  return [v](const YAML::Node& n) { EXPECT_EQ(n.as<double>(), v); };
+}
+auto flag(bool v) {
+  return [v](const YAML::Node& n) { EXPECT_EQ(n.as<bool>(), v); };
+}
+template <typename V>
+auto vector(const V& v) {
+  return [v](const YAML::Node& n) {
+    ASSERT_EQ(n.size(), static_cast<std::size_t>(v.size()));
+    for (int i = 0; i < v.size(); ++i)
+      EXPECT_EQ(n[i].as<double>(), v[i]);
+  };
+}
+
+TEST(OnboardYamlTest, TheEstimatorsDefaultsAreTheFiles) {
+  const PostGraspEstimatorParams p;
+  expectDefaults(section("inertia_aggregator"),
+                 {{"grasp_threshold_n", number(p.grasp.grasp_threshold_n)},
+                  {"release_threshold_n", number(p.grasp.release_threshold_n)},
+                  {"grasp_hold_s", number(p.grasp.hold_time_s)},
+                  {"stale_after_s", number(p.stale_after_s)},
+                  {"dobm_gain", number(p.dobm_gain)},
+                  {"fuse_prior", flag(p.fuse_prior)},
+                  {"fusion_process_noise_kg2_s", number(p.fusion.process_noise_kg2_s)},
+                  {"fusion_hold_arm_speed_rad_s", number(p.fusion.hold_arm_speed_rad_s)},
+                  {"fusion_hold_settle_s", number(p.fusion.hold_settle_s)},
+                  {"adapt_mass", flag(p.adapt_mass)},
+                  {"use_object_estimate", flag(p.use_object_estimate)},
+                  {"no_prior_depth_m", number(p.no_prior_depth_m)},
+                  {"estimate_com_offset", flag(p.estimate_com_offset)},
+                  {"unload_on_release", flag(p.unload_on_release)},
+                  {"prior_at_attach", flag(p.prior_at_attach)},
+                  {"attach_timeout_s", number(p.attach_timeout_s)},
+                  {"unload_at_let_go", flag(p.unload_at_let_go)}});
+}
+
+TEST(OnboardYamlTest, TheMissionsDefaultsAreTheFiles) {
+  const GraspMissionParams p;
+  expectDefaults(section("mission"), {{"presense_position", vector(p.presense_position_m)},
+                                      {"place_position", vector(p.place_position_m)},
+                                      {"takeoff_height_m", number(p.takeoff_height_m)},
+                                      {"grasp_offset_m", vector(p.grasp_offset_m)},
+                                      {"cruise_speed_m_s", number(p.cruise_speed_m_s)},
+                                      {"transport_speed_m_s", number(p.transport_speed_m_s)},
+                                      {"max_accel_m_s2", number(p.max_accel_m_s2)},
+                                      {"approach_clearance_m", number(p.approach_clearance_m)},
+                                      {"descend_speed_m_s", number(p.descend_speed_m_s)},
+                                      {"press_depth_m", number(p.press_depth_m)},
+                                      {"lift_height_m", number(p.lift_height_m)},
+                                      {"lift_speed_m_s", number(p.lift_speed_m_s)},
+                                      {"touch_force_n", number(p.touch_force_n)},
+                                      {"hover_s", number(p.hover_s)},
+                                      {"transport", flag(p.transport)},
+                                      {"land", flag(p.land)},
+                                      {"calibrate_thrust", flag(p.calibrate_thrust)},
+                                      {"settle_s", number(p.settle_s)},
+                                      {"phase_timeout_s", number(p.phase_timeout_s)},
+                                      {"lockstep", flag(p.lockstep)},
+                                      {"presense_wait_s", number(p.presense_wait_s)},
+                                      {"presense_timeout_s", number(p.presense_timeout_s)}});
+}
+
+TEST(OnboardYamlTest, TheFilesValuesAreValid) {
+  // The defaults pass their own validation (a node started on the file alone would run).
+  EXPECT_EQ(PostGraspEstimatorParams{}.validate(), "");
+  EXPECT_EQ(GraspMissionParams{}.validate(), "");
+}
+
+}  // namespace
+}  // namespace flyaware
