@@ -14,6 +14,7 @@ Every sample is paired with the others by its stamp (the setpoint, attitude targ
 phase in force at it), never by arrival, so the same seed gives the same numbers."""
 import bisect
 import math
+import os
 import threading
 
 import numpy as np
@@ -31,6 +32,14 @@ MOVING_TAIL_S = 1.0  # the settling after a reference segment that the "moving" 
 
 def principal(msg):
     return np.linalg.eigvalsh(np.array(msg.inertia_kg_m2).reshape(3, 3))
+
+
+def simulated_thrust_coefficient():
+    """The simulated rotors' c_T (config/sim.yaml's motor.thrust_coefficient)."""
+    import yaml
+    path = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "config", "sim.yaml")
+    with open(path) as f:
+        return float(yaml.safe_load(f)["motor"]["thrust_coefficient"])
 
 
 class Probe:
@@ -67,15 +76,15 @@ class Probe:
         self.sub("mission/status", MissionStatus, self.on_status, queue_size=1000)
         self.sub("object_estimate", ObjectEstimate, self.on_object, queue_size=10)
         self.c_T = None
-        self.true_c_T = rospy.get_param("~true_thrust_coefficient", 1.81712e-6)  # config/sim.yaml
+        self.true_c_T = rospy.get_param("~true_thrust_coefficient", simulated_thrust_coefficient())
         self.sub("mass_estimate", MassEstimate, lambda m: setattr(self, "c_T", m.thrust_coefficient), queue_size=1000)
-        self.sub("sim/status", SimStatus, self.on_sim, queue_size=100)
+        self.sub("sim/status", SimStatus, self.on_sim, queue_size=1000)
         self.sub("flight/setpoint", TrajectorySetpoint,
                          lambda m: self.setpoints.__setitem__(m.header.stamp.to_sec(), m), queue_size=1000)
         self.sub("ground_truth/odom", Odometry, self.on_odom, queue_size=1000)
         self.sub("flight/attitude_target", AttitudeTarget,
                          lambda m: self.att_targets.__setitem__(m.header.stamp.to_sec(), m), queue_size=1000)
-        self.sub("ground_truth/object_pose", PoseStamped, self.on_object_pose, queue_size=100)
+        self.sub("ground_truth/object_pose", PoseStamped, self.on_object_pose, queue_size=1000)
 
     def sub(self, topic, msg_type, callback, **kwargs):
         """A subscription whose callback stops once the results are being computed."""
@@ -126,13 +135,20 @@ class Probe:
         self.attached_at.append((m.header.stamp.to_sec(), m.attached_object))
 
     def on_object_pose(self, m):
-        # Lift-off: the held object leaves the table (the whole load is on the vehicle).
-        z = m.pose.position.z
         if self.rest_z is None:
-            self.rest_z = z
-        if self.liftoff is None and self.attached and z > self.rest_z + 0.002:
-            self.liftoff = m.header.stamp.to_sec()
+            self.rest_z = m.pose.position.z
         self.object_poses.append((m.header.stamp.to_sec(), m.pose.position))
+
+    def lift_off(self):
+        """When the held object left the table (the whole load on the vehicle): the first pose
+        above its rest while attached, both by stamp (sim/status and the object pose come on
+        two connections, so their order of arrival is no input)."""
+        att_t = [x[0] for x in self.attached_at]
+        att_v = [x[1] for x in self.attached_at]
+        for t, p in self.object_poses:
+            if p.z > self.rest_z + 0.002 and self.at(att_t, att_v, t):
+                return t
+        return None
 
     def on_odom(self, m):
         self.odom.append((m.header.stamp.to_sec(), m.pose.pose.position, m.pose.pose.orientation))
@@ -241,6 +257,7 @@ class Probe:
         with self.lock:
             self.frozen = True  # the data stay as they are from here
         st = self.status
+        self.liftoff = self.lift_off() if self.object_poses else None
         # The end: the mission's own stamp of done/abort (the probe's clock on a timeout).
         ended = [t for t, ph in self.phases if ph in ("done", "abort")]
         end = min(ended) if ended else self.now
@@ -283,16 +300,26 @@ class Probe:
                                    for ph, (n, sp, sa, na) in self.phase_errors.items()}}
         write_json(self.record, series)
 
+    def passed(self, t):
+        """Every stream the metrics read has delivered a sample stamped at or after t."""
+        with self.lock:
+            upto = lambda d: not d or max(d) >= t  # (a stream that never came is not waited for)
+            return (bool(self.odom) and self.odom[-1][0] >= t and upto(self.setpoints)
+                    and upto(self.att_targets) and upto(self.est)
+                    and (not self.attached_at or self.attached_at[-1][0] >= t)
+                    and (not self.object_poses or self.object_poses[-1][0] >= t))
+
     def run(self):
         import time
         self.start_mission()
         while not rospy.is_shutdown():
             done = self.status is not None and self.status.phase in ("done", "abort")
             if done or self.now > self.timeout:
-                # The samples up to the end still in flight: wait until the stream has passed it.
+                # The samples up to the end still in flight: wait until every stream the metrics
+                # read has passed it (they come on connections of their own).
                 end = self.status.header.stamp.to_sec() if done else self.now
                 deadline = time.monotonic() + 5.0
-                while (not self.odom or self.odom[-1][0] < end + 0.05) and time.monotonic() < deadline \
+                while not self.passed(end + 0.05) and time.monotonic() < deadline \
                         and not rospy.is_shutdown():
                     time.sleep(0.01)
                 result = self.finish()
