@@ -27,6 +27,10 @@ Args::Args(int argc, char** argv) {
   command_ = argv[1];
   for (int i = 2; i < argc; ++i) {
     std::string key = argv[i];
+    if (key == "--help" || key == "-h") {
+      help_ = true;
+      continue;
+    }
     if (key.rfind("--", 0) != 0 || key.size() < 3) {
       throw InputError("unexpected argument '" + key + "' (options are --key value)");
     }

@@ -21,6 +21,8 @@ class Args {
   Args(int argc, char** argv);
 
   const std::string& command() const { return command_; }
+  /// --help (or -h) was given: the subcommand's usage is wanted, not its result.
+  bool help() const { return help_; }
   bool has(const std::string& key) const { return options_.count(key) > 0; }
   /// The raw value of --key; throws InputError when missing.
   std::string text(const std::string& key) const;
@@ -35,6 +37,7 @@ class Args {
 
  private:
   std::string command_;
+  bool help_ = false;
   std::map<std::string, std::string> options_;
 };
 

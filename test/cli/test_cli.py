@@ -116,6 +116,17 @@ class CliContractTest(unittest.TestCase):
         bode = ok("margins", "--bode", "true")["axes"]["roll"]["bode"]
         self.assertEqual(len(bode["freq_rad_s"]), len(bode["mu"]))
 
+    def test_every_subcommand_answers_help(self):
+        for cmd in ("delta-fk", "delta-ik", "delta-jacobian", "object-prior", "inertia", "gain-bounds",
+                    "margins", "presense"):
+            for flag in ("--help", "-h"):
+                p = run(cmd, flag)
+                self.assertEqual(p.returncode, 0, "%s %s: %s" % (cmd, flag, p.stderr))
+                self.assertTrue(p.stdout.startswith("usage: flyaware " + cmd + " "), p.stdout)
+        # The required options are not needed for the usage.
+        self.assertIn("--size l,w,h", run("object-prior", "--size", "1,2", "--help").stdout)
+        self.assertIn("unknown subcommand", self.assertBadInput("no-such-command", "--help"))
+
     def test_bad_input_exits_2_with_one_error_line(self):
         self.assertBadInput("delta-fk", "--theta", "0.1,nan,0.2")
         self.assertBadInput("delta-fk", "--theta", "0.1,0.2")

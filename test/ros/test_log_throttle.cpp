@@ -2,6 +2,7 @@
 // ROS_WARN_THROTTLE printed nothing while simulated time was below its period), then at most
 // one per period.
 #include <gtest/gtest.h>
+#include <ros/console.h>
 #include <ros/time.h>
 
 #include <atomic>
@@ -24,14 +25,25 @@ TEST(LogThrottleTest, TheFirstMessageIsPrintedThenOnePerPeriod) {
   EXPECT_TRUE(throttleDue(&last, 7'000'000'000, 1.0));
 }
 
-TEST(LogThrottleTest, RoscppsThrottleOnSimulatedTimeWouldHavePrintedNothing) {
-  // What ROS_WARN_THROTTLE checks (now >= last + period, last starting at 0) at sim t = 0.5 s.
+// Counts the warnings rosconsole prints.
+struct WarnCounter : ros::console::LogAppender {
+  int warnings = 0;
+  void log(ros::console::Level level, const char*, const char*, const char*, int) override {
+    if (level == ros::console::levels::Warn)
+      ++warnings;
+  }
+};
+
+TEST(LogThrottleTest, TheMacroPrintsAtSimulatedTimeBelowItsPeriodOncePerPeriod) {
+  // Simulated time at 0.5 s, below the period: roscpp's ROS_WARN_THROTTLE would print nothing.
   ros::Time::init();
   ros::Time::setNow(ros::Time(0.5));
-  const double last_hit = 0.0, period = 1.0;
-  EXPECT_FALSE(ros::Time::now().toSec() >= last_hit + period);
-  std::atomic<std::int64_t> last{-1};
-  EXPECT_TRUE(throttleDue(&last, wallNowNs(), period));
+  WarnCounter counter;
+  ros::console::register_appender(&counter);
+  for (int i = 0; i < 5; ++i)
+    FLYAWARE_WARN_THROTTLE(3600.0, "log throttle test %d", i);
+  ros::console::deregister_appender(&counter);
+  EXPECT_EQ(counter.warnings, 1);
 }
 
 TEST(LogThrottleTest, OneOfManyThreadsPrints) {

@@ -5,9 +5,7 @@
 #include <ros/time.h>
 #include <tf2_ros/buffer.h>
 
-#include <chrono>
 #include <cmath>
-#include <thread>
 
 #include "flyaware/ros/tf_wait.h"
 
@@ -33,14 +31,15 @@ class TfWaitTest : public ::testing::Test {
 
 TEST_F(TfWaitTest, ATransformThatComesInLateIsWaitedForWhileRosTimeStandsStill) {
   tf2_ros::Buffer buffer;
-  std::thread late([&] {
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    buffer.setTransform(worldToObject(1.25), "test", /*is_static=*/true);
-  });
+  int retries = 0;
   std::string error;
-  const auto t = lookupTransformWall(buffer, "world", "object", ros::Time(0), 10.0, &error);
-  late.join();
+  // The transform comes in after the third try.
+  const auto t = lookupTransformWall(buffer, "world", "object", ros::Time(0), 10.0, &error, [&] {
+    if (++retries == 3)
+      buffer.setTransform(worldToObject(1.25), "test", /*is_static=*/true);
+  });
   ASSERT_TRUE(t.has_value()) << error;
+  EXPECT_EQ(retries, 3);
   EXPECT_DOUBLE_EQ(t->transform.translation.x, 1.25);
   EXPECT_EQ(ros::Time::now(), ros::Time(10.0));  // it did not need the clock to move
 }
@@ -76,13 +75,14 @@ TEST_F(TfWaitTest, ALookupAtASamplesStampGivesTheSameBitsWhetherOrNotTheNextHasC
     b->setTransform(sample(6.50, 0.31), "test");
   }
   late.setTransform(sample(6.51, 0.32), "test");
-  std::thread next([&] {  // the next sample reaches `early` only after its lookup has begun
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    early.setTransform(sample(6.51, 0.32), "test");
-  });
+  // The next sample reaches `early` only after its lookup has tried without it.
+  int retries = 0;
   std::string error;
-  const auto a = lookupTransformWall(early, "world", "object", ros::Time(6.50), 10.0, &error);
-  next.join();
+  const auto a = lookupTransformWall(early, "world", "object", ros::Time(6.50), 10.0, &error, [&] {
+    if (retries++ == 0)
+      early.setTransform(sample(6.51, 0.32), "test");
+  });
+  EXPECT_EQ(retries, 1);  // it waited for the next sample, then answered
   const auto b = lookupTransformWall(late, "world", "object", ros::Time(6.50), 10.0, &error);
   ASSERT_TRUE(a && b) << error;
   EXPECT_EQ(a->transform.rotation.x, b->transform.rotation.x);
