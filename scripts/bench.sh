@@ -9,16 +9,32 @@ build="${FLYAWARE_BUILD_DIR:-$here/build}"
 results="$here/results"
 mkdir -p "$results"
 
+# A Google Benchmark binary's aggregates: google_bench NAME REPETITIONS writes results/NAME.json
+# and its summary results/NAME.md.
+google_bench() {
+  "$build/devel/lib/flyaware/flyaware_$1" \
+    --benchmark_repetitions="$2" --benchmark_report_aggregates_only=true \
+    --benchmark_out="$results/$1.json" --benchmark_out_format=json > /dev/null
+  /usr/bin/python3 "$here/scripts/summarize_core_bench.py" "$results/$1.json" | tee "$results/$1.md"
+}
+
 echo "== core micro-benchmarks (Google Benchmark, medians of 15 repetitions) =="
-"$build/devel/lib/flyaware/flyaware_core_bench" \
-  --benchmark_repetitions=15 --benchmark_report_aggregates_only=true \
-  --benchmark_out="$results/core_bench.json" --benchmark_out_format=json > /dev/null
-/usr/bin/python3 "$here/scripts/summarize_core_bench.py" "$results/core_bench.json" \
-  | tee "$results/core_bench.md"
+google_bench core_bench 15
 
 echo
 echo "== simulator: real-time factor, render and physics cost (medians of 5 runs of 5 s) =="
 "$build/devel/lib/flyaware/flyaware_sim_bench" 5 5 | tee "$results/sim_bench.json"
+
+echo
+echo "== inner-loop latency, IMU sample to MotorCommand at 1 kHz: separate processes, one nodelet manager =="
+for mode in processes nodelets; do
+  (source "$build/devel/setup.bash" && PATH=/usr/sbin:/usr/bin:/sbin:/bin \
+    ROS_MASTER_URI="http://127.0.0.1:$((11400 + RANDOM % 500))" \
+    roslaunch -p "$((11400 + RANDOM % 500))" flyaware loop_latency.launch \
+      nodelets:=$([[ $mode == nodelets ]] && echo true || echo false) \
+      output:="$results/loop_latency_$mode.json" > "$results/loop_latency_$mode.log" 2>&1) || true
+  cat "$results/loop_latency_$mode.json" 2>/dev/null || echo "(loop_latency $mode: no result, see its log)"
+done
 
 echo
 echo "== experiment sim-check (10 s hover through ROS, lockstep) =="
@@ -48,11 +64,7 @@ echo "== post-grasp adaptation (the eight objects, prior 10 % light) =="
 
 echo
 echo "== pre-sensing latency per 640x480 frame, renders and real frames (Google Benchmark, medians of 10) =="
-"$build/devel/lib/flyaware/flyaware_perception_bench" \
-  --benchmark_repetitions=10 --benchmark_report_aggregates_only=true \
-  --benchmark_out="$results/perception_bench.json" --benchmark_out_format=json > /dev/null
-/usr/bin/python3 "$here/scripts/summarize_core_bench.py" "$results/perception_bench.json" \
-  | tee "$results/perception_bench.md"
+google_bench perception_bench 10
 
 echo
 echo "== pre-sensing on cluttered tabletop renders (300 views, 4-10 objects, D435i artefacts) =="

@@ -10,11 +10,22 @@ import re
 import subprocess
 import sys
 
-PAPER_TABLE2 = {"px4": (0.143, 0.307, 0.099, 0.200), "l1": (0.120, 0.259, 0.080, 0.184),
-                "iags": (0.103, 0.212, 0.070, 0.143)}
-PAPER_TABLE3 = {"presensing": {"mass": -0.0238, "com": [-0.1533, -0.1533, -0.2193], "inertia": [-0.0849, -0.0808, -0.0036]},
-                "final": {"mass": -0.0036, "com": [-0.0227, -0.0227, 0.0198], "inertia": [-0.0045, -0.0039, -5.19e-5]}}
-
+# The paper's numbers, all in one place: Table II (pos RMSE, pos max, roll RMSE, roll max), Table
+# III's relative errors, Table IV (pos RMSE / pos max / att RMSE / att max), Task 1's gains, the
+# pre-sensing size accuracy and the rate loop's mu-critical margin.
+PAPER = {
+    "table2": {"px4": (0.143, 0.307, 0.099, 0.200), "l1": (0.120, 0.259, 0.080, 0.184),
+               "iags": (0.103, 0.212, 0.070, 0.143)},
+    "table3": {"presensing": {"mass": -0.0238, "com": [-0.1533, -0.1533, -0.2193], "inertia": [-0.0849, -0.0808, -0.0036]},
+               "final": {"mass": -0.0036, "com": [-0.0227, -0.0227, 0.0198], "inertia": [-0.0045, -0.0039, -5.19e-5]}},
+    "table4": {("px4", "pre+dobm"): "0.064 / 0.141 / 0.062 / 0.298", ("px4", "pre"): "0.071 / 0.150 / 0.058 / 0.293",
+               ("px4", "dobm"): "0.087 / 0.291 / 0.097 / 0.307", ("px4", "baseline"): "0.087 / 0.291 / 0.097 / 0.307",
+               ("dob", "pre+dobm"): "0.052 / 0.137 / 0.042 / 0.193", ("dob", "pre"): "0.059 / 0.151 / 0.046 / 0.170",
+               ("dob", "dobm"): "0.071 / 0.147 / 0.067 / 0.220", ("dob", "baseline"): "0.071 / 0.147 / 0.067 / 0.220"},
+    "task1_rmse_mean_gain": "17.47 %", "task1_rmse_std_gain": "59.91 %",
+    "size_accuracy": "90.6 %",
+    "margin": "52.4 deg at 41.5 rad/s",
+}
 
 # The commit that turned the tracking options on by default, and the results that fly with them.
 OPTIONS_ON_SINCE = "3494c88"
@@ -37,6 +48,7 @@ SECTIONS = (("## Pre-sensing", ("presense_eval.", "perception_bench.", "real_fra
             ("## Task 2", ("gate_wind_",)),
             ("## Table IV", ("ablation_",)),
             ("## Simulator", ("sim_bench.",)),
+            ("## Inner-loop latency", ("loop_latency_",)),
             ("## Plots", ("tracking_controllers.", "track_", "demo", "bode.")),
             ("## Core", ("core_bench.",)))
 CARRIED = "(Carried over unchanged from the RESULTS.md generated at commit %s: none of this section's inputs was in results/.)\n"
@@ -141,10 +153,10 @@ def robustness(out, m, sysid):
                "| mu-critical case: phase margin [deg] at crossover [rad/s] |\n|---|---:|---:|---:|---:|---:|---:|", rows,
           "\nmu over %g-%g rad/s with J_t / J_a and K_k co-varying in [1, bound] per axis (the bounds of "
           "platform.yaml): largest mu peak %.3f (robust if < 1); least mu-critical phase margin %.1f deg at %.1f "
-          "rad/s (%s). Paper: mu < 1 over [1, 600] rad/s, 52.4 deg at 41.5 rad/s. Plant of the analysis: K_m %.3f, "
+          "rad/s (%s). Paper: mu < 1 over [1, 600] rad/s, %s. Plant of the analysis: K_m %.3f, "
           "tau_m %.1f ms, delay %.1f ms.\n" % (
               m["frequency_range_rad_s"][0], m["frequency_range_rad_s"][1], m["mu_peak"],
-              m["phase_margin_deg"], m["crossover_rad_s"], m["axis"], p.get("K_m", float("nan")),
+              m["phase_margin_deg"], m["crossover_rad_s"], m["axis"], PAPER["margin"], p.get("K_m", float("nan")),
               1e3 * p.get("tau_m_s", float("nan")), 1e3 * p.get("delay_s", float("nan"))))
     if sysid:
         out.append("Identified from a torque chirp per axis in the simulator (`scripts/experiment sysid`, commit %s): "
@@ -206,8 +218,25 @@ def keep_missing(new, old, files):
     return "\n".join(head) + "".join(new_parts[k] for k, _ in SECTIONS if k in new_parts)
 
 
-def main(results, keep=False):
-    out = []
+def latency(out, results):
+    """The inner loop's IMU-to-MotorCommand latency, separate processes against one manager."""
+    runs = [(m, load(results, "loop_latency_%s.json" % m)) for m in ("processes", "nodelets")]
+    if not all(r for _, r in runs):
+        return
+    (_, p), (_, n) = runs
+    out.append("## Inner-loop latency (this machine)\n")
+    out.append("From an IMU sample to its MotorCommand at %.0f Hz (`bench/loop_latency.launch`: the flight and "
+               "rate controllers, wall time, no simulator; %d samples after a warm-up), as separate processes "
+               "and as nodelets in one manager with the IMU source.\n" % (p["imu_rate_hz"], p["samples"]))
+    rows = ["| %s | %.1f | %.1f | %.1f |" % (name, r["median_us"], r["p99_us"], r["max_us"])
+            for name, r in (("separate processes", p), ("one manager", n))]
+    table(out, "| | median [us] | 99th percentile [us] | max [us] |\n|---|---:|---:|---:|", rows,
+          "\nRatio manager / processes (the same run): median %.2f, 99th percentile %.2f.\n" % (
+              n["median_us"] / p["median_us"], n["p99_us"] / p["p99_us"]))
+
+
+def header(out, results):
+    """The title, the commit of each experiment and the option marks."""
     commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True, text=True).stdout.strip()
     out.append("# FlyAware results (simulation)\n")
     out.append("Generated by `make bench` (tables from the JSON in results/ at commit %s; each "
@@ -232,11 +261,15 @@ def main(results, keep=False):
                "Table IV, the demo and the tracking plot) of an earlier commit held the payload for the grasp "
                "detector's 0.5 s after the release.\n" % (OPTIONS_ON_SINCE, UNLOAD_ON_SINCE))
 
+
+def presensing_section(out, results):
+    """Pre-sensing: accuracy on the renders, the clutter scenes, the real frames and the latency."""
     pe = load(results, "presense_eval.json")
     out.append("## Pre-sensing (Sec. III-A)\n")
     if pe:
         out.append("| metric | ours | paper |\n|---|---:|---:|")
-        out.append("| size accuracy, mean over the 8 objects (0.5-3 m, 3 yaws) | %.1f %% | 90.6 %% |" % (100 * pe["size_accuracy"]))
+        out.append("| size accuracy, mean over the 8 objects (0.5-3 m, 3 yaws) | %.1f %% | " % (100 * pe["size_accuracy"])
+                   + PAPER["size_accuracy"] + " |")
         out.append("| shape classification | %.1f %% | - |" % (100 * pe["shape_accuracy"]))
         out.append("| object-mass error, median (knowledge base) | %.1f %% | - |" % (100 * pe["mass_error_median"]))
         out.append("| segmentation + fit + prior, median per view | %.0f ms | - |\n" % pe["latency_ms_median"])
@@ -271,13 +304,15 @@ def main(results, keep=False):
         out.append("Latency (Google Benchmark, 640x480, this machine):\n")
         out.append(open(pb).read())
 
+def table3_section(out, results):
+    """Table III: the inertia estimate of the grasp mission, and the adaptation alone."""
     inertia = load(results, "inertia.json")
     out.append("## Table III: inertial parameter estimation (coffee can, 219 g)\n")
     if inertia:
         r = inertia["per_object"]["coffee_can"] if "per_object" in inertia else inertia
         out.append("| | m_t | c_t x | c_t y | c_t z | J_t 1 | J_t 2 | J_t 3 |\n|---|---:|---:|---:|---:|---:|---:|---:|")
         for stage, label in (("presensing", "pre-sensing"), ("final", "final")):
-            p, o = PAPER_TABLE3[stage], r[stage]
+            p, o = PAPER["table3"][stage], r[stage]
             out.append("| paper, %s | %s | %s | %s | %s | %s | %s | %s |" % ((label, pct(p["mass"])) + tuple(pct(v) for v in p["com"]) + tuple(pct(v) for v in p["inertia"])))
             out.append("| ours, %s | %s | %s | %s | %s | %s | %s | %s |" % ((label, pct(o["mass"])) + tuple(pct(v) for v in o["com"]) + tuple(pct(v) for v in o["inertia"])))
         out.append("\nCoM errors relative to |c_t z| as the paper does (ours: %.2f mm final). Converged "
@@ -299,18 +334,20 @@ def main(results, keep=False):
                        100 * adaptation.get("prior_error", float("nan")), 100 * adaptation["final_mass_abs_mean"],
                        100 * adaptation["final_inertia_abs_max"], adaptation["convergence_s_max"]))
 
-    robustness(out, load(results, "margins.json"), load(results, "sysid.json"))
-
+def table2_section(out, results):
+    """Table II: hover with the arm moving, per controller."""
     out.append("## Table II: hover with arm motion\n")
     rows = []
     for c, label in (("px4", "PX4 v1.14 (rate PID)"), ("l1", "L1Quad"), ("dob", "DOB"), ("iags", "IAGS (ours)")):
         h = load(results, "hover_%s.json" % c)
         if h:
-            p = PAPER_TABLE2.get(c)
+            p = PAPER["table2"].get(c)
             rows.append("| %s | %.4f | %.4f | %.4f | %.4f | %s |" % (label, h["pos_rmse_m"], h["pos_max_m"], h["roll_rmse_rad"], h["roll_max_rad"],
                                                                  "%.3f / %.3f / %.3f / %.3f" % p if p else "-"))
     table(out, "| controller | pos RMSE [m] | pos max [m] | roll RMSE [rad] | roll max [rad] | paper (same columns) |\n|---|---:|---:|---:|---:|---|", rows, "")
 
+def task1_section(out, results):
+    """Task 1: pick and place, PX4 against IAGS, overall and per object."""
     out.append("## Task 1: pick and place\n")
     runs = {c: load(results, "pick_place_%s.json" % c) for c in ("px4", "iags")}
     rows = []
@@ -326,7 +363,8 @@ def main(results, keep=False):
         if t and t.get("merged_from")]
     table(out, "| controller | trials | success | pos RMSE mean [m] | std [m] | pos max [m] | att RMSE [rad] | att max [rad] | commit |\n"
                "|---|---:|---:|---:|---:|---:|---:|---:|---|", rows,
-          "\nPaper: IAGS reduces the RMSE mean by 17.47 % and its std by 59.91 % against PX4. pos max, att RMSE and "
+          "\nPaper: IAGS reduces the RMSE mean by %s and its std by %s against PX4. pos max, att RMSE and "
+          % (PAPER["task1_rmse_mean_gain"], PAPER["task1_rmse_std_gain"]) +
           "att max: means over the placed trials.\n" + task1_ours(runs["px4"], runs["iags"]) +
           "".join("\n%s.\n" % m for m in merged))
     if all(runs.values()):
@@ -342,6 +380,9 @@ def main(results, keep=False):
             rows.append("| %s | %s |" % (name, " | ".join(cells)))
         table(out, "| object | PX4 placed | IAGS placed | PX4 pos RMSE [m] | IAGS pos RMSE [m] |\n|---|---:|---:|---:|---:|", rows,
               "\nFailed trials and their reasons are in pick_place_*.json (per_object.*.trials).\n")
+
+def task2_section(out, results):
+    """Task 2: the gate in lateral wind."""
     out.append("## Task 2: gate with lateral wind\n")
     rows = []
     for c in ("px4", "iags"):
@@ -354,11 +395,11 @@ def main(results, keep=False):
           "\nrate RMSE is against the attitude target's feed-forward rates (the rate loop's own reference is internal). "
           "passed: crossed with no contact between the gate and the vehicle, arm or held object (the simulator's contacts) "
           "and a positive clearance of the rotor discs, legs and object to the opening.\n")
+
+def table4_section(out, results):
+    """Table IV: the ablation, and Pre + DOBm against the Baseline trial by trial."""
     out.append("## Table IV: ablation\n")
-    paper4 = {("px4", "pre+dobm"): "0.064 / 0.141 / 0.062 / 0.298", ("px4", "pre"): "0.071 / 0.150 / 0.058 / 0.293",
-              ("px4", "dobm"): "0.087 / 0.291 / 0.097 / 0.307", ("px4", "baseline"): "0.087 / 0.291 / 0.097 / 0.307",
-              ("dob", "pre+dobm"): "0.052 / 0.137 / 0.042 / 0.193", ("dob", "pre"): "0.059 / 0.151 / 0.046 / 0.170",
-              ("dob", "dobm"): "0.071 / 0.147 / 0.067 / 0.220", ("dob", "baseline"): "0.071 / 0.147 / 0.067 / 0.220"}
+    paper4 = PAPER["table4"]
     rows = []
     for b in ("px4", "dob"):
         for v in ("pre+dobm", "pre", "dobm", "baseline"):
@@ -382,6 +423,9 @@ def main(results, keep=False):
                    "Pre + DOBm has the lower error, and the mean flight duration of each.\n")
         out.extend(line for line in paired if line)
         out.append("")
+
+def simulator_section(out, results):
+    """The simulator's real-time factor and render cost."""
     sb = load(results, "sim_bench.json")
     if sb:
         out.append("## Simulator (this machine)\n")
@@ -390,6 +434,9 @@ def main(results, keep=False):
                    "ratio %.2f); physics %.1f us per step.\n" % (
                        sb["repetitions"], sb["sim_seconds"], sb["rtf"], sb["render_ms_per_frame"],
                        sb["baseline_rtf_camera_off"], sb["rtf_ratio_to_baseline"], sb["physics_us_per_step"]))
+
+def plots_section(out, results):
+    """The plots make bench wrote."""
     plots = [(f, d) for f, d in (("tracking_controllers.png", "tracking error per controller, the same pick-and-place mission"),
                                  ("demo_inertia.png", "inertia estimate over time against the truth (make demo)"),
                                  ("demo_tracking.png", "tracking error of the demo mission"),
@@ -399,10 +446,29 @@ def main(results, keep=False):
         out.append("## Plots\n")
         out.extend("- `%s`: %s" % p for p in plots)
         out.append("")
+
+def core_section(out, results):
+    """The core's micro-benchmarks."""
     core = os.path.join(results, "core_bench.md")
     if os.path.exists(core):
         out.append("## Core micro-benchmarks\n")
         out.append(open(core).read())
+
+
+def main(results, keep=False):
+    out = []
+    header(out, results)
+    presensing_section(out, results)
+    table3_section(out, results)
+    robustness(out, load(results, "margins.json"), load(results, "sysid.json"))
+    table2_section(out, results)
+    task1_section(out, results)
+    task2_section(out, results)
+    table4_section(out, results)
+    simulator_section(out, results)
+    latency(out, results)
+    plots_section(out, results)
+    core_section(out, results)
     text = "\n".join(out) + "\n"
     path = os.path.join(results, "RESULTS.md")
     if keep and os.path.exists(path):
