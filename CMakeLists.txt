@@ -139,11 +139,15 @@ endforeach()
 add_library(flyaware_nodelets
   src/nodes/flight_controller_node.cpp src/nodes/rate_controller_node.cpp src/nodes/delta_arm_node.cpp
   src/nodes/inertia_aggregator_node.cpp src/nodes/mission_node.cpp src/nodes/presensing_node.cpp
-  src/nodes/physical_prior_server_node.cpp)
+  src/nodes/physical_prior_server_node.cpp bench/loop_latency_node.cpp)
 target_compile_definitions(flyaware_nodelets PRIVATE FLYAWARE_NODELET
   FLYAWARE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(flyaware_nodelets flyaware_perception_ros ${catkin_LIBRARIES})
 add_dependencies(flyaware_nodelets ${PROJECT_NAME}_generate_messages_cpp)
+
+add_executable(loop_latency bench/loop_latency_node.cpp)
+target_link_libraries(loop_latency flyaware_ros ${catkin_LIBRARIES})
+add_dependencies(loop_latency ${PROJECT_NAME}_generate_messages_cpp)
 
 # --- The `flyaware` command-line tool (no ROS master) -------------------------------------------
 add_executable(flyaware_cli src/tools/flyaware_cli.cpp src/tools/cli_args.cpp src/tools/presense_cmd.cpp)

@@ -20,4 +20,7 @@
   <class name="flyaware/physical_prior_server" type="flyaware::nodelets::PhysicalPriorServer" base_class_type="nodelet::Nodelet">
     <description>The physical-prior service (knowledge base or VLM).</description>
   </class>
+  <class name="flyaware/loop_latency" type="flyaware::nodelets::LoopLatency" base_class_type="nodelet::Nodelet">
+    <description>Benchmark: the inner loop's latency from an IMU sample to its MotorCommand.</description>
+  </class>
 </library>

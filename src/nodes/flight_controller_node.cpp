@@ -164,7 +164,7 @@ class FlightNode {
     target.body_rate.x = out.rate_ff.x();
     target.body_rate.y = out.rate_ff.y();
     target.body_rate.z = out.rate_ff.z();
-    pub_.publish(target);
+    pub_.publish(boost::make_shared<AttitudeTarget>(target));  // (zero-copy within a manager)
     last_target_ = target;
   }
 

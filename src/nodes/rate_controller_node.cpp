@@ -125,7 +125,7 @@ class RateNode {
     MotorCommand cmd;
     cmd.header.stamp = t;
     cmd.speed_rad_s.assign(out.speed_rad_s.begin(), out.speed_rad_s.end());
-    motor_pub_.publish(cmd);
+    motor_pub_.publish(boost::make_shared<MotorCommand>(cmd));  // (zero-copy within a manager)
     last_cmd_ = cmd;
     have_answered_ = true;
 
