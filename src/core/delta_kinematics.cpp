@@ -176,14 +176,21 @@ Result<Eigen::Matrix3d> DeltaKinematics::jacobian(const Eigen::Vector3d& theta_r
   return jacobianAt(theta_rad, *p);
 }
 
+bool DeltaKinematics::finiteConstraints(const Eigen::Vector3d& theta_rad,
+                                        const Eigen::Vector3d& p_m_e, Eigen::Matrix3d* A,
+                                        Eigen::Vector3d* b) const {
+  if (!theta_rad.allFinite() || !p_m_e.allFinite())
+    return false;
+  constraints(theta_rad, p_m_e, *A, *b);
+  return true;
+}
+
 Result<Eigen::Matrix3d> DeltaKinematics::jacobianAt(const Eigen::Vector3d& theta_rad,
                                                     const Eigen::Vector3d& p_m_e) const {
-  if (!theta_rad.allFinite() || !p_m_e.allFinite()) {
-    return makeError(ErrorCode::kInvalidArgument, "Jacobian needs finite theta and p_E");
-  }
   Eigen::Matrix3d A;
   Eigen::Vector3d b;
-  constraints(theta_rad, p_m_e, A, b);
+  if (!finiteConstraints(theta_rad, p_m_e, &A, &b))
+    return makeError(ErrorCode::kInvalidArgument, "Jacobian needs finite theta and p_E");
   const double l3 = std::pow(geometry_.forearm_m, 3);
   if (std::abs(A.determinant()) < 1e-6 * l3) {
     return makeError(ErrorCode::kSingular, "forearms are (nearly) coplanar at theta " +
@@ -195,12 +202,10 @@ Result<Eigen::Matrix3d> DeltaKinematics::jacobianAt(const Eigen::Vector3d& theta
 
 Result<Eigen::Matrix3d> DeltaKinematics::inverseJacobianAt(const Eigen::Vector3d& theta_rad,
                                                            const Eigen::Vector3d& p_m_e) const {
-  if (!theta_rad.allFinite() || !p_m_e.allFinite()) {
-    return makeError(ErrorCode::kInvalidArgument, "Jacobian needs finite theta and p_E");
-  }
   Eigen::Matrix3d A;
   Eigen::Vector3d b;
-  constraints(theta_rad, p_m_e, A, b);
+  if (!finiteConstraints(theta_rad, p_m_e, &A, &b))
+    return makeError(ErrorCode::kInvalidArgument, "Jacobian needs finite theta and p_E");
   const double scale = geometry_.forearm_m * geometry_.upper_arm_m;
   if ((b.array().abs() < 1e-6 * scale).any()) {
     return makeError(ErrorCode::kSingular, "a forearm is aligned with its upper arm at theta " +

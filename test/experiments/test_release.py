@@ -1,15 +1,15 @@
 """Letting go of a light object (~unload_at_let_go of the inertia aggregator). The detector needs
-the load gone for 0.5 s before it calls the object released; until then the system kept the
-payload, so the position loop carried the weight of a box already on the drop table. For the
-120 g tissue box that lifted the vehicle by 10 cm after the release in 11 of Task 1's 20 trials
-(seed 4 here: pos max 0.104 m without the option, the same for PX4 and IAGS). With the option the
-payload leaves the system as soon as the load is below the release threshold after the mission
-let go, and the flight's worst error is that of the transport (0.025 m). The option is on by
-default (session 14); the second test turns it off and checks that this trial still shows the
-excursion, so the first one keeps testing what it names. Runs `scripts/experiment pick-place`
+the load gone for 0.5 s before it calls the object released; without the option the system keeps
+the payload that long, so the position loop carries the weight of a box already on the drop
+table: for the 120 g tissue box that lifts the vehicle by 10 cm after the release (seed 4 here:
+pos max 0.104 m, the same for PX4 and IAGS). With the option the payload leaves the system as
+soon as the load is below the release threshold after the mission let go, and the flight's worst
+error is that of the transport (0.025 m). The option is on by default; the second test turns it
+off and checks that this trial still shows the excursion, so the first one keeps testing what it
+names. Runs `scripts/experiment pick-place`
 (the grasp mission, Task 1's protocol); needs the build the test runs in (FLYAWARE_BUILD_DIR is
 passed on). The first test also records the probe's time series with --record given relative to
-the working directory (a relative path once went to roslaunch's and lost the flight)."""
+the working directory (it is resolved against the caller's, not roslaunch's)."""
 import json
 import os
 import subprocess

@@ -10,12 +10,7 @@
 namespace flyaware::perception {
 namespace {
 
-using test::defaults;
 using test::redBoxAndBlueCan;
-using test::Scene;
-using test::SceneBox;
-using test::SceneCylinder;
-using test::sizeError;
 
 TEST(CloudIoTest, MissingAndMalformedFilesAreErrors) {
   EXPECT_FALSE(loadPcd("/nonexistent/cloud.pcd").ok());

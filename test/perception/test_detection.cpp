@@ -16,8 +16,6 @@ namespace {
 using test::defaults;
 using test::redBoxAndBlueCan;
 using test::Scene;
-using test::SceneBox;
-using test::SceneCylinder;
 using test::sizeError;
 
 TEST(DetectionTest, GroundsColourAndShapeWords) {

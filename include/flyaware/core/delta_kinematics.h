@@ -66,6 +66,9 @@ class DeltaKinematics {
   // Differentiated loop-closure constraints: A v_E = diag(b) theta_dot (rows of A: forearms).
   void constraints(const Eigen::Vector3d& theta_rad, const Eigen::Vector3d& p_m_e,
                    Eigen::Matrix3d& A, Eigen::Vector3d& b) const;
+  // The same for finite theta and p_E; false (A and b untouched) otherwise.
+  bool finiteConstraints(const Eigen::Vector3d& theta_rad, const Eigen::Vector3d& p_m_e,
+                         Eigen::Matrix3d* A, Eigen::Vector3d* b) const;
 
   DeltaGeometry geometry_;
   std::array<Eigen::Vector3d, 3> u_;  // radial unit vectors at phi_i

@@ -1,4 +1,4 @@
-// External segmentation backend (issue #5): an HTTP client for a Grounded-SAM-style mask server,
+// External segmentation backend: an HTTP client for a Grounded-SAM-style mask server,
 // so a GPU server can replace the classical tabletop segmentation. Protocol (JSON over HTTP):
 //   POST {base_url}/segment
 //     {"prompt": "...", "image": {"format": "png", "width": W, "height": H, "data": "<base64>"}}

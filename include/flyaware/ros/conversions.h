@@ -12,6 +12,7 @@
 
 namespace flyaware {
 
+/// An x, y, z message (Vector3, Point) as a vector.
 inline Eigen::Vector3d toEigen(const geometry_msgs::Vector3& v) {
   return Eigen::Vector3d(v.x, v.y, v.z);
 }
@@ -30,19 +31,20 @@ Eigen::Matrix3d matrixOf(const Array9& a) {
   return m;
 }
 
-inline geometry_msgs::Vector3 toVector3Msg(const Eigen::Vector3d& v) {
-  geometry_msgs::Vector3 m;
+/// An x, y, z message (Vector3, Point) of v.
+template <typename Msg>
+Msg toXyzMsg(const Eigen::Vector3d& v) {
+  Msg m;
   m.x = v.x();
   m.y = v.y();
   m.z = v.z();
   return m;
 }
+inline geometry_msgs::Vector3 toVector3Msg(const Eigen::Vector3d& v) {
+  return toXyzMsg<geometry_msgs::Vector3>(v);
+}
 inline geometry_msgs::Point toPointMsg(const Eigen::Vector3d& v) {
-  geometry_msgs::Point m;
-  m.x = v.x();
-  m.y = v.y();
-  m.z = v.z();
-  return m;
+  return toXyzMsg<geometry_msgs::Point>(v);
 }
 inline geometry_msgs::Quaternion toQuaternionMsg(const Eigen::Quaterniond& q) {
   geometry_msgs::Quaternion m;
