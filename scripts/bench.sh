@@ -33,7 +33,13 @@ for mode in processes nodelets; do
     roslaunch -p "$((11400 + RANDOM % 500))" flyaware loop_latency.launch \
       nodelets:=$([[ $mode == nodelets ]] && echo true || echo false) \
       output:="$results/loop_latency_$mode.json" > "$results/loop_latency_$mode.log" 2>&1) || true
-  cat "$results/loop_latency_$mode.json" 2>/dev/null || echo "(loop_latency $mode: no result, see its log)"
+  if [[ -f "$results/loop_latency_$mode.json" ]]; then
+    /usr/bin/python3 -c "import json, sys; p = sys.argv[1]; d = json.load(open(p)); d['commit'] = sys.argv[2]; json.dump(d, open(p, 'w'))" \
+      "$results/loop_latency_$mode.json" "$(git -C "$here" rev-parse --short HEAD)"
+    cat "$results/loop_latency_$mode.json"; echo
+  else
+    echo "(loop_latency $mode: no result, see results/loop_latency_$mode.log)"
+  fi
 done
 
 echo

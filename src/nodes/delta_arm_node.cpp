@@ -11,6 +11,7 @@
 #include "flyaware/EndEffectorSetpoint.h"
 #include "flyaware/ServoCommand.h"
 #include "flyaware/core/delta_kinematics.h"
+#include "flyaware/ros/conversions.h"
 #include "flyaware/ros/log_throttle.h"
 #include "flyaware/ros/node_nodelet.h"
 #include "flyaware/ros/params_ros.h"
@@ -76,8 +77,8 @@ class ArmNode {
     useSetpoint(s);
   }
   void useSetpoint(const EndEffectorSetpoint& s) {
-    external_p_ = Eigen::Vector3d(s.position_m.x, s.position_m.y, s.position_m.z);
-    external_v_ = Eigen::Vector3d(s.velocity_m_s.x, s.velocity_m_s.y, s.velocity_m_s.z);
+    external_p_ = toEigen(s.position_m);
+    external_v_ = toEigen(s.velocity_m_s);
     external_ = true;
   }
 

@@ -26,6 +26,7 @@
 #include "flyaware/TrajectorySetpoint.h"
 #include "flyaware/config/control_yaml.h"
 #include "flyaware/core/hover_thrust_estimator.h"
+#include "flyaware/ros/conversions.h"
 #include "flyaware/ros/log_throttle.h"
 #include "flyaware/ros/node_nodelet.h"
 #include "flyaware/ros/params_ros.h"
@@ -114,10 +115,10 @@ class FlightNode {
   }
 
   void onSetpoint(const TrajectorySetpoint& s) {
-    ref_.p = Eigen::Vector3d(s.position_m.x, s.position_m.y, s.position_m.z);
-    ref_.v = Eigen::Vector3d(s.velocity_m_s.x, s.velocity_m_s.y, s.velocity_m_s.z);
-    ref_.a = Eigen::Vector3d(s.acceleration_m_s2.x, s.acceleration_m_s2.y, s.acceleration_m_s2.z);
-    ref_.j = Eigen::Vector3d(s.jerk_m_s3.x, s.jerk_m_s3.y, s.jerk_m_s3.z);
+    ref_.p = toEigen(s.position_m);
+    ref_.v = toEigen(s.velocity_m_s);
+    ref_.a = toEigen(s.acceleration_m_s2);
+    ref_.j = toEigen(s.jerk_m_s3);
     ref_.yaw = s.yaw_rad;
     have_ref_ = true;
   }
@@ -133,13 +134,9 @@ class FlightNode {
     }
     if (!readInputs(t))
       return;
-    const auto& pp = m.pose.pose.position;
-    const auto& qq = m.pose.pose.orientation;
-    const auto& vv = m.twist.twist.linear;
-    const Eigen::Vector3d p(pp.x, pp.y, pp.z);
-    const Eigen::Quaterniond q(qq.w, qq.x, qq.y, qq.z);
-    const Eigen::Vector3d v =
-        q * Eigen::Vector3d(vv.x, vv.y, vv.z);  // odometry twist is in the child frame
+    const Eigen::Vector3d p = toEigen(m.pose.pose.position);
+    const Eigen::Quaterniond q = toEigen(m.pose.pose.orientation);
+    const Eigen::Vector3d v = q * toEigen(m.twist.twist.linear);  // the twist is in the child frame
     if (!have_ref_) {
       ref_.p = p;
       have_ref_ = true;
@@ -156,14 +153,9 @@ class FlightNode {
     AttitudeTarget target;
     target.header.stamp = t;
     target.header.frame_id = "world";
-    target.orientation.w = out.q_des.w();
-    target.orientation.x = out.q_des.x();
-    target.orientation.y = out.q_des.y();
-    target.orientation.z = out.q_des.z();
+    target.orientation = toQuaternionMsg(out.q_des);
     target.thrust_n = out.thrust_n;
-    target.body_rate.x = out.rate_ff.x();
-    target.body_rate.y = out.rate_ff.y();
-    target.body_rate.z = out.rate_ff.z();
+    target.body_rate = toVector3Msg(out.rate_ff);
     pub_.publish(boost::make_shared<AttitudeTarget>(target));  // (zero-copy within a manager)
     last_target_ = target;
   }

@@ -13,6 +13,7 @@
 #include "flyaware/EstimatePhysicalPrior.h"
 #include "flyaware/perception/physical_prior.h"
 #include "flyaware/perception/presense.h"
+#include "flyaware/ros/conversions.h"
 #include "flyaware/ros/node_nodelet.h"
 #include "flyaware/ros/perception_conversions.h"
 
@@ -41,7 +42,7 @@ class PriorServer {
   bool onRequest(EstimatePhysicalPrior::Request& req, EstimatePhysicalPrior::Response& res) {
     PriorQuery q;
     q.description = req.description;
-    q.size_m = Eigen::Vector3d(req.size_m.x, req.size_m.y, req.size_m.z);
+    q.size_m = toEigen(req.size_m);
     if (!req.shape_hint.empty()) {
       Result<ShapeClass> s = parseShape(req.shape_hint);
       if (!s) {

@@ -17,6 +17,7 @@
 #include "flyaware/RateControllerStatus.h"
 #include "flyaware/SystemInertia.h"
 #include "flyaware/config/control_yaml.h"
+#include "flyaware/ros/conversions.h"
 #include "flyaware/ros/log_throttle.h"
 #include "flyaware/ros/node_nodelet.h"
 #include "flyaware/ros/params_ros.h"
@@ -107,19 +108,17 @@ class RateNode {
       return;
     const double dt = have_answered_ ? (t - last_t_).toSec() : 0.002;
     last_t_ = t;
-    const auto& o = odom_.pose.pose.orientation;
-    const auto& qd = target_.orientation;
-    const Eigen::Vector3d w(imu.angular_velocity.x, imu.angular_velocity.y, imu.angular_velocity.z);
+    const Eigen::Vector3d w = toEigen(imu.angular_velocity);
     Eigen::Vector3d kk = Eigen::Vector3d::Ones();
     if (schedulesInertia(c_.mode) && !inertia_.header.stamp.isZero()) {
-      kk = Eigen::Vector3d(inertia_.K_k_diag.x, inertia_.K_k_diag.y, inertia_.K_k_diag.z);
+      kk = toEigen(inertia_.K_k_diag);
     }
     const bool landed = target_.thrust_n < 0.3 * platform_.mass_kg * 9.81;
-    const auto& br = target_.body_rate;  // the position loop's feed-forward (zero unless enabled)
-    const Eigen::Vector3d rate_ff(br.x, br.y, br.z);
-    const RateLoopOutput r = loop_.update(
-        Eigen::Quaterniond(o.w, o.x, o.y, o.z), Eigen::Quaterniond(qd.w, qd.x, qd.y, qd.z),
-        target_.thrust_n, w, kk, dt, landed, Eigen::Vector3d::Zero(), rate_ff);
+    // The position loop's feed-forward rates (zero unless enabled).
+    const Eigen::Vector3d rate_ff = toEigen(target_.body_rate);
+    const RateLoopOutput r =
+        loop_.update(toEigen(odom_.pose.pose.orientation), toEigen(target_.orientation),
+                     target_.thrust_n, w, kk, dt, landed, Eigen::Vector3d::Zero(), rate_ff);
     const MixerOutput& out = r.mixer;
     const Eigen::Vector3d& tau = r.torque_demand_nm;
     MotorCommand cmd;
@@ -132,12 +131,8 @@ class RateNode {
     RateControllerStatus st;
     st.header.stamp = t;
     st.mode = rateModeName(c_.mode);
-    st.torque_nm.x = tau.x();
-    st.torque_nm.y = tau.y();
-    st.torque_nm.z = tau.z();
-    st.K_k_diag.x = kk.x();
-    st.K_k_diag.y = kk.y();
-    st.K_k_diag.z = kk.z();
+    st.torque_nm = toVector3Msg(tau);
+    st.K_k_diag = toVector3Msg(kk);
     st.saturated =
         (out.saturated_positive + out.saturated_negative).sum() > 0 || out.thrust_saturated;
     st.holding = r.holding;
