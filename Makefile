@@ -8,7 +8,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_ARGS ?= -DCMAKE_BUILD_TYPE=Release -DPYTHON_EXECUTABLE=/usr/bin/python3 -DCATKIN_ENABLE_TESTING=ON
 
-.PHONY: setup build test demo bench format clean
+.PHONY: setup build test test-sanitize demo bench format clean
 
 setup:
 	bash scripts/setup.sh
@@ -23,6 +23,10 @@ test: build
 	rm -rf $(BUILD)/test_results
 	$(MAKE) -C $(BUILD) -j1 --no-print-directory run_tests
 	catkin_test_results --verbose $(BUILD)/test_results
+
+# The tests under AddressSanitizer and UndefinedBehaviorSanitizer, built into build-sanitize.
+test-sanitize: setup
+	bash scripts/test_sanitize.sh
 
 demo: build
 	bash scripts/demo.sh

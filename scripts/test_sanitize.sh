@@ -1,0 +1,78 @@
+#!/usr/bin/env bash
+# `make test-sanitize`: the project built with AddressSanitizer and UndefinedBehaviorSanitizer
+# (-fsanitize=address,undefined -fno-sanitize-recover=all) into its own directory, then every
+# gtest, the in-process closed-loop flights (test_closed_loop), the CLI contract tests and the
+# flight rostest (simulator, flight and rate controllers, delta arm: all built that way) run
+# under it. Any finding fails the run; test/sanitize/lsan.supp lists, each with its reason, the
+# leak reports inside Debian's libraries that are suppressed.
+set -eo pipefail
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+build="${FLYAWARE_SANITIZE_BUILD:-$here/build-sanitize}"
+jobs="${JOBS:-$(nproc)}"
+flags="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer"
+export PATH=/usr/sbin:/usr/bin:/sbin:/bin
+
+mkdir -p "$build"
+cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPYTHON_EXECUTABLE=/usr/bin/python3 \
+  -DCATKIN_ENABLE_TESTING=ON -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
+  -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=address,undefined" > "$build/cmake.log" 2>&1 \
+  || { cat "$build/cmake.log"; exit 1; }
+
+gtests=(test_delta_kinematics test_inertia_model test_platform_params test_platform_yaml
+  test_rate_controller test_attitude_controller test_position_controller test_mixer
+  test_rate_augmentation test_robustness test_external_force_observer test_grasp_detector
+  test_mass_observer test_thrust_calibrator test_control_yaml test_hover_thrust_estimator
+  test_post_grasp_estimator test_grasp_mission test_onboard_yaml test_rate_loop
+  test_segmentation test_instance_segmentation test_real_frames test_prompt_grounding
+  test_physical_prior test_mask_client test_point_cloud test_box_fit test_detection test_cloud_io
+  test_simulator test_closed_loop test_presense_render test_tf_wait test_stamped_queue
+  test_log_throttle)
+nodes=(flyaware_cli flyaware_presense_eval mujoco_sim rate_controller flight_controller delta_arm
+  inertia_aggregator sim_hover_harness test_flight)
+make -C "$build" -j"$jobs" --no-print-directory "${gtests[@]}" "${nodes[@]}"
+
+export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:halt_on_error=1:detect_stack_use_after_return=1"
+export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+export LSAN_OPTIONS="suppressions=$here/test/sanitize/lsan.supp:print_suppressions=0"
+# Mesa unloads its DRI driver at eglTerminate; the driver's globals then leave the address space,
+# and what they pointed to (still reachable until then) reads as leaked, from "<unknown module>".
+# Preloading the driver keeps it mapped, so LeakSanitizer scans it as it does every other library.
+# (The sanitizer runtimes must come first in a preload list.)
+dri=/usr/lib/x86_64-linux-gnu/dri/swrast_dri.so
+preload="$(gcc -print-file-name=libasan.so) $(gcc -print-file-name=libubsan.so)"
+[[ -f "$dri" ]] && preload="$preload $dri"
+# The sanitized binaries the CLI tests run, wrapped so that the preload reaches them (not python).
+wrap="$build/wrap/devel/lib/flyaware"
+mkdir -p "$wrap"
+for b in flyaware_cli flyaware_presense_eval; do
+  printf '#!/usr/bin/env bash\nLD_PRELOAD="%s" exec "%s" "$@"\n' "$preload" "$build/devel/lib/flyaware/$b" > "$wrap/$b"
+  chmod +x "$wrap/$b"
+done
+failed=()
+for t in "${gtests[@]}"; do
+  if LD_PRELOAD="$preload" "$build/devel/lib/flyaware/$t" > "$build/$t.log" 2>&1; then
+    echo "ok      $t"
+  else
+    echo "FAILED  $t (see $build/$t.log)"; tail -30 "$build/$t.log"; failed+=("$t")
+  fi
+done
+if FLYAWARE_BUILD_DIR="$build/wrap" /usr/bin/nosetests3 "$here/test/cli/test_cli.py" > "$build/test_cli.log" 2>&1; then
+  echo "ok      test_cli.py (the CLI under the sanitizers)"
+else
+  echo "FAILED  test_cli.py"; tail -40 "$build/test_cli.log"; failed+=(test_cli.py)
+fi
+# The flight rostest with the sanitized nodes (the sanitize build's devel space first on the path):
+# it must pass, and no node may have logged a sanitizer report.
+export ROS_LOG_DIR="$build/ros_log"
+rm -rf "$ROS_LOG_DIR"
+if (source "$build/devel/setup.bash" && rostest --results-base-dir "$build/test_results" \
+      flyaware flight.test > "$build/rostest_flight.log" 2>&1) \
+    && ! grep -rlE "ERROR: (AddressSanitizer|LeakSanitizer)|runtime error:" "$ROS_LOG_DIR" "$build/rostest_flight.log"; then
+  echo "ok      rostest flight.test (simulator, flight and rate controllers, delta arm, aggregator)"
+else
+  echo "FAILED  rostest flight.test"; tail -40 "$build/rostest_flight.log"; failed+=(flight.test)
+fi
+if ((${#failed[@]})); then
+  echo "test-sanitize: ${#failed[@]} failed: ${failed[*]}"; exit 1
+fi
+echo "test-sanitize: clean (${#gtests[@]} gtests, the CLI tests, the flight rostest)"
