@@ -20,56 +20,62 @@ YAML::Node section(const std::string& name) {
   return root[name];
 }
 
-// Each key of a section against the code's default; every key checked must be in the file.
-void expectDefaults(const YAML::Node& s,
-                    const std::map<std::string, std::function<void(const YAML::Node&)>>& keys) {
-  for (const auto& [key, check] : keys) {
-    ASSERT_TRUE(s[key].IsDefined()) << "config/onboard.yaml lacks " << key;
-    SCOPED_TRACE(key);
-    check(s[key]);
-  }
+// The keys of a section whose value in the file differs from the code's default (or that the
+// file lacks), named; empty when every key agrees.
+std::string mismatches(const YAML::Node& s,
+                       const std::map<std::string, std::function<bool(const YAML::Node&)>>& keys) {
+  std::string out;
+  for (const auto& [key, equal] : keys)
+    if (!s[key].IsDefined() || !equal(s[key]))
+      out += key + " ";
+  return out;
 }
 
 auto number(double v) {
-  return [v](const YAML::Node& n) { EXPECT_EQ(n.as<double>(), v); };
+  return [v](const YAML::Node& n) { return n.as<double>() == v; };
 }
 auto flag(bool v) {
-  return [v](const YAML::Node& n) { EXPECT_EQ(n.as<bool>(), v); };
+  return [v](const YAML::Node& n) { return n.as<bool>() == v; };
 }
 template <typename V>
 auto vector(const V& v) {
   return [v](const YAML::Node& n) {
-    ASSERT_EQ(n.size(), static_cast<std::size_t>(v.size()));
+    if (n.size() != static_cast<std::size_t>(v.size()))
+      return false;
     for (int i = 0; i < v.size(); ++i)
-      EXPECT_EQ(n[i].as<double>(), v[i]);
+      if (n[i].as<double>() != v[i])
+        return false;
+    return true;
   };
 }
 
 TEST(OnboardYamlTest, TheEstimatorsDefaultsAreTheFiles) {
   const PostGraspEstimatorParams p;
-  expectDefaults(section("inertia_aggregator"),
-                 {{"grasp_threshold_n", number(p.grasp.grasp_threshold_n)},
-                  {"release_threshold_n", number(p.grasp.release_threshold_n)},
-                  {"grasp_hold_s", number(p.grasp.hold_time_s)},
-                  {"stale_after_s", number(p.stale_after_s)},
-                  {"dobm_gain", number(p.dobm_gain)},
-                  {"fuse_prior", flag(p.fuse_prior)},
-                  {"fusion_process_noise_kg2_s", number(p.fusion.process_noise_kg2_s)},
-                  {"fusion_hold_arm_speed_rad_s", number(p.fusion.hold_arm_speed_rad_s)},
-                  {"fusion_hold_settle_s", number(p.fusion.hold_settle_s)},
-                  {"adapt_mass", flag(p.adapt_mass)},
-                  {"use_object_estimate", flag(p.use_object_estimate)},
-                  {"no_prior_depth_m", number(p.no_prior_depth_m)},
-                  {"estimate_com_offset", flag(p.estimate_com_offset)},
-                  {"unload_on_release", flag(p.unload_on_release)},
-                  {"prior_at_attach", flag(p.prior_at_attach)},
-                  {"attach_timeout_s", number(p.attach_timeout_s)},
-                  {"unload_at_let_go", flag(p.unload_at_let_go)}});
+  EXPECT_EQ(mismatches(section("inertia_aggregator"),
+                       {{"grasp_threshold_n", number(p.grasp.grasp_threshold_n)},
+                        {"release_threshold_n", number(p.grasp.release_threshold_n)},
+                        {"grasp_hold_s", number(p.grasp.hold_time_s)},
+                        {"stale_after_s", number(p.stale_after_s)},
+                        {"dobm_gain", number(p.dobm_gain)},
+                        {"fuse_prior", flag(p.fuse_prior)},
+                        {"fusion_process_noise_kg2_s", number(p.fusion.process_noise_kg2_s)},
+                        {"fusion_hold_arm_speed_rad_s", number(p.fusion.hold_arm_speed_rad_s)},
+                        {"fusion_hold_settle_s", number(p.fusion.hold_settle_s)},
+                        {"adapt_mass", flag(p.adapt_mass)},
+                        {"use_object_estimate", flag(p.use_object_estimate)},
+                        {"no_prior_depth_m", number(p.no_prior_depth_m)},
+                        {"estimate_com_offset", flag(p.estimate_com_offset)},
+                        {"unload_on_release", flag(p.unload_on_release)},
+                        {"prior_at_attach", flag(p.prior_at_attach)},
+                        {"attach_timeout_s", number(p.attach_timeout_s)},
+                        {"unload_at_let_go", flag(p.unload_at_let_go)}}),
+            "");
 }
 
 TEST(OnboardYamlTest, TheMissionsDefaultsAreTheFiles) {
   const GraspMissionParams p;
-  expectDefaults(section("mission"), {{"presense_position", vector(p.presense_position_m)},
+  EXPECT_EQ(
+      mismatches(section("mission"), {{"presense_position", vector(p.presense_position_m)},
                                       {"place_position", vector(p.place_position_m)},
                                       {"takeoff_height_m", number(p.takeoff_height_m)},
                                       {"grasp_offset_m", vector(p.grasp_offset_m)},
@@ -90,7 +96,8 @@ TEST(OnboardYamlTest, TheMissionsDefaultsAreTheFiles) {
                                       {"phase_timeout_s", number(p.phase_timeout_s)},
                                       {"lockstep", flag(p.lockstep)},
                                       {"presense_wait_s", number(p.presense_wait_s)},
-                                      {"presense_timeout_s", number(p.presense_timeout_s)}});
+                                      {"presense_timeout_s", number(p.presense_timeout_s)}}),
+      "");
 }
 
 TEST(OnboardYamlTest, TheFilesValuesAreValid) {

@@ -133,8 +133,6 @@ class GraspMission {
   MissionStatusData status() const;
   /// The switch's state (empty: not commanded yet; in lockstep all start off).
   std::optional<bool> switchState(MissionSwitch s) const { return switches_[static_cast<int>(s)]; }
-  /// When the pre-sensing request went out [s].
-  double presenseRequestTime() const { return presense_request_t_; }
 
  private:
   struct Row {
