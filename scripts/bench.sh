@@ -1,10 +1,13 @@
 #!/usr/bin/env bash
 # `make bench`: benchmarks and experiments. Writes results/ (generated, not committed).
-# The issue's sizes (20 trials per object in Task 1, 16 per Table IV row) take hours on two cores:
+# The experiments of several runs run FLYAWARE_JOBS at a time through GNU parallel (default: the
+# number of cores; the same JSON as one at a time). The issue's sizes (20 trials per object in
+# Task 1, 16 per Table IV row) take hours on two cores:
 #   FLYAWARE_TRIALS=20 FLYAWARE_ABLATION_TRIALS=8 make bench
-# (or split a run over seed ranges and join them with scripts/merge_trials.py).
+# or on a cluster: scripts/experiment ... --slurm DIR (README, "Sweeps").
 set -eo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+jobs="${FLYAWARE_JOBS:-$(nproc)}"
 build="${FLYAWARE_BUILD_DIR:-$here/build}"
 results="$here/results"
 mkdir -p "$results"
@@ -59,13 +62,13 @@ echo "== system identification of G_m (Eq. 12) =="
 echo
 echo "== Table II hover benchmark (9 objects per controller) =="
 for c in px4 l1 dob iags; do
-  "$here/scripts/experiment" hover --controller "$c" > "$results/hover_$c.json"
+  "$here/scripts/experiment" hover --controller "$c" --jobs "$jobs" > "$results/hover_$c.json"
   /usr/bin/python3 -c "import json; d=json.load(open('$results/hover_$c.json')); print('%-5s pos RMSE %.4f max %.4f m, roll RMSE %.4f max %.4f rad' % ('$c', d['pos_rmse_m'], d['pos_max_m'], d['roll_rmse_rad'], d['roll_max_rad']))"
 done
 
 echo
 echo "== post-grasp adaptation (the eight objects, prior 10 % light) =="
-"$here/scripts/experiment" adaptation > "$results/adaptation.json"
+"$here/scripts/experiment" adaptation --jobs "$jobs" > "$results/adaptation.json"
 /usr/bin/python3 -c "import json; d=json.load(open('$results/adaptation.json')); print('final |m_t| error mean %.3f %%, |J_t| error max %.2f %%, convergence max %.2f s' % (100*d['final_mass_abs_mean'], 100*d['final_inertia_abs_max'], d['convergence_s_max']))"
 
 echo
@@ -94,13 +97,13 @@ echo "== the knowledge-base prior on real products (test/data/product_masses.csv
 
 echo
 echo "== Table III: inertia estimation through the grasp mission (the eight objects) =="
-"$here/scripts/experiment" inertia > "$results/inertia.json"
+"$here/scripts/experiment" inertia --jobs "$jobs" > "$results/inertia.json"
 /usr/bin/python3 -c "import json; d=json.load(open('$results/inertia.json')); print('final |m_t| error max %.3f %%, |J_t| max %.3f %%, CoM max %.2f mm, convergence max %.2f s after contact' % (100*d['final_mass_abs_max'], 100*d['final_inertia_abs_max'], 1000*d['final_com_error_m_max'], d['convergence_s_max']))"
 
 echo
 echo "== Task 1: pick and place (the eight objects, ${FLYAWARE_TRIALS:-1} trial(s) each, placed within +-${FLYAWARE_OBJECT_SPREAD:-0.1} m, PX4 and IAGS) =="
 for c in px4 iags; do
-  "$here/scripts/experiment" pick-place --controller "$c" --trials "${FLYAWARE_TRIALS:-1}" \
+  "$here/scripts/experiment" pick-place --controller "$c" --trials "${FLYAWARE_TRIALS:-1}" --jobs "$jobs" \
     --object-spread "${FLYAWARE_OBJECT_SPREAD:-0.1}" > "$results/pick_place_$c.json"
   /usr/bin/python3 -c "import json; d=json.load(open('$results/pick_place_$c.json')); print('%-5s success %.1f %% of %d, pos RMSE %.4f +- %.4f m' % ('$c', 100*d['success_rate'], d['trials_total'], d['pos_rmse_m_mean'], d['pos_rmse_m_std']))"
 done
@@ -113,6 +116,11 @@ done
   "PX4=$results/track_px4.json" "IAGS=$results/track_iags.json"
 
 echo
+echo "== experiment sweeps: Task 1 trials per hour, one at a time and through GNU parallel =="
+/usr/bin/python3 "$here/scripts/sweep_throughput.py" --jobs-list "1,$jobs" > "$results/sweep_throughput.json"
+/usr/bin/python3 -c "import json; d=json.load(open('$results/sweep_throughput.json')); print(', '.join('%d job(s): %.0f trials/h' % (r['jobs'], r['trials_per_hour']) for r in d['runs']) + ('; the same JSON' if d['same_json'] else '; DIFFERENT JSON'))"
+
+echo
 echo "== results/RESULTS.md =="
 /usr/bin/python3 "$here/scripts/make_results.py" "$results"
 echo "written"
@@ -120,7 +128,7 @@ echo "written"
 echo
 echo "== Task 2: gate with lateral wind (coffee can held, arm folded), PX4 and IAGS =="
 for c in px4 iags; do
-  "$here/scripts/experiment" gate-wind --controller "$c" > "$results/gate_wind_$c.json"
+  "$here/scripts/experiment" gate-wind --controller "$c" --jobs "$jobs" > "$results/gate_wind_$c.json"
   /usr/bin/python3 -c "import json; d=json.load(open('$results/gate_wind_$c.json')); print('%-5s pos %.4f m, vel %.4f m/s, att %.4f rad, rate %.4f rad/s, passed %s (clearance %.1f cm, contacts %s)' % ('$c', d['pos_rmse_m'], d['vel_rmse_m_s'], d['att_rmse_rad'], d['rate_rmse_rad_s'], d['passed_gate'], 100*d['gate_clearance_m'], d['gate_contacts'] or 'none'))"
 done
 /usr/bin/python3 "$here/scripts/make_results.py" "$results"
@@ -129,7 +137,7 @@ echo
 echo "== Table IV: ablation (coffee can and coke can, ${FLYAWARE_ABLATION_TRIALS:-2} randomly placed trials each) =="
 for b in px4 dob; do
   for v in pre+dobm pre dobm baseline; do
-    "$here/scripts/experiment" ablation --variant "$v" --base "$b" --trials "${FLYAWARE_ABLATION_TRIALS:-2}" > "$results/ablation_${b}_${v}.json"
+    "$here/scripts/experiment" ablation --variant "$v" --base "$b" --trials "${FLYAWARE_ABLATION_TRIALS:-2}" --jobs "$jobs" > "$results/ablation_${b}_${v}.json"
     /usr/bin/python3 -c "import json; d=json.load(open('$results/ablation_${b}_${v}.json')); print('%-4s %-9s pos %.4f max %.4f m, att %.4f max %.4f rad' % ('$b', '$v', d['pos_rmse_m'], d['pos_max_m'], d['att_rmse_rad'], d['att_max_rad']))"
   done
 done

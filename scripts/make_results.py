@@ -50,6 +50,7 @@ SECTIONS = (("## Pre-sensing", ("presense_eval.", "perception_bench.", "real_fra
             ("## Table IV", ("ablation_",)),
             ("## Simulator", ("sim_bench.",)),
             ("## Inner-loop latency", ("loop_latency_",)),
+            ("## Experiment sweeps", ("sweep_throughput.",)),
             ("## Reliability", ("fuzz.",)),
             ("## Plots", ("tracking_controllers.", "track_", "demo", "bode.")),
             ("## Core", ("core_bench.",)))
@@ -235,6 +236,21 @@ def latency(out, results):
     table(out, "| | median [us] | 99th percentile [us] | max [us] |\n|---|---:|---:|---:|", rows,
           "\nRatio manager / processes (the same run): median %.2f, 99th percentile %.2f.\n" % (
               n["median_us"] / p["median_us"], n["p99_us"] / p["p99_us"]))
+
+
+def sweeps(out, results):
+    """Trials per hour one at a time and through GNU parallel (scripts/sweep_throughput.py)."""
+    st = load(results, "sweep_throughput.json")
+    if not st:
+        return
+    out.append("## Experiment sweeps (this machine, %d cores)\n" % st["cores"])
+    out.append("`%s` run with `--jobs 1` and through GNU parallel with more jobs, one after the other in one "
+               "run (`scripts/sweep_throughput.py`); the JSON of every run was %s.\n" % (
+                   st["command"], "the same to the last bit" if st["same_json"] else "**not** the same"))
+    rows = ["| %d | %.1f | %.0f | %.2f |" % (r["jobs"], r["wall_s"], r["trials_per_hour"], r["speedup"])
+            for r in st["runs"]]
+    table(out, "| jobs | wall [s] for %d trials | trials per hour | speed-up over 1 job |\n|---:|---:|---:|---:|" % st["trials"],
+          rows, "")
 
 
 def reliability(out, results):
@@ -513,6 +529,7 @@ def main(results, keep=False):
     table4_section(out, results)
     simulator_section(out, results)
     latency(out, results)
+    sweeps(out, results)
     reliability(out, results)
     plots_section(out, results)
     core_section(out, results)

@@ -17,15 +17,15 @@ PACKAGES=(
   liburdf-dev
   ros-robot-state-publisher tf2-tools python3-geometry-msgs python3-sensor-msgs
   python3-visualization-msgs python3-tf2-msgs python3-std-srvs python3-nav-msgs
-  rviz librosbag-dev python3-rosbag topic-tools
+  rviz python3-rviz librosbag-dev python3-rosbag topic-tools
   # core libraries
   libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libcurl4-openssl-dev
   # perception
   libpcl-dev libpcl-conversions-dev libopencv-dev libcv-bridge-dev libimage-transport-dev
   # simulator and headless rendering
   libmujoco-dev libegl-dev libegl-mesa0 libosmesa6-dev libgl1-mesa-dri
-  # evaluation, plots and screenshots
-  python3-numpy python3-matplotlib python3-yaml xvfb xauth imagemagick
+  # evaluation, plots and screenshots; experiment sweeps (--jobs)
+  python3-numpy python3-matplotlib python3-yaml xvfb xauth imagemagick parallel
 )
 
 missing=()
