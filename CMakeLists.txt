@@ -262,6 +262,10 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_nosetests(test/ros/test_bad_config.py DEPENDENCIES inertia_aggregator mission
     rate_controller flight_controller delta_arm physical_prior_server presensing)
   catkin_add_nosetests(test/rviz/test_rviz_screenshot.py)
+  catkin_add_nosetests(test/rviz/test_rviz_mission.py DEPENDENCIES mujoco_sim rate_controller
+    flight_controller delta_arm inertia_aggregator presensing physical_prior_server mission)
+  catkin_add_nosetests(test/experiments/test_sweep.py DEPENDENCIES mujoco_sim rate_controller
+    flight_controller delta_arm inertia_aggregator presensing physical_prior_server mission)
   catkin_add_nosetests(test/experiments/test_results_scripts.py)
   catkin_add_nosetests(test/experiments/test_repeatable.py DEPENDENCIES mujoco_sim rate_controller
     flight_controller delta_arm inertia_aggregator presensing physical_prior_server mission)

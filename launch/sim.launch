@@ -40,5 +40,5 @@
 
   <node name="robot_state_publisher" pkg="robot_state_publisher" type="robot_state_publisher"/>
 
-  <node if="$(arg rviz)" name="rviz" pkg="rviz" type="rviz"/>
+  <node if="$(arg rviz)" name="rviz" pkg="rviz" type="rviz" args="-d $(find flyaware)/config/rviz/flyaware.rviz"/>
 </launch>

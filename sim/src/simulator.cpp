@@ -43,6 +43,11 @@ Eigen::Matrix3d parallelAxis(double m, const Eigen::Vector3d& d) {
   return m * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
 }
 
+float mat_or_geom_alpha(const mjModel* m, int g) {
+  const int mat = m->geom_matid[g];
+  return mat >= 0 ? m->mat_rgba[4 * mat + 3] : m->geom_rgba[4 * g + 3];
+}
+
 }  // namespace
 
 struct Simulator::Impl {
@@ -883,6 +888,47 @@ std::vector<std::string> Simulator::takeContacts() {
 
 const std::vector<ObjectInfo>& Simulator::objects() const {
   return impl_->objects;
+}
+
+std::vector<SceneGeom> Simulator::sceneGeoms() const {
+  const Impl& s = *impl_;
+  const mjModel* m = s.m;
+  auto geomOf = [&](int g) {
+    SceneGeom sg;
+    sg.name = s.geomName(g);
+    const mjtNum* size = m->geom_size + 3 * g;
+    if (m->geom_type[g] == mjGEOM_CYLINDER) {
+      sg.type = "cylinder";
+      sg.size_m = Eigen::Vector3d(2 * size[0], 2 * size[0], 2 * size[1]);
+    } else if (m->geom_type[g] == mjGEOM_SPHERE) {
+      sg.type = "sphere";
+      sg.size_m = Eigen::Vector3d::Constant(2 * size[0]);
+    } else {
+      sg.type = "box";
+      sg.size_m = 2.0 * vec3(size);
+    }
+    sg.position_m = vec3(s.d->geom_xpos + 3 * g);
+    sg.orientation = Eigen::Quaterniond(mat3(s.d->geom_xmat + 9 * g));
+    const int mat = m->geom_matid[g];
+    const float* rgba = mat >= 0 ? m->mat_rgba + 4 * mat : m->geom_rgba + 4 * g;
+    std::copy(rgba, rgba + 4, sg.rgba.begin());
+    return sg;
+  };
+  std::vector<SceneGeom> out;
+  for (int g = 0; g < m->ngeom; ++g) {
+    const int t = m->geom_type[g];
+    const bool shape = t == mjGEOM_BOX || t == mjGEOM_CYLINDER || t == mjGEOM_SPHERE;
+    const bool visible = (mat_or_geom_alpha(m, g) > 0.0f) && m->geom_group[g] < 3;
+    if (shape && visible && m->body_weldid[m->geom_bodyid[g]] == 0)
+      out.push_back(geomOf(g));
+  }
+  if (s.scenario_object >= 0) {
+    SceneGeom o = geomOf(s.object_geom[s.scenario_object]);
+    o.name = s.objects[s.scenario_object].name;
+    o.moves = true;
+    out.push_back(o);
+  }
+  return out;
 }
 
 std::string Simulator::renderBackend() const {

@@ -162,6 +162,35 @@ TEST(SimulatorTest, SuctionPicksAnObjectUpAndReleasesIt) {
   EXPECT_NEAR(after.system_mass_kg, platform().mass_kg, 1e-9);
 }
 
+TEST(SimulatorTest, SceneGeomsAreTheTablesAndTheObjectWhereTheyAre) {
+  SimConfig c = quietConfig("scene_table.xml");
+  c.object = "coffee_can";
+  c.object_position_m = Eigen::Vector3d(3.0, 0.0, 0.75);
+  auto sim = make(c);
+  ASSERT_TRUE(sim);
+  const std::vector<SceneGeom> geoms = sim->sceneGeoms();
+  // The two tables of scene_table.xml (their MJCF sizes and poses), then the can; not the
+  // floor plane, not the vehicle's or the arm's geoms.
+  ASSERT_EQ(geoms.size(), 3u);
+  EXPECT_EQ(geoms[0].name, "table_top");
+  EXPECT_EQ(geoms[0].type, "box");
+  EXPECT_TRUE(geoms[0].size_m.isApprox(Eigen::Vector3d(0.8, 0.8, 0.75)));
+  EXPECT_TRUE(geoms[0].position_m.isApprox(Eigen::Vector3d(3.0, 0.0, 0.375)));
+  EXPECT_FALSE(geoms[0].moves);
+  EXPECT_NEAR(geoms[0].rgba[0], 0.55f, 1e-6);  // table_mat's colour
+  EXPECT_EQ(geoms[1].name, "drop_table_top");
+  EXPECT_TRUE(geoms[1].position_m.isApprox(Eigen::Vector3d(8.0, 0.0, 0.375)));
+  const SceneGeom& can = geoms[2];
+  EXPECT_EQ(can.name, "coffee_can");
+  EXPECT_EQ(can.type, "cylinder");
+  EXPECT_TRUE(can.moves);
+  EXPECT_TRUE(can.size_m.isApprox(Eigen::Vector3d(0.085, 0.085, 0.12)));
+  EXPECT_NEAR(can.position_m.z(), 0.75 + 0.06, 1e-3);  // its centre, resting on the table
+  EXPECT_NEAR(can.position_m.x(), 3.0, 1e-3);
+  // The object's geom is where the ground truth says the object is.
+  EXPECT_TRUE(can.position_m.isApprox(sim->groundTruth().object_position_m, 1e-9));
+}
+
 TEST(SimulatorTest, DepthOfTheFloorIsExactAndPointsProjectThroughTheIntrinsics) {
   SimConfig c = quietConfig();
   c.camera.enabled = true;

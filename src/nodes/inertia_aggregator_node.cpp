@@ -51,6 +51,7 @@ class Aggregator {
     mass_pub_ = nh.advertise<MassEstimate>("mass_estimate", 20);
     inertia_pub_ = nh.advertise<SystemInertia>("system_inertia", 20);
     marker_pub_ = nh.advertise<visualization_msgs::Marker>("system_inertia/com_marker", 5);
+    text_pub_ = nh.advertise<visualization_msgs::Marker>("system_inertia/text_marker", 5);
     // In-situ c_T calibration runs only while on: by ~calibrate_thrust, or by the mission on
     // ~calibrate_thrust (std_msgs/Bool) or stamped on ~calibrate_thrust_command.
     calibrate_sub_ = pnh.subscribe<std_msgs::Bool>(
@@ -202,6 +203,8 @@ class Aggregator {
     inertia_pub_.publish(*last_inertia_);
     if (marker_pub_.getNumSubscribers() > 0)
       marker_pub_.publish(comMarker(*last_inertia_, out.system->loaded));
+    if (text_pub_.getNumSubscribers() > 0 && ++text_ticks_ % 20 == 0)  // 50 Hz of text is plenty
+      text_pub_.publish(textMarker("gain", "base_link", t, 0.45, gainText(*last_inertia_)));
   }
 
   PlatformParams platform_;
@@ -217,7 +220,8 @@ class Aggregator {
   StampedInput<sensor_msgs::JointState> joints_;
   MassEstimate last_mass_;
   std::optional<SystemInertia> last_inertia_;
-  ros::Publisher mass_pub_, inertia_pub_, marker_pub_;
+  ros::Publisher mass_pub_, inertia_pub_, marker_pub_, text_pub_;
+  std::uint64_t text_ticks_ = 0;
   ros::Subscriber object_sub_, odom_sub_, calibrate_sub_, calibrate_cmd_sub_, attach_cmd_sub_;
 };
 

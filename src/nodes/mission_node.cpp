@@ -65,6 +65,7 @@ class MissionNode {
     switch_pubs_[2] = nh.advertise<SwitchCommand>("inertia_aggregator/attach_command", 50, true);
     status_pub_ = nh.advertise<MissionStatus>("mission/status", 100, true);
     path_pub_ = nh.advertise<nav_msgs::Path>("mission/path", 2, true);
+    text_pub_ = nh.advertise<visualization_msgs::Marker>("mission/status_marker", 2, true);
     // The aggregator's estimates and the joint states on a queue of their own, read by stamp.
     mass_.subscribe(nh, "mass_estimate", 50, &input_queue_);
     joints_.subscribe(nh, "joint_states", 20, &input_queue_, 50);
@@ -202,7 +203,10 @@ class MissionNode {
     setpoint_pub_.publish(last_sp_);
     if (++ticks_ % 10 != 0)
       return;
-    status_pub_.publish(toMissionStatusMsg(mission_.status()));
+    const MissionStatus st = toMissionStatusMsg(mission_.status());
+    status_pub_.publish(st);
+    if (text_pub_.getNumSubscribers() > 0)
+      text_pub_.publish(textMarker("mission", "base_link", t, 0.6, phaseText(st)));
     geometry_msgs::PoseStamped ps;  // the flown trajectory, for rviz
     ps.header = last_sp_.header;
     ps.pose.position = toPointMsg(last_p_);
@@ -232,7 +236,7 @@ class MissionNode {
   nav_msgs::Path path_;
   tf2_ros::Buffer tf_;
   tf2_ros::TransformListener tf_listener_;
-  ros::Publisher setpoint_pub_, status_pub_, path_pub_, switch_pubs_[3];
+  ros::Publisher setpoint_pub_, status_pub_, path_pub_, text_pub_, switch_pubs_[3];
   ros::Subscriber odom_sub_, start_sub_;
 };
 

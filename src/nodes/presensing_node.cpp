@@ -205,12 +205,13 @@ class PresensingNode {
              prompt.c_str(), out.label.c_str(), out.confidence, out.shape.c_str(), out.size.x,
              out.size.y, out.size.z, out.mass_kg, out.prior_source.c_str(), r.latency_ms);
     static_tf_.sendTransform(objectTransform(r, out.header, T_wc, world_frame_));
+    last_T_wc_ = T_wc;
     return out;
   }
 
   void publish(const ObjectEstimate& e) {
     estimate_pub_.publish(e);
-    marker_pub_.publish(objectMarkers(e));
+    marker_pub_.publish(objectMarkers(e, last_T_wc_, world_frame_));
   }
 
   static constexpr std::uint32_t kFrameHistory = 30;  // 1 s at the D435i's 30 Hz
@@ -218,6 +219,7 @@ class PresensingNode {
   perception::PresenseParams params_;
   perception::PhysicalPriorEstimator local_;
   std::string world_frame_ = "world";
+  std::optional<Eigen::Isometry3d> last_T_wc_;  // world <- camera of the last found estimate
   std::string prior_service_ = "estimate_physical_prior";
   std::string auto_prompt_;
   std::atomic<bool> auto_done_{false};

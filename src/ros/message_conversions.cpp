@@ -1,5 +1,7 @@
 #include "flyaware/ros/message_conversions.h"
 
+#include <cstdio>
+
 #include "flyaware/ros/conversions.h"
 
 namespace flyaware {
@@ -47,12 +49,40 @@ visualization_msgs::Marker comMarker(const SystemInertia& si, bool loaded) {
   mk.action = visualization_msgs::Marker::ADD;
   mk.pose.position = si.com_m;
   mk.pose.orientation.w = 1.0;
-  mk.scale.x = mk.scale.y = mk.scale.z = 0.03;
+  mk.scale.x = mk.scale.y = mk.scale.z = 0.1;
   mk.color.r = loaded ? 1.0f : 0.2f;
   mk.color.g = loaded ? 0.3f : 0.8f;
   mk.color.b = 0.2f;
   mk.color.a = 0.9f;
   return mk;
+}
+
+visualization_msgs::Marker textMarker(const std::string& ns, const std::string& frame,
+                                      const ros::Time& stamp, double height_m,
+                                      const std::string& text) {
+  visualization_msgs::Marker mk;
+  mk.header.stamp = stamp;
+  mk.header.frame_id = frame;
+  mk.ns = ns;
+  mk.type = visualization_msgs::Marker::TEXT_VIEW_FACING;
+  mk.action = visualization_msgs::Marker::ADD;
+  mk.pose.position.z = height_m;
+  mk.pose.orientation.w = 1.0;
+  mk.scale.z = 0.08;
+  mk.color.r = mk.color.g = mk.color.b = mk.color.a = 1.0f;
+  mk.text = text;
+  return mk;
+}
+
+std::string gainText(const SystemInertia& si) {
+  char text[96];
+  std::snprintf(text, sizeof(text), "K_k %.2f %.2f %.2f, m_t %.2f kg", si.K_k_diag.x, si.K_k_diag.y,
+                si.K_k_diag.z, si.mass_kg);
+  return text;
+}
+
+std::string phaseText(const MissionStatus& st) {
+  return st.reason.empty() ? st.phase : st.phase + " (" + st.reason + ")";
 }
 
 GraspState graspStateOf(const MassEstimate& m) {

@@ -1,7 +1,10 @@
 #include "flyaware/ros/perception_conversions.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+
+#include "flyaware/ros/conversions.h"
 
 namespace flyaware {
 
@@ -156,7 +159,9 @@ void setColor(visualization_msgs::Marker* m, float r, float g, float b, float a)
 
 }  // namespace
 
-visualization_msgs::MarkerArray objectMarkers(const ObjectEstimate& e) {
+visualization_msgs::MarkerArray objectMarkers(const ObjectEstimate& e,
+                                              const std::optional<Eigen::Isometry3d>& T_wc,
+                                              const std::string& world_frame) {
   visualization_msgs::MarkerArray arr;
   visualization_msgs::Marker clear;
   clear.action = visualization_msgs::Marker::DELETEALL;
@@ -170,25 +175,38 @@ visualization_msgs::MarkerArray objectMarkers(const ObjectEstimate& e) {
              : e.shape == "sphere" ? visualization_msgs::Marker::SPHERE
                                    : visualization_msgs::Marker::CUBE;
   box.pose = e.pose;
+  // "Up" for the label: world z, or in the optical frame (z ahead, y down) -y.
+  Eigen::Vector3d up = -Eigen::Vector3d::UnitY();
+  if (T_wc) {
+    box.header.frame_id = world_frame;
+    Eigen::Isometry3d T_co = Eigen::Isometry3d::Identity();
+    T_co.translation() = toEigen(e.pose.position);
+    T_co.linear() = toEigen(e.pose.orientation).normalized().toRotationMatrix();
+    box.pose = toPoseMsg(*T_wc * T_co);
+    up = Eigen::Vector3d::UnitZ();
+  }
   box.scale = e.size;
-  setColor(&box, 0.1f, 0.8f, 0.3f, 0.5f);
+  setColor(&box, 0.1f, 0.8f, 0.3f, 0.6f);
   arr.markers.push_back(box);
   visualization_msgs::Marker com = box;
   com.ns = "object_com";
   com.type = visualization_msgs::Marker::SPHERE;
-  com.scale.x = com.scale.y = com.scale.z = 0.02;
+  com.scale.x = com.scale.y = com.scale.z = 0.04;
   setColor(&com, 1.0f, 0.2f, 0.2f, 1.0f);
   arr.markers.push_back(com);
   visualization_msgs::Marker label = box;
   label.ns = "object_label";
   label.type = visualization_msgs::Marker::TEXT_VIEW_FACING;
-  label.pose.position.y -= 0.5 * e.size.z + 0.05;  // above it (optical y is down)
+  const double half = 0.5 * std::max({e.size.x, e.size.y, e.size.z});
+  label.pose.position = toPointMsg(toEigen(box.pose.position) + (half + 0.08) * up);
+  label.pose.orientation = geometry_msgs::Quaternion();
+  label.pose.orientation.w = 1.0;
   label.scale.x = label.scale.y = 0.0;
-  label.scale.z = 0.04;
+  label.scale.z = 0.08;
   setColor(&label, 1.0f, 1.0f, 1.0f, 1.0f);
   char text[160];
-  std::snprintf(text, sizeof(text), "%s %.0f g (%s)", e.label.c_str(), 1000.0 * e.mass_kg,
-                e.prior_source.c_str());
+  std::snprintf(text, sizeof(text), "%s %s %.0f g (%s)", e.label.c_str(), e.shape.c_str(),
+                1000.0 * e.mass_kg, e.prior_source.c_str());
   label.text = text;
   arr.markers.push_back(label);
   return arr;

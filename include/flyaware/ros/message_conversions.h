@@ -4,6 +4,8 @@
 
 #include <visualization_msgs/Marker.h>
 
+#include <string>
+
 #include "flyaware/MassEstimate.h"
 #include "flyaware/MissionStatus.h"
 #include "flyaware/SwitchCommand.h"
@@ -23,6 +25,17 @@ SystemInertia toSystemInertiaMsg(const PostGraspOutput::System& sys, const ros::
 
 /// The system CoM c_t as an rviz sphere in the manipulator frame (red when loaded).
 visualization_msgs::Marker comMarker(const SystemInertia& si, bool loaded);
+
+/// rviz text `height_m` above the origin of `frame` (TEXT_VIEW_FACING, 8 cm letters, white).
+visualization_msgs::Marker textMarker(const std::string& ns, const std::string& frame,
+                                      const ros::Time& stamp, double height_m,
+                                      const std::string& text);
+
+/// "K_k 1.21 1.22 1.05, m_t 2.41 kg" for the text over the vehicle.
+std::string gainText(const SystemInertia& si);
+
+/// "phase (reason)" of the mission's status, for the text over the vehicle.
+std::string phaseText(const MissionStatus& st);
 
 /// A MassEstimate's grasp state as the core's (GRASPED covers the release's persistence).
 GraspState graspStateOf(const MassEstimate& m);

@@ -50,8 +50,12 @@ geometry_msgs::TransformStamped objectTransform(const perception::ObjectEstimate
                                                 const std::optional<Eigen::Isometry3d>& T_wc,
                                                 const std::string& world_frame);
 
-/// The box (or cylinder, sphere), its CoM and a label "name mass (source)" for rviz, after a
-/// DELETEALL; only the DELETEALL when nothing was found.
-visualization_msgs::MarkerArray objectMarkers(const ObjectEstimate& e);
+/// The box (or cylinder, sphere), its CoM and a label "name mass (source)" above it for rviz,
+/// after a DELETEALL; only the DELETEALL when nothing was found. In world_frame when T_wc
+/// (world <- the estimate's camera frame) is known, so that the box stays where the object was
+/// seen while the camera moves on; else in the camera frame.
+visualization_msgs::MarkerArray objectMarkers(const ObjectEstimate& e,
+                                              const std::optional<Eigen::Isometry3d>& T_wc = {},
+                                              const std::string& world_frame = "world");
 
 }  // namespace flyaware

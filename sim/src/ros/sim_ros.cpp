@@ -2,6 +2,8 @@
 
 #include <geometry_msgs/PoseStamped.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 
 #include "flyaware/SimStatus.h"
@@ -150,6 +152,33 @@ SimTopics::SimTopics(ros::NodeHandle& nh, double vehicle_mass_kg)
   gt_inertia_pub_ = nh.advertise<SystemInertia>("ground_truth/system_inertia", 20);
   gt_object_pub_ = nh.advertise<geometry_msgs::PoseStamped>("ground_truth/object_pose", 20);
   status_pub_ = nh.advertise<SimStatus>("sim/status", 20);
+  scene_pub_ = nh.advertise<visualization_msgs::MarkerArray>("sim/scene_markers", 1, true);
+}
+
+visualization_msgs::MarkerArray toSceneMarkers(const std::vector<SceneGeom>& geoms,
+                                               const ros::Time& stamp) {
+  visualization_msgs::MarkerArray arr;
+  int id = 0;
+  for (const SceneGeom& g : geoms) {
+    visualization_msgs::Marker mk;
+    mk.header.stamp = stamp;
+    mk.header.frame_id = "world";
+    mk.ns = g.moves ? "scene_object" : "scene";
+    mk.id = id++;
+    mk.type = g.type == "cylinder" ? visualization_msgs::Marker::CYLINDER
+              : g.type == "sphere" ? visualization_msgs::Marker::SPHERE
+                                   : visualization_msgs::Marker::CUBE;
+    mk.action = visualization_msgs::Marker::ADD;
+    mk.pose.position = toPointMsg(g.position_m);
+    mk.pose.orientation = toQuaternionMsg(g.orientation);
+    mk.scale = toVector3Msg(g.size_m);
+    mk.color.r = g.rgba[0];
+    mk.color.g = g.rgba[1];
+    mk.color.b = g.rgba[2];
+    mk.color.a = g.rgba[3];
+    arr.markers.push_back(mk);
+  }
+  return arr;
 }
 
 void SimTopics::publishTick(Simulator& sim, const ros::Time& stamp, const Status& status,
@@ -193,6 +222,10 @@ void SimTopics::publishTick(Simulator& sim, const ros::Time& stamp, const Status
     st.vehicle_contacts = sim.takeContacts();
     status_pub_.publish(st);
   }
+  const auto scene_ticks =
+      static_cast<std::uint64_t>(std::max(1.0, std::round(0.1 / sim.tickPeriod())));
+  if (sim.tick() % scene_ticks == 0 && (scene_pub_.getNumSubscribers() > 0 || sim.tick() == 0))
+    scene_pub_.publish(toSceneMarkers(sim.sceneGeoms(), stamp));
   if (sim.mocapDue()) {
     const MocapSample m = sim.mocap();
     last_mocap_ =

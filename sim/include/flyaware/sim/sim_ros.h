@@ -11,6 +11,7 @@
 #include <sensor_msgs/Imu.h>
 #include <sensor_msgs/JointState.h>
 #include <tf2_ros/transform_broadcaster.h>
+#include <visualization_msgs/MarkerArray.h>
 
 #include <cstdint>
 
@@ -43,6 +44,11 @@ nav_msgs::Odometry toOdometryMsg(const Eigen::Vector3d& p, const Eigen::Quaterni
 SystemInertia toGroundTruthInertiaMsg(const GroundTruth& g, double vehicle_mass_kg,
                                       const ros::Time& stamp);
 
+/// The scene's geoms as markers in the world frame (namespace "scene", the scenario object in
+/// "scene_object"), for rviz.
+visualization_msgs::MarkerArray toSceneMarkers(const std::vector<SceneGeom>& geoms,
+                                               const ros::Time& stamp);
+
 /// A rendered frame as realsense2_camera publishes it: camera info, rgb8 colour and 16UC1
 /// aligned depth in millimetres (0 = no return), in camera_color_optical_frame.
 struct CameraMsgs {
@@ -64,7 +70,8 @@ class SimTopics {
     std::uint32_t lockstep_timeouts = 0;
   };
 
-  /// The tick's data: /clock, ESC, at 100 Hz the joint states, ground truth and status, the
+  /// The tick's data: /clock, ESC, at 100 Hz the joint states, ground truth and status, at
+  /// 10 Hz the scene markers (latched: the tables, the gate, the object where it is now), the
   /// motion capture and camera when due, and the IMU sample last (controllers answer the IMU,
   /// so the tick's data has been sent before they act). The camera frame renders on `renderer`
   /// only while someone listens (else its noise draw is taken and the render saved).
@@ -79,7 +86,7 @@ class SimTopics {
   double vehicle_mass_kg_;
   ros::Publisher clock_pub_, imu_pub_, esc_pub_, joint_pub_, mocap_pub_, color_pub_,
       color_info_pub_, depth_pub_, depth_info_pub_, gt_odom_pub_, gt_inertia_pub_, gt_object_pub_,
-      status_pub_;
+      status_pub_, scene_pub_;
   tf2_ros::TransformBroadcaster tf_;
   rosgraph_msgs::Clock last_clock_;
   sensor_msgs::Imu last_imu_;

@@ -84,6 +84,18 @@ struct ObjectInfo {
   Eigen::Vector3d size_m = Eigen::Vector3d::Zero();         ///< l, w, h (cylinder: d, d, h)
 };
 
+/// A visible geom of the scene around the vehicle (tables, gate, the scenario object), for a
+/// viewer: its world pose now.
+struct SceneGeom {
+  std::string name;                                      ///< the geom's, or its body's
+  std::string type;                                      ///< "box", "cylinder", "sphere"
+  Eigen::Vector3d size_m = Eigen::Vector3d::Zero();      ///< full extents (cylinder: d, d, h)
+  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();  ///< world
+  Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();  ///< world <- geom
+  std::array<float, 4> rgba{{0.5f, 0.5f, 0.5f, 1.0f}};
+  bool moves = false;  ///< the scenario object (its pose changes), not a static part
+};
+
 /// MuJoCo simulation of the vehicle, its arm, suction gripper and sensors.
 class Simulator {
  public:
@@ -150,6 +162,9 @@ class Simulator {
   /// "body:<body name>".
   std::vector<std::string> takeContacts();
   const std::vector<ObjectInfo>& objects() const;
+  /// The static scene's visible box, cylinder and sphere geoms (not the floor plane, not the
+  /// vehicle), then the scenario object's, each at its pose now.
+  std::vector<SceneGeom> sceneGeoms() const;
   /// The renderer in use: "egl", "osmesa" or "none".
   std::string renderBackend() const;
 
