@@ -23,6 +23,19 @@ rate:
   # 2 * 0.0849 m * 11.34 N for roll/pitch and 2 * 0.016 m * 11.34 N for yaw.
   torque_scale_nm: [1.93, 1.93, 0.36]
   dgyro_cutoff_hz: 30.0
+  gyro_rate_hz: 1000.0     # the IMU's sample rate: alpha of the px4 derivative filter
+  # How K_k enters (Eq. 11): paper, the whole PID with its stored integral times K_k; px4_param,
+  # K_k times P, I and D as PX4's MC_*RATE_K (new integral increments only, limit on the
+  # scaled integral).
+  iags_form: paper
+  # PX4 v1.14's own handling where ours differs (test_rate_controller checks it against
+  # test/data/px4_rate_reference.csv): dt hold | px4_clamp (0.125-20 ms); NaN hold (all axes) |
+  # px4_per_axis (the axis 0); derivative per_dt (alpha from each dt) | px4 (alpha from
+  # gyro_rate_hz); startup skip_first | px4_zero (the first sample differentiated against 0).
+  dt_handling: hold
+  nan_handling: hold
+  derivative: per_dt
+  startup: skip_first
 mixer:                      # the simulated airframe (config/sim.yaml motor section)
   arm_xy_m: 0.0849
   torque_coefficient: 2.9074e-8   # (c_T is the vehicle's: platform.yaml)

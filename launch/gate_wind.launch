@@ -7,6 +7,7 @@
   <arg name="integral_mass_handover" default=""/>         <!-- true/false: override control.yaml's position.integral_mass_handover -->
   <arg name="integral_handover_min_step_kg" default=""/>  <!-- [kg]: override control.yaml's position.integral_handover_min_step_kg -->
   <arg name="rate_feedforward" default=""/>               <!-- true/false: override control.yaml's position.rate_feedforward -->
+  <arg name="iags_form" default=""/>                      <!-- paper/px4_param: override control.yaml's rate.iags_form -->
   <arg name="object" default="coffee_can"/>
   <arg name="seed" default="1"/>
   <arg name="nodelets" default="false"/>  <!-- the onboard nodes as nodelets in one manager -->
@@ -50,6 +51,7 @@
     <arg name="lockstep" value="true"/>                   <!-- gate_probe answers every odometry sample -->
     <arg name="mode" value="$(arg mode)"/>
     <arg name="rate_feedforward" value="$(arg rate_feedforward)"/>
+    <arg name="iags_form" value="$(arg iags_form)"/>
     <arg name="integral_mass_handover" value="$(arg integral_mass_handover)"/>
     <arg name="integral_handover_min_step_kg" value="$(arg integral_handover_min_step_kg)"/>
     <arg name="hold_position" value="[0.0, 0.0, $(arg fly_height)]"/>

@@ -25,6 +25,7 @@
   <arg name="integral_mass_handover" default=""/>         <!-- true/false: override control.yaml's position.integral_mass_handover -->
   <arg name="integral_handover_min_step_kg" default=""/>  <!-- [kg]: override control.yaml's position.integral_handover_min_step_kg -->
   <arg name="rate_feedforward" default=""/>               <!-- true/false: override control.yaml's position.rate_feedforward -->
+  <arg name="iags_form" default=""/>                      <!-- paper/px4_param: override control.yaml's rate.iags_form -->
   <arg name="use_object_estimate" default="true"/>
   <arg name="object_offset" default="[0.0, 0.0]"/>         <!-- move the object on its table [m] -->
   <arg name="thrust_coefficient" default=""/>             <!-- the aggregator's starting c_T; empty: platform.yaml's -->
@@ -66,6 +67,7 @@
     <arg name="adapt_mass" value="$(arg adapt_mass)"/>
     <arg name="hover_thrust_estimator" value="$(arg hover_thrust_estimator)"/>
     <arg name="rate_feedforward" value="$(arg rate_feedforward)"/>
+    <arg name="iags_form" value="$(arg iags_form)"/>
     <arg name="integral_mass_handover" value="$(arg integral_mass_handover)"/>
     <arg name="integral_handover_min_step_kg" value="$(arg integral_handover_min_step_kg)"/>
     <arg name="prior_at_attach" value="$(arg prior_at_attach)"/>

@@ -16,6 +16,7 @@
   <arg name="integral_mass_handover" default=""/>
   <arg name="integral_handover_min_step_kg" default=""/>
   <arg name="rate_feedforward" default=""/>
+  <arg name="iags_form" default=""/>                      <!-- paper/px4_param: override control.yaml's rate.iags_form -->
   <include file="$(find flyaware)/launch/sim.launch">
     <arg name="scene" value="scene_hover.xml"/>
     <arg name="object" value="$(arg object)"/>
@@ -36,6 +37,7 @@
     <arg name="integral_mass_handover" value="$(arg integral_mass_handover)"/>
     <arg name="integral_handover_min_step_kg" value="$(arg integral_handover_min_step_kg)"/>
     <arg name="rate_feedforward" value="$(arg rate_feedforward)"/>
+    <arg name="iags_form" value="$(arg iags_form)"/>
     <arg name="arm_start_time" value="6.0"/>
     <arg name="prior_mass" value="$(arg prior_mass)"/>
     <arg name="prior_size" value="$(arg prior_size)"/>

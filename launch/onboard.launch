@@ -44,6 +44,7 @@
   <arg name="integral_mass_handover" default=""/>          <!-- true/false: a mass step takes the weight it explains out of the position loop's z integral (empty: control.yaml) -->
   <arg name="integral_handover_min_step_kg" default=""/>   <!-- [kg]: hand over only once the believed mass moved this far (empty: control.yaml) -->
   <arg name="rate_feedforward" default=""/>                <!-- true/false: the position loop's body-rate feed-forward from the reference jerk (empty: control.yaml's position.rate_feedforward) -->
+  <arg name="iags_form" default=""/>                       <!-- paper/px4_param: how K_k enters the rate PID (empty: control.yaml's rate.iags_form) -->
   <arg name="hover_thrust_estimator" default="false"/>     <!-- true: the position loop's mass from a PX4-style hover-thrust estimate (Table IV "Baseline") -->
   <arg name="adapt_mass" default="true"/>                 <!-- false: keep the pre-sensed prior (Table IV "Pre only") -->
   <arg name="use_object_estimate" default="true"/>        <!-- false: no pre-sensed prior (Table IV "DOBm only") -->
@@ -80,6 +81,7 @@
     <param name="platform_file" value="$(arg platform_file)"/>
     <param name="control_file" value="$(arg control_file)"/>
     <param name="mode" value="$(arg mode)"/>
+    <param if="$(eval arg('iags_form') != '')" name="iags_form" value="$(arg iags_form)"/>
     <param name="inertia_topic" value="$(arg inertia_topic)"/>
     <param name="wait_for_inertia" value="true"/>
     <param name="target_timeout_s" value="$(arg input_timeout)"/>

@@ -3,7 +3,9 @@
 #include <yaml-cpp/yaml.h>
 
 #include <fstream>
+#include <initializer_list>
 #include <sstream>
+#include <utility>
 
 #include "yaml_fields.h"
 
@@ -44,6 +46,31 @@ const char* rateModeName(RateMode mode) {
   return "px4";
 }
 
+namespace {
+
+// An optional key whose value is one of `names` (default: *out as it is).
+template <typename E>
+void choice(YamlFields& f, const std::string& key,
+            std::initializer_list<std::pair<const char*, E>> names, E* out) {
+  std::string name;
+  for (const auto& [n, v] : names)
+    if (v == *out)
+      name = n;
+  if (!f.text(key, false, &name))
+    return;
+  std::string all;
+  for (const auto& [n, v] : names) {
+    if (name == n) {
+      *out = v;
+      return;
+    }
+    all += (all.empty() ? "" : " or ") + std::string(n);
+  }
+  f.fail(key, "unknown value '" + name + "' (" + all + ")");
+}
+
+}  // namespace
+
 std::string defaultControlFile() {
   return std::string(FLYAWARE_SOURCE_DIR) + "/config/control.yaml";
 }
@@ -76,6 +103,20 @@ Result<ControlParams> parseControlYaml(const std::string& text, const std::strin
   f.vector3("rate.integrator_limit", false, &c.rate.integrator_limit);
   f.vector3("rate.torque_scale_nm", false, &c.rate.torque_scale_nm);
   f.number("rate.dgyro_cutoff_hz", false, &c.rate.dgyro_cutoff_hz);
+  f.number("rate.gyro_rate_hz", false, &c.rate.gyro_rate_hz);
+  // The rate loop's options: the name in control.yaml for each value, the first the default.
+  choice(f, "rate.iags_form", {{"paper", IagsForm::kPaper}, {"px4_param", IagsForm::kPx4Param}},
+         &c.rate.iags_form);
+  choice(f, "rate.dt_handling", {{"hold", DtHandling::kHold}, {"px4_clamp", DtHandling::kPx4Clamp}},
+         &c.rate.dt_handling);
+  choice(f, "rate.nan_handling",
+         {{"hold", NanHandling::kHold}, {"px4_per_axis", NanHandling::kPx4PerAxis}},
+         &c.rate.nan_handling);
+  choice(f, "rate.derivative",
+         {{"per_dt", DerivativeFilter::kPerDt}, {"px4", DerivativeFilter::kPx4}},
+         &c.rate.derivative);
+  choice(f, "rate.startup", {{"skip_first", Startup::kSkipFirst}, {"px4_zero", Startup::kPx4Zero}},
+         &c.rate.startup);
   f.number("mixer.arm_xy_m", false, &c.mixer.arm_xy_m);
   if (root["mixer"] && root["mixer"].IsMap() && root["mixer"]["thrust_coefficient"])
     f.fail("mixer.thrust_coefficient",

@@ -37,6 +37,17 @@ Result<ControlParams> loadControlFromRos(const ros::NodeHandle& pnh,
                        "parameter '" + pnh.resolveName("mode") + "': " + m.error().message);
     params.mode = *m;
   }
+  std::string form;
+  if (pnh.getParam("iags_form", form)) {  // rate.iags_form for one run
+    if (form == "paper")
+      params.rate.iags_form = IagsForm::kPaper;
+    else if (form == "px4_param")
+      params.rate.iags_form = IagsForm::kPx4Param;
+    else
+      return makeError(ErrorCode::kInvalidArgument, "parameter '" + pnh.resolveName("iags_form") +
+                                                        "': unknown value '" + form +
+                                                        "' (paper or px4_param)");
+  }
   // The position loop's body-rate feed-forward (position.rate_feedforward) for one run.
   pnh.param("rate_feedforward", params.position.rate_feedforward, params.position.rate_feedforward);
   pnh.param("integral_mass_handover", params.position.integral_mass_handover,

@@ -33,6 +33,32 @@ TEST(ControlYamlTest, ValuesAreReadAndErrorsNameTheKey) {
   EXPECT_FALSE(loadControlFile("/nonexistent/control.yaml", {}).ok());
 }
 
+TEST(ControlYamlTest, RateLoopOptionsAreReadAndAnUnknownValueNamesTheKey) {
+  Result<ControlParams> shipped =
+      loadControlFile(std::string(FLYAWARE_SOURCE_DIR) + "/config/control.yaml", PlatformParams{});
+  ASSERT_TRUE(shipped.ok()) << shipped.error().message;
+  EXPECT_EQ(shipped->rate.iags_form, IagsForm::kPaper);
+  EXPECT_EQ(shipped->rate.dt_handling, DtHandling::kHold);
+  Result<ControlParams> c = parseControlYaml(
+      "rate: {iags_form: px4_param, dt_handling: px4_clamp, nan_handling: px4_per_axis,\n"
+      "       derivative: px4, startup: px4_zero, gyro_rate_hz: 400}\n",
+      "c.yaml", PlatformParams{});
+  ASSERT_TRUE(c.ok()) << c.error().message;
+  EXPECT_EQ(c->rate.iags_form, IagsForm::kPx4Param);
+  EXPECT_EQ(c->rate.dt_handling, DtHandling::kPx4Clamp);
+  EXPECT_EQ(c->rate.nan_handling, NanHandling::kPx4PerAxis);
+  EXPECT_EQ(c->rate.derivative, DerivativeFilter::kPx4);
+  EXPECT_EQ(c->rate.startup, Startup::kPx4Zero);
+  EXPECT_DOUBLE_EQ(c->rate.gyro_rate_hz, 400.0);
+  const std::string e = parseControlYaml("rate: {iags_form: px4}\n", "c.yaml", {}).error().message;
+  EXPECT_NE(e.find("'rate.iags_form'"), std::string::npos) << e;
+  EXPECT_NE(e.find("paper or px4_param"), std::string::npos) << e;
+  EXPECT_NE(parseControlYaml("rate: {gyro_rate_hz: 0}\n", "c.yaml", {})
+                .error()
+                .message.find("gyro_rate_hz"),
+            std::string::npos);
+}
+
 TEST(ControlYamlTest, TheMixersThrustCoefficientIsThePlatforms) {
   PlatformParams platform;
   platform.thrust_coefficient = 2.0e-6;

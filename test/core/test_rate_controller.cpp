@@ -2,8 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <limits>
+#include <sstream>
+#include <string>
+#include <vector>
 
 namespace flyaware {
 namespace {
@@ -142,6 +147,111 @@ TEST(RateControllerTest, ParamsValidateNamesTheField) {
   p = RateControlParams();
   p.max_dt_s = 0.0;
   EXPECT_NE(p.validate().find("max_dt_s"), std::string::npos);
+}
+
+// PX4 v1.14's rate loop, computed in float32 from its published algorithm by
+// test/data/px4_rate_reference.py (its docstring gives each step): 2000 samples at 1 kHz with
+// dt jitter, two late and two early samples, NaN gyro samples on pitch, a NaN roll setpoint, a
+// landed start, an integral driven into its limit and two steps of K (MC_*RATE_K).
+TEST(RateControllerTest, Px4SemanticsMatchThePx4Reference) {
+  std::ifstream in(std::string(FLYAWARE_SOURCE_DIR) + "/test/data/px4_rate_reference.csv");
+  ASSERT_TRUE(in.good());
+  RateControlParams p;
+  p.torque_scale_nm = Eigen::Vector3d::Ones();  // compare normalized torque
+  p.iags_form = IagsForm::kPx4Param;
+  p.usePx4Semantics();
+  p.gyro_rate_hz = 1000.0;
+  RateController ctl(p);
+  std::string line;
+  std::getline(in, line);  // the comment
+  std::getline(in, line);  // the header
+  int rows = 0, zeroed = 0;
+  double worst = 0.0;
+  while (std::getline(in, line)) {
+    std::vector<double> v;
+    std::stringstream cells(line);
+    for (std::string cell; std::getline(cells, cell, ',');)
+      v.push_back(std::stod(cell));
+    ASSERT_EQ(v.size(), 15u) << line;
+    const Eigen::Vector3d u =
+        ctl.update(Eigen::Vector3d(v[3], v[4], v[5]), Eigen::Vector3d(v[6], v[7], v[8]), v[1],
+                   v[2] != 0.0, Eigen::Vector3d(v[9], v[10], v[11]));
+    EXPECT_FALSE(ctl.status().holding) << "row " << rows;
+    zeroed += ctl.status().zeroed_axes != 0;
+    for (int i = 0; i < 3; ++i) {
+      EXPECT_NEAR(u[i], v[12 + i], 1e-5) << "row " << rows << " axis " << i;
+      worst = std::max(worst, std::abs(u[i] - v[12 + i]));
+    }
+    ++rows;
+  }
+  EXPECT_EQ(rows, 2000);
+  EXPECT_EQ(zeroed, 6);  // five NaN pitch samples and one NaN roll setpoint
+  std::ostringstream worst_text;
+  worst_text << worst;
+  RecordProperty("max_abs_error", worst_text.str());
+}
+
+// The two IAGS forms agree with K_k = 1 and differ where the issue says: the paper's form scales
+// the stored integral at a K_k step, PX4's only the increments after it, and its limit holds on
+// the scaled integral.
+TEST(RateControllerTest, PaperAndPx4ParamFormsDifferOnlyInTheIntegral) {
+  RateControlParams paper_p, px4_p;
+  px4_p.iags_form = IagsForm::kPx4Param;
+  RateController paper(paper_p), px4(px4_p);
+  const Eigen::Vector3d w = Eigen::Vector3d::Zero(), sp(0.5, 0.5, 0.5);
+  for (int k = 0; k < 400; ++k)  // K_k = 1: the same output to the last bit
+    ASSERT_EQ(paper.update(w, sp, kDt, false), px4.update(w, sp, kDt, false));
+  const Eigen::Vector3d integral = paper.status().integral;
+  ASSERT_GT(integral.x(), 0.05);
+  const Eigen::Vector3d kk(2.0, 2.0, 2.0);
+  const Eigen::Vector3d a = paper.update(w, sp, kDt, false, kk);
+  const Eigen::Vector3d b = px4.update(w, sp, kDt, false, kk);
+  // The step: paper's output holds 2 * integral, PX4's 1 * integral (torque scale applied).
+  EXPECT_NEAR(a.x() - b.x(), integral.x() * paper_p.torque_scale_nm.x(), 1e-12);
+  for (int k = 0; k < 2000; ++k) {
+    paper.update(w, sp, kDt, false, kk);
+    px4.update(w, sp, kDt, false, kk);
+  }
+  // Both integrals stop at the limit; only the paper's is multiplied by K_k after it.
+  EXPECT_DOUBLE_EQ(paper.status().integral.x(), paper_p.integrator_limit.x());
+  EXPECT_DOUBLE_EQ(px4.status().integral.x(), px4_p.integrator_limit.x());
+  const Eigen::Vector3d a2 = paper.update(w, sp, kDt, false, kk);
+  const Eigen::Vector3d b2 = px4.update(w, sp, kDt, false, kk);
+  EXPECT_NEAR((a2.x() - b2.x()) / paper_p.torque_scale_nm.x(), paper_p.integrator_limit.x(), 1e-9);
+}
+
+TEST(RateControllerTest, Px4PerAxisNanZeroesTheAxisAndRunsTheOthers) {
+  RateControlParams p;
+  p.nan_handling = NanHandling::kPx4PerAxis;
+  RateController ctl(p);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  ctl.update(Eigen::Vector3d::Zero(), Eigen::Vector3d(0.5, 0.5, 0.5), kDt, false);
+  const Eigen::Vector3d before = ctl.status().integral;
+  const Eigen::Vector3d u =
+      ctl.update(Eigen::Vector3d(0, nan, 0), Eigen::Vector3d(0.5, 0.5, 0.5), kDt, false);
+  EXPECT_FALSE(ctl.status().holding);
+  EXPECT_EQ(ctl.status().zeroed_axes, 2u);
+  EXPECT_EQ(u.y(), 0.0);
+  EXPECT_GT(u.x(), 0.0);
+  EXPECT_EQ(ctl.status().integral.y(), before.y());  // the NaN axis does not integrate
+  EXPECT_GT(ctl.status().integral.x(), before.x());  // the others do
+  // The next good sample runs the axis again, from the filter state before the NaN.
+  EXPECT_GT(ctl.update(Eigen::Vector3d::Zero(), Eigen::Vector3d(0.5, 0.5, 0.5), kDt, false).y(),
+            0.0);
+}
+
+TEST(RateControllerTest, Px4DtClampUsesTheClampedDtInsteadOfHolding) {
+  RateControlParams p;
+  p.dt_handling = DtHandling::kPx4Clamp;
+  RateController clamped(p), reference(p);
+  const Eigen::Vector3d w = Eigen::Vector3d::Zero(), sp(0.5, 0, 0);
+  clamped.update(w, sp, 0.5, false);  // a late sample: 20 ms
+  reference.update(w, sp, 0.02, false);
+  EXPECT_FALSE(clamped.status().holding);
+  EXPECT_EQ(clamped.status().integral, reference.status().integral);
+  clamped.update(w, sp, 1e-6, false);  // an early one: 0.125 ms
+  reference.update(w, sp, 0.000125, false);
+  EXPECT_EQ(clamped.status().integral, reference.status().integral);
 }
 
 }  // namespace

@@ -61,6 +61,11 @@ class BadConfigTest(unittest.TestCase):
         self.refuses("mission", "__name:=mission_c", "_platform_file:=" + PLATFORM, "_prompt:=the can",
                      "_cruise_speed_m_s:=-1.0", key="cruise_speed_m_s")
 
+    def test_an_unknown_iags_form_is_named(self):
+        out = self.refuses("rate_controller", "__name:=rate_c", "_platform_file:=" + PLATFORM,
+                           "_iags_form:=px4", key="iags_form")
+        self.assertIn("paper or px4_param", out)
+
     def test_a_malformed_platform_file_is_named(self):
         bad = os.path.join(os.environ.get("TMPDIR", "/tmp"), "flyaware_bad_platform.yaml")
         with open(bad, "w") as f:
