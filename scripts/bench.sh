@@ -116,6 +116,16 @@ done
   "PX4=$results/track_px4.json" "IAGS=$results/track_iags.json"
 
 echo
+echo "== IAGS forms: Eq. (11) against PX4's MC_*RATE_K (Table II, Task 2, Task 1 on the coffee can) =="
+for form in paper px4_param; do
+  "$here/scripts/experiment" hover --controller iags --jobs "$jobs" --launch-arg iags_form:=$form > "$results/iags_form_hover_$form.json"
+  "$here/scripts/experiment" gate-wind --controller iags --launch-arg iags_form:=$form > "$results/iags_form_gate_wind_$form.json"
+  "$here/scripts/experiment" pick-place --controller iags --object coffee_can --trials 2 --jobs "$jobs" \
+    --launch-arg iags_form:=$form > "$results/iags_form_pick_place_$form.json"
+  /usr/bin/python3 -c "import json; h=json.load(open('$results/iags_form_hover_$form.json')); g=json.load(open('$results/iags_form_gate_wind_$form.json')); p=json.load(open('$results/iags_form_pick_place_$form.json')); print('%-9s hover pos %.4f m, gate pos %.4f m, pick-place pos %.4f m' % ('$form', h['pos_rmse_m'], g['pos_rmse_m'], p['pos_rmse_m_mean']))"
+done
+
+echo
 echo "== experiment sweeps: Task 1 trials per hour, one at a time and through GNU parallel =="
 /usr/bin/python3 "$here/scripts/sweep_throughput.py" --jobs-list "1,$jobs" > "$results/sweep_throughput.json"
 /usr/bin/python3 -c "import json; d=json.load(open('$results/sweep_throughput.json')); print(', '.join('%d job(s): %.0f trials/h' % (r['jobs'], r['trials_per_hour']) for r in d['runs']) + ('; the same JSON' if d['same_json'] else '; DIFFERENT JSON'))"

@@ -48,6 +48,7 @@ SECTIONS = (("## Pre-sensing", ("presense_eval.", "perception_bench.", "real_fra
             ("## Task 1", ("pick_place_",)),
             ("## Task 2", ("gate_wind_",)),
             ("## Table IV", ("ablation_",)),
+            ("## IAGS forms", ("iags_form_",)),
             ("## Simulator", ("sim_bench.",)),
             ("## Inner-loop latency", ("loop_latency_",)),
             ("## Experiment sweeps", ("sweep_throughput.",)),
@@ -485,6 +486,34 @@ def table4_section(out, results):
         out.extend(line for line in paired if line)
         out.append("")
 
+def iags_forms_section(out, results):
+    """The paper's Eq. (11) against PX4's MC_*RATE_K form of K_k, the same flights."""
+    runs = {(exp, form): load(results, "iags_form_%s_%s.json" % (exp, form))
+            for exp in ("hover", "gate_wind", "pick_place") for form in ("paper", "px4_param")}
+    if not any(runs.values()):
+        return
+    out.append("## IAGS forms: Eq. (11) against PX4's MC_*RATE_K\n")
+    out.append("IAGS with K_k applied as the paper's Eq. (11) (the whole PID, stored integral included) and as PX4 "
+               "v1.14 applies `MC_*RATE_K` (`rate.iags_form: px4_param`: the P, I and D gains, the limit on the "
+               "scaled integral), the same seeds (`scripts/experiment ... --launch-arg iags_form:=FORM`). Table II "
+               "and Task 2 hold the object from the start, so K_k is constant and the two forms differ only where "
+               "the integral meets its limit; Task 1 (the coffee can, seeds 1-2) has the K_k step at the grasp.\n")
+    metrics = (("hover", "Table II", (("pos_rmse_m", "position RMSE [m]"), ("roll_rmse_rad", "roll RMSE [rad]"))),
+               ("gate_wind", "Task 2", (("pos_rmse_m", "position RMSE [m]"), ("vel_rmse_m_s", "velocity RMSE [m/s]"),
+                                        ("att_rmse_rad", "attitude RMSE [rad]"), ("rate_rmse_rad_s", "rate RMSE [rad/s]"))),
+               ("pick_place", "Task 1", (("pos_rmse_m_mean", "position RMSE, mean [m]"),)))
+    rows = []
+    for exp, name, keys in metrics:
+        a, b = runs[(exp, "paper")], runs[(exp, "px4_param")]
+        if not (a and b):
+            continue
+        for key, label in keys:
+            rows.append("| %s | %s | %.5f | %.5f | %+.2f %% |" % (name, label, a[key], b[key], 100.0 * (b[key] / a[key] - 1.0)))
+    commits = sorted({r["commit"] for r in runs.values() if r})
+    table(out, "| | | paper (Eq. 11) | px4_param | px4_param vs paper |\n|---|---|---:|---:|---:|", rows,
+          "\nMeasured at commit %s.\n" % ", ".join(commits))
+
+
 def simulator_section(out, results):
     """The simulator's real-time factor and render cost."""
     sb = load(results, "sim_bench.json")
@@ -527,6 +556,7 @@ def main(results, keep=False):
     task1_section(out, results)
     task2_section(out, results)
     table4_section(out, results)
+    iags_forms_section(out, results)
     simulator_section(out, results)
     latency(out, results)
     sweeps(out, results)
