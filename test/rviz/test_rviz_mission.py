@@ -50,7 +50,12 @@ class RvizMissionTest(unittest.TestCase):
             "the launch did not set its parameters"
         outdir = os.path.join(cls.tmp, "viewer")
         os.makedirs(outdir)
-        viewer = subprocess.run(["/usr/bin/python3", VIEWER, CONFIG, outdir], env=cls.env,
+        # The viewer imports the package's messages (flyaware.msg) from the build's devel space.
+        build = os.environ.get("FLYAWARE_BUILD_DIR", os.path.join(ROOT, "build"))
+        viewer_env = dict(cls.env, PYTHONPATH=os.pathsep.join(
+            [os.path.join(build, "devel", "lib", "python3", "dist-packages")] +
+            [p for p in os.environ.get("PYTHONPATH", "").split(os.pathsep) if p]))
+        viewer = subprocess.run(["/usr/bin/python3", VIEWER, CONFIG, outdir], env=viewer_env,
                                 capture_output=True, text=True, timeout=1200)
         cls.viewer_log = viewer.stdout[-3000:] + viewer.stderr[-3000:]
         cls.result = None
