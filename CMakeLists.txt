@@ -152,6 +152,11 @@ target_link_libraries(loop_latency flyaware_ros ${catkin_LIBRARIES})
 add_dependencies(loop_latency ${PROJECT_NAME}_generate_messages_cpp)
 
 # --- The `flyaware` command-line tool (no ROS master) -------------------------------------------
+# MAVLink 2 codec (ROS-free) and its stdin/stdout tool for cross-checks (test/mavlink).
+add_library(flyaware_mavlink src/mavlink/mavlink.cpp)
+add_executable(flyaware_mavlink_tool src/tools/mavlink_tool.cpp)
+set_target_properties(flyaware_mavlink_tool PROPERTIES OUTPUT_NAME flyaware_mavlink)
+target_link_libraries(flyaware_mavlink_tool flyaware_mavlink nlohmann_json::nlohmann_json)
 add_executable(flyaware_cli src/tools/flyaware_cli.cpp src/tools/cli_args.cpp src/tools/presense_cmd.cpp)
 target_compile_definitions(flyaware_cli PRIVATE FLYAWARE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(flyaware_cli flyaware_perception flyaware_config nlohmann_json::nlohmann_json)
@@ -261,6 +266,9 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_nosetests(test/ros/test_api_key.py DEPENDENCIES physical_prior_server)
   catkin_add_nosetests(test/ros/test_bad_config.py DEPENDENCIES inertia_aggregator mission
     rate_controller flight_controller delta_arm physical_prior_server presensing)
+  catkin_add_gtest(test_mavlink test/mavlink/test_mavlink.cpp)
+  target_link_libraries(test_mavlink flyaware_mavlink gtest_main)
+  catkin_add_nosetests(test/mavlink/test_node_mavlink.py DEPENDENCIES flyaware_mavlink_tool)
   catkin_add_nosetests(test/rviz/test_rviz_screenshot.py)
   catkin_add_nosetests(test/rviz/test_rviz_mission.py DEPENDENCIES mujoco_sim rate_controller
     flight_controller delta_arm inertia_aggregator presensing physical_prior_server mission)

@@ -21,7 +21,7 @@ while [[ $# -gt 0 ]]; do
   esac
 done
 all=(platform_yaml control_yaml sim_yaml presensing_yaml knowledge_base description prompt
-  vlm_reply mask_reply pcd png cli_args)
+  vlm_reply mask_reply pcd png cli_args mavlink)
 [[ ${#targets[@]} -gt 0 ]] || targets=("${all[@]}")
 
 mkdir -p "$build"

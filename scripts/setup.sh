@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
-# Installs every Debian package FlyAware needs. Idempotent: it asks dpkg what is
-# missing, and runs `apt-get update` and `apt-get install` only when something is.
+# Installs every Debian package FlyAware needs, and the npm package of the MAVLink test peer
+# (node-mavlink, pinned by test/mavlink/package-lock.json, into test/mavlink/node_modules).
+# Idempotent: it asks dpkg what is missing, and runs `apt-get update` and `apt-get install` only
+# when something is; npm runs only when the peer is not installed at the locked version.
 set -eo pipefail
 
 PACKAGES=(
@@ -26,7 +28,21 @@ PACKAGES=(
   libmujoco-dev libegl-dev libegl-mesa0 libosmesa6-dev libgl1-mesa-dri
   # evaluation, plots and screenshots; experiment sweeps (--jobs)
   python3-numpy python3-matplotlib python3-yaml xvfb xauth imagemagick parallel
+  # the independent MAVLink peer of test/mavlink (node and npm)
+  nodejs
 )
+
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+peer() {
+  local dir="$here/test/mavlink"
+  if [[ -f "$dir/node_modules/.package-lock.json" ]] && cmp -s <(sed -n '/"node_modules\/node-mavlink"/,/}/p' "$dir/package-lock.json") \
+      <(sed -n '/"node_modules\/node-mavlink"/,/}/p' "$dir/node_modules/.package-lock.json"); then
+    echo "setup: node-mavlink present"
+    return
+  fi
+  echo "setup: installing node-mavlink into test/mavlink (npm ci)"
+  (cd "$dir" && npm ci --no-audit --no-fund --loglevel=error)
+}
 
 missing=()
 for p in "${PACKAGES[@]}"; do
@@ -36,6 +52,7 @@ done
 
 if [[ ${#missing[@]} -eq 0 ]]; then
   echo "setup: all ${#PACKAGES[@]} packages present"
+  peer
   exit 0
 fi
 
@@ -45,3 +62,4 @@ SUDO=""
 export DEBIAN_FRONTEND=noninteractive
 $SUDO apt-get update -qq
 $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+peer
