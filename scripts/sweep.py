@@ -30,9 +30,10 @@ class Options:
     """The sweep options of the command line: jobs (0 or 1: sequential), sshloginfile, slurm
     (a directory to write instead of running), merge (a directory to read the results from)."""
 
-    def __init__(self, jobs=0, sshloginfile="", slurm="", merge="", commit=""):
+    def __init__(self, jobs=0, sshloginfile="", slurm="", merge="", commit="", argv=()):
         self.jobs, self.sshloginfile, self.slurm, self.merge = jobs, sshloginfile, slurm, merge
         self.commit = commit  # the commit the runs start from (kept for the Slurm merge step)
+        self.argv = list(argv)  # the experiment's command line (the Slurm merge step parses it)
 
 
 class SweepWritten(Exception):
@@ -48,13 +49,13 @@ def fail(message, code=1):
     sys.exit(code)
 
 
-def execute(specs, run_one, options, argv):
-    """The results of `specs` in their order. run_one(spec) runs one in this process; argv is the
-    experiment's command line without the sweep options (for the Slurm merge step)."""
+def execute(specs, run_one, options):
+    """The results of `specs` in their order. run_one(spec) runs one in this process. The merge
+    step of a Slurm sweep comes first: its command line still names --slurm."""
     if options.merge:
         return read_results(options.merge, specs)
     if options.slurm:
-        raise SweepWritten(write_slurm(options.slurm, specs, argv, options.commit))
+        raise SweepWritten(write_slurm(options.slurm, specs, options.argv, options.commit))
     if options.jobs > 1 or options.sshloginfile:
         return run_parallel(specs, options)
     return [run_one(s) for s in specs]
@@ -160,6 +161,7 @@ def read_results(directory, specs):
 
 
 def load_sweep(directory):
+    """What --slurm wrote of its command line: {"argv", "runs", "commit"}."""
     path = os.path.join(directory, "sweep.json")
     try:
         with open(path) as f:
@@ -170,12 +172,3 @@ def load_sweep(directory):
     except (OSError, ValueError, KeyError) as e:
         fail("%s: not a sweep written by --slurm (%s)" % (path, e), 2)
 
-
-def load_argv(directory):
-    """The command line a Slurm job directory was written for."""
-    return load_sweep(directory)["argv"]
-
-
-def load_commit(directory):
-    """The commit its runs started from."""
-    return load_sweep(directory).get("commit", "")

@@ -43,9 +43,10 @@ Eigen::Matrix3d parallelAxis(double m, const Eigen::Vector3d& d) {
   return m * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
 }
 
-float mat_or_geom_alpha(const mjModel* m, int g) {
+// A geom's colour: its material's, else its own.
+const float* rgbaOf(const mjModel* m, int g) {
   const int mat = m->geom_matid[g];
-  return mat >= 0 ? m->mat_rgba[4 * mat + 3] : m->geom_rgba[4 * g + 3];
+  return mat >= 0 ? m->mat_rgba + 4 * mat : m->geom_rgba + 4 * g;
 }
 
 }  // namespace
@@ -909,8 +910,7 @@ std::vector<SceneGeom> Simulator::sceneGeoms() const {
     }
     sg.position_m = vec3(s.d->geom_xpos + 3 * g);
     sg.orientation = Eigen::Quaterniond(mat3(s.d->geom_xmat + 9 * g));
-    const int mat = m->geom_matid[g];
-    const float* rgba = mat >= 0 ? m->mat_rgba + 4 * mat : m->geom_rgba + 4 * g;
+    const float* rgba = rgbaOf(m, g);
     std::copy(rgba, rgba + 4, sg.rgba.begin());
     return sg;
   };
@@ -918,7 +918,7 @@ std::vector<SceneGeom> Simulator::sceneGeoms() const {
   for (int g = 0; g < m->ngeom; ++g) {
     const int t = m->geom_type[g];
     const bool shape = t == mjGEOM_BOX || t == mjGEOM_CYLINDER || t == mjGEOM_SPHERE;
-    const bool visible = (mat_or_geom_alpha(m, g) > 0.0f) && m->geom_group[g] < 3;
+    const bool visible = rgbaOf(m, g)[3] > 0.0f && m->geom_group[g] < 3;
     if (shape && visible && m->body_weldid[m->geom_bodyid[g]] == 0)
       out.push_back(geomOf(g));
   }

@@ -2,8 +2,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <array>
 #include <fstream>
-#include <initializer_list>
 #include <sstream>
 #include <utility>
 
@@ -48,28 +48,62 @@ const char* rateModeName(RateMode mode) {
 
 namespace {
 
-// An optional key whose value is one of `names` (default: *out as it is).
-template <typename E>
-void choice(YamlFields& f, const std::string& key,
-            std::initializer_list<std::pair<const char*, E>> names, E* out) {
-  std::string name;
-  for (const auto& [n, v] : names)
-    if (v == *out)
-      name = n;
-  if (!f.text(key, false, &name))
-    return;
+template <typename E, std::size_t N>
+using Names = std::array<std::pair<const char*, E>, N>;
+
+// The rate loop's options: the name in control.yaml for each value, the first the default.
+constexpr Names<IagsForm, 2> kIagsForms{
+    {{"paper", IagsForm::kPaper}, {"px4_param", IagsForm::kPx4Param}}};
+constexpr Names<DtHandling, 2> kDtHandlings{
+    {{"hold", DtHandling::kHold}, {"px4_clamp", DtHandling::kPx4Clamp}}};
+constexpr Names<NanHandling, 2> kNanHandlings{
+    {{"hold", NanHandling::kHold}, {"px4_per_axis", NanHandling::kPx4PerAxis}}};
+constexpr Names<DerivativeFilter, 2> kDerivatives{
+    {{"per_dt", DerivativeFilter::kPerDt}, {"px4", DerivativeFilter::kPx4}}};
+constexpr Names<Startup, 2> kStartups{
+    {{"skip_first", Startup::kSkipFirst}, {"px4_zero", Startup::kPx4Zero}}};
+
+template <typename E, std::size_t N>
+Result<E> byName(const std::string& name, const Names<E, N>& names) {
   std::string all;
   for (const auto& [n, v] : names) {
-    if (name == n) {
-      *out = v;
-      return;
-    }
+    if (name == n)
+      return v;
     all += (all.empty() ? "" : " or ") + std::string(n);
   }
-  f.fail(key, "unknown value '" + name + "' (" + all + ")");
+  return makeError(ErrorCode::kInvalidArgument, "unknown value '" + name + "' (" + all + ")");
+}
+
+template <typename E, std::size_t N>
+const char* nameOf(E value, const Names<E, N>& names) {
+  for (const auto& [n, v] : names)
+    if (v == value)
+      return n;
+  return names[0].first;
+}
+
+// An optional key whose value is one of `names` (default: *out as it is).
+template <typename E, std::size_t N>
+void choice(YamlFields& f, const std::string& key, const Names<E, N>& names, E* out) {
+  std::string name = nameOf(*out, names);
+  if (!f.text(key, false, &name))
+    return;
+  Result<E> v = byName(name, names);
+  if (v)
+    *out = *v;
+  else
+    f.fail(key, v.error().message);
 }
 
 }  // namespace
+
+Result<IagsForm> parseIagsForm(const std::string& name) {
+  return byName(name, kIagsForms);
+}
+
+const char* iagsFormName(IagsForm form) {
+  return nameOf(form, kIagsForms);
+}
 
 std::string defaultControlFile() {
   return std::string(FLYAWARE_SOURCE_DIR) + "/config/control.yaml";
@@ -104,19 +138,11 @@ Result<ControlParams> parseControlYaml(const std::string& text, const std::strin
   f.vector3("rate.torque_scale_nm", false, &c.rate.torque_scale_nm);
   f.number("rate.dgyro_cutoff_hz", false, &c.rate.dgyro_cutoff_hz);
   f.number("rate.gyro_rate_hz", false, &c.rate.gyro_rate_hz);
-  // The rate loop's options: the name in control.yaml for each value, the first the default.
-  choice(f, "rate.iags_form", {{"paper", IagsForm::kPaper}, {"px4_param", IagsForm::kPx4Param}},
-         &c.rate.iags_form);
-  choice(f, "rate.dt_handling", {{"hold", DtHandling::kHold}, {"px4_clamp", DtHandling::kPx4Clamp}},
-         &c.rate.dt_handling);
-  choice(f, "rate.nan_handling",
-         {{"hold", NanHandling::kHold}, {"px4_per_axis", NanHandling::kPx4PerAxis}},
-         &c.rate.nan_handling);
-  choice(f, "rate.derivative",
-         {{"per_dt", DerivativeFilter::kPerDt}, {"px4", DerivativeFilter::kPx4}},
-         &c.rate.derivative);
-  choice(f, "rate.startup", {{"skip_first", Startup::kSkipFirst}, {"px4_zero", Startup::kPx4Zero}},
-         &c.rate.startup);
+  choice(f, "rate.iags_form", kIagsForms, &c.rate.iags_form);
+  choice(f, "rate.dt_handling", kDtHandlings, &c.rate.dt_handling);
+  choice(f, "rate.nan_handling", kNanHandlings, &c.rate.nan_handling);
+  choice(f, "rate.derivative", kDerivatives, &c.rate.derivative);
+  choice(f, "rate.startup", kStartups, &c.rate.startup);
   f.number("mixer.arm_xy_m", false, &c.mixer.arm_xy_m);
   if (root["mixer"] && root["mixer"].IsMap() && root["mixer"]["thrust_coefficient"])
     f.fail("mixer.thrust_coefficient",

@@ -86,22 +86,20 @@ Eigen::Vector3d RateController::update(const Eigen::Vector3d& rate, const Eigen:
   // sample leaves its axis's filter as it was).
   if (params_.startup == Startup::kPx4Zero)
     have_rate_ = true;  // last_rate_ starts at 0: the first sample is differentiated against it
-  if (have_rate_) {
-    const bool px4 = params_.derivative == DerivativeFilter::kPx4;
-    const double rc = 1.0 / (2.0 * kPi * params_.dgyro_cutoff_hz);
-    const double dt0 = 1.0 / params_.gyro_rate_hz;
-    const double a = px4 ? dt0 / (dt0 + rc) : dt / (rc + dt);
-    const double inv_dt = px4 ? 1.0 / std::clamp(sample_dt, 0.00002, 0.02) : 0.0;
-    for (int i = 0; i < 3; ++i) {
-      if (!std::isfinite(rate[i]))
-        continue;
+  const bool px4 = params_.derivative == DerivativeFilter::kPx4;
+  const double rc = 1.0 / (2.0 * kPi * params_.dgyro_cutoff_hz);
+  const double dt0 = 1.0 / params_.gyro_rate_hz;
+  const double a = px4 ? dt0 / (dt0 + rc) : dt / (rc + dt);
+  const double inv_dt = px4 ? 1.0 / std::clamp(sample_dt, 0.00002, 0.02) : 0.0;
+  for (int i = 0; i < 3; ++i) {
+    if (!std::isfinite(rate[i]))
+      continue;
+    if (have_rate_) {
       const double diff = rate[i] - last_rate_[i];
       accel_[i] += a * ((px4 ? diff * inv_dt : diff / dt) - accel_[i]);
     }
+    last_rate_[i] = rate[i];
   }
-  for (int i = 0; i < 3; ++i)
-    if (std::isfinite(rate[i]))
-      last_rate_[i] = rate[i];
   have_rate_ = true;
 
   const Eigen::Vector3d err = rate_sp - rate;

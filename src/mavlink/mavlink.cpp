@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
+#include <type_traits>
+#include <utility>
 
 namespace flyaware::mavlink {
 namespace {
@@ -20,69 +23,69 @@ FieldDef ext(const char* type, const char* name, int array_length = 0) {
   return FieldDef{type, name, array_length, true};
 }
 
+MessageDef msg(std::uint32_t id, const char* name, std::vector<FieldDef> fields) {
+  MessageDef d;
+  d.id = id;
+  d.name = name;
+  d.fields = std::move(fields);
+  return d;
+}
+
 // The field lists in definition order, as minimal.xml and common.xml publish them.
 std::vector<MessageDef> makeMessages() {
   std::vector<MessageDef> m;
-  m.push_back({0,
-               "HEARTBEAT",
-               {f("uint8_t", "type"), f("uint8_t", "autopilot"), f("uint8_t", "base_mode"),
-                f("uint32_t", "custom_mode"), f("uint8_t", "system_status"),
-                f("uint8_t", "mavlink_version")}});
-  m.push_back({20,
-               "PARAM_REQUEST_READ",
-               {f("uint8_t", "target_system"), f("uint8_t", "target_component"),
-                f("char", "param_id", 16), f("int16_t", "param_index")}});
-  m.push_back({22,
-               "PARAM_VALUE",
-               {f("char", "param_id", 16), f("float", "param_value"), f("uint8_t", "param_type"),
-                f("uint16_t", "param_count"), f("uint16_t", "param_index")}});
-  m.push_back({23,
-               "PARAM_SET",
-               {f("uint8_t", "target_system"), f("uint8_t", "target_component"),
-                f("char", "param_id", 16), f("float", "param_value"), f("uint8_t", "param_type")}});
-  m.push_back({31,
-               "ATTITUDE_QUATERNION",
-               {f("uint32_t", "time_boot_ms"), f("float", "q1"), f("float", "q2"), f("float", "q3"),
-                f("float", "q4"), f("float", "rollspeed"), f("float", "pitchspeed"),
-                f("float", "yawspeed"), ext("float", "repr_offset_q", 4)}});
-  m.push_back({76,
-               "COMMAND_LONG",
-               {f("uint8_t", "target_system"), f("uint8_t", "target_component"),
-                f("uint16_t", "command"), f("uint8_t", "confirmation"), f("float", "param1"),
-                f("float", "param2"), f("float", "param3"), f("float", "param4"),
-                f("float", "param5"), f("float", "param6"), f("float", "param7")}});
-  m.push_back({77,
-               "COMMAND_ACK",
-               {f("uint16_t", "command"), f("uint8_t", "result"), ext("uint8_t", "progress"),
-                ext("int32_t", "result_param2"), ext("uint8_t", "target_system"),
-                ext("uint8_t", "target_component")}});
+  m.push_back(msg(0, "HEARTBEAT",
+                  {f("uint8_t", "type"), f("uint8_t", "autopilot"), f("uint8_t", "base_mode"),
+                   f("uint32_t", "custom_mode"), f("uint8_t", "system_status"),
+                   f("uint8_t", "mavlink_version")}));
+  m.push_back(msg(20, "PARAM_REQUEST_READ",
+                  {f("uint8_t", "target_system"), f("uint8_t", "target_component"),
+                   f("char", "param_id", 16), f("int16_t", "param_index")}));
+  m.push_back(msg(22, "PARAM_VALUE",
+                  {f("char", "param_id", 16), f("float", "param_value"), f("uint8_t", "param_type"),
+                   f("uint16_t", "param_count"), f("uint16_t", "param_index")}));
   m.push_back(
-      {82,
-       "SET_ATTITUDE_TARGET",
-       {f("uint32_t", "time_boot_ms"), f("uint8_t", "target_system"),
-        f("uint8_t", "target_component"), f("uint8_t", "type_mask"), f("float", "q", 4),
-        f("float", "body_roll_rate"), f("float", "body_pitch_rate"), f("float", "body_yaw_rate"),
-        f("float", "thrust"), ext("float", "thrust_body", 3)}});
-  m.push_back({105,
-               "HIGHRES_IMU",
-               {f("uint64_t", "time_usec"), f("float", "xacc"), f("float", "yacc"),
-                f("float", "zacc"), f("float", "xgyro"), f("float", "ygyro"), f("float", "zgyro"),
-                f("float", "xmag"), f("float", "ymag"), f("float", "zmag"),
-                f("float", "abs_pressure"), f("float", "diff_pressure"), f("float", "pressure_alt"),
-                f("float", "temperature"), f("uint16_t", "fields_updated"), ext("uint8_t", "id")}});
-  m.push_back({291,
-               "ESC_STATUS",
-               {f("uint8_t", "index"), f("uint64_t", "time_usec"), f("int32_t", "rpm", 4),
-                f("float", "voltage", 4), f("float", "current", 4)}});
+      msg(23, "PARAM_SET",
+          {f("uint8_t", "target_system"), f("uint8_t", "target_component"),
+           f("char", "param_id", 16), f("float", "param_value"), f("uint8_t", "param_type")}));
   m.push_back(
-      {331,
-       "ODOMETRY",
-       {f("uint64_t", "time_usec"), f("uint8_t", "frame_id"), f("uint8_t", "child_frame_id"),
-        f("float", "x"), f("float", "y"), f("float", "z"), f("float", "q", 4), f("float", "vx"),
-        f("float", "vy"), f("float", "vz"), f("float", "rollspeed"), f("float", "pitchspeed"),
-        f("float", "yawspeed"), f("float", "pose_covariance", 21),
-        f("float", "velocity_covariance", 21), ext("uint8_t", "reset_counter"),
-        ext("uint8_t", "estimator_type"), ext("int8_t", "quality")}});
+      msg(31, "ATTITUDE_QUATERNION",
+          {f("uint32_t", "time_boot_ms"), f("float", "q1"), f("float", "q2"), f("float", "q3"),
+           f("float", "q4"), f("float", "rollspeed"), f("float", "pitchspeed"),
+           f("float", "yawspeed"), ext("float", "repr_offset_q", 4)}));
+  m.push_back(msg(76, "COMMAND_LONG",
+                  {f("uint8_t", "target_system"), f("uint8_t", "target_component"),
+                   f("uint16_t", "command"), f("uint8_t", "confirmation"), f("float", "param1"),
+                   f("float", "param2"), f("float", "param3"), f("float", "param4"),
+                   f("float", "param5"), f("float", "param6"), f("float", "param7")}));
+  m.push_back(msg(77, "COMMAND_ACK",
+                  {f("uint16_t", "command"), f("uint8_t", "result"), ext("uint8_t", "progress"),
+                   ext("int32_t", "result_param2"), ext("uint8_t", "target_system"),
+                   ext("uint8_t", "target_component")}));
+  m.push_back(
+      msg(82, "SET_ATTITUDE_TARGET",
+          {f("uint32_t", "time_boot_ms"), f("uint8_t", "target_system"),
+           f("uint8_t", "target_component"), f("uint8_t", "type_mask"), f("float", "q", 4),
+           f("float", "body_roll_rate"), f("float", "body_pitch_rate"), f("float", "body_yaw_rate"),
+           f("float", "thrust"), ext("float", "thrust_body", 3)}));
+  m.push_back(
+      msg(105, "HIGHRES_IMU",
+          {f("uint64_t", "time_usec"), f("float", "xacc"), f("float", "yacc"), f("float", "zacc"),
+           f("float", "xgyro"), f("float", "ygyro"), f("float", "zgyro"), f("float", "xmag"),
+           f("float", "ymag"), f("float", "zmag"), f("float", "abs_pressure"),
+           f("float", "diff_pressure"), f("float", "pressure_alt"), f("float", "temperature"),
+           f("uint16_t", "fields_updated"), ext("uint8_t", "id")}));
+  m.push_back(msg(291, "ESC_STATUS",
+                  {f("uint8_t", "index"), f("uint64_t", "time_usec"), f("int32_t", "rpm", 4),
+                   f("float", "voltage", 4), f("float", "current", 4)}));
+  m.push_back(
+      msg(331, "ODOMETRY",
+          {f("uint64_t", "time_usec"), f("uint8_t", "frame_id"), f("uint8_t", "child_frame_id"),
+           f("float", "x"), f("float", "y"), f("float", "z"), f("float", "q", 4), f("float", "vx"),
+           f("float", "vy"), f("float", "vz"), f("float", "rollspeed"), f("float", "pitchspeed"),
+           f("float", "yawspeed"), f("float", "pose_covariance", 21),
+           f("float", "velocity_covariance", 21), ext("uint8_t", "reset_counter"),
+           ext("uint8_t", "estimator_type"), ext("int8_t", "quality")}));
   return m;
 }
 
@@ -98,59 +101,69 @@ T get(const std::vector<std::uint8_t>& in, std::size_t at) {
   return v;
 }
 
-void putNumber(std::vector<std::uint8_t>* out, std::size_t at, const std::string& type, double v) {
-  // Out-of-range and non-finite values of integer fields saturate (no undefined conversion).
-  auto sat = [v](double lo, double hi) { return std::isnan(v) ? 0.0 : std::clamp(v, lo, hi); };
+// Calls f with a value of the C++ type of a MAVLink field type; false for an unknown type.
+template <typename F>
+bool withType(const std::string& type, F&& f) {
   if (type == "float")
-    put<float>(out, at, static_cast<float>(v));
+    f(float{});
   else if (type == "double")
-    put<double>(out, at, v);
-  else if (type == "uint8_t")
-    put<std::uint8_t>(out, at, static_cast<std::uint8_t>(sat(0, 255)));
+    f(double{});
+  else if (type == "uint8_t" || type == "char")
+    f(std::uint8_t{});
   else if (type == "int8_t")
-    put<std::int8_t>(out, at, static_cast<std::int8_t>(sat(-128, 127)));
+    f(std::int8_t{});
   else if (type == "uint16_t")
-    put<std::uint16_t>(out, at, static_cast<std::uint16_t>(sat(0, 65535)));
+    f(std::uint16_t{});
   else if (type == "int16_t")
-    put<std::int16_t>(out, at, static_cast<std::int16_t>(sat(-32768, 32767)));
+    f(std::int16_t{});
   else if (type == "uint32_t")
-    put<std::uint32_t>(out, at, static_cast<std::uint32_t>(sat(0, 4294967295.0)));
+    f(std::uint32_t{});
   else if (type == "int32_t")
-    put<std::int32_t>(out, at, static_cast<std::int32_t>(sat(-2147483648.0, 2147483647.0)));
+    f(std::int32_t{});
   else if (type == "uint64_t")
-    put<std::uint64_t>(out, at, static_cast<std::uint64_t>(sat(0, 1.8e19)));
+    f(std::uint64_t{});
   else if (type == "int64_t")
-    put<std::int64_t>(out, at, static_cast<std::int64_t>(sat(-9.2e18, 9.2e18)));
+    f(std::int64_t{});
+  else
+    return false;
+  return true;
+}
+
+void putNumber(std::vector<std::uint8_t>* out, std::size_t at, const std::string& type, double v) {
+  withType(type, [&](auto zero) {
+    using T = decltype(zero);
+    if constexpr (std::is_floating_point_v<T>) {
+      put<T>(out, at, static_cast<T>(v));
+    } else {
+      // Out-of-range and non-finite values saturate (no undefined conversion); the 64-bit limits
+      // are not doubles, the largest double below them is taken.
+      double hi = static_cast<double>(std::numeric_limits<T>::max());
+      if constexpr (sizeof(T) == 8)
+        hi = std::nextafter(hi, 0.0);
+      const double lo = static_cast<double>(std::numeric_limits<T>::lowest());
+      put<T>(out, at, static_cast<T>(std::isnan(v) ? 0.0 : std::clamp(v, lo, hi)));
+    }
+  });
 }
 
 double getNumber(const std::vector<std::uint8_t>& in, std::size_t at, const std::string& type) {
-  if (type == "float")
-    return get<float>(in, at);
-  if (type == "double")
-    return get<double>(in, at);
-  if (type == "uint8_t")
-    return get<std::uint8_t>(in, at);
-  if (type == "int8_t")
-    return get<std::int8_t>(in, at);
-  if (type == "uint16_t")
-    return get<std::uint16_t>(in, at);
-  if (type == "int16_t")
-    return get<std::int16_t>(in, at);
-  if (type == "uint32_t")
-    return get<std::uint32_t>(in, at);
-  if (type == "int32_t")
-    return get<std::int32_t>(in, at);
-  if (type == "uint64_t")
-    return static_cast<double>(get<std::uint64_t>(in, at));
-  if (type == "int64_t")
-    return static_cast<double>(get<std::int64_t>(in, at));
-  return 0.0;
+  double v = 0.0;
+  withType(type, [&](auto zero) { v = static_cast<double>(get<decltype(zero)>(in, at)); });
+  return v;
 }
 
 }  // namespace
 
 const std::vector<MessageDef>& messages() {
-  static const std::vector<MessageDef> all = makeMessages();
+  static const std::vector<MessageDef> all = [] {
+    std::vector<MessageDef> m = makeMessages();
+    for (MessageDef& d : m) {
+      d.wire = wireOrder(d);
+      d.length = payloadLength(d);
+      d.crc_extra = crcExtra(d);
+    }
+    return m;
+  }();
   return all;
 }
 
@@ -169,15 +182,9 @@ const MessageDef* find(const std::string& name) {
 }
 
 int typeSize(const std::string& type) {
-  if (type == "uint8_t" || type == "int8_t" || type == "char")
-    return 1;
-  if (type == "uint16_t" || type == "int16_t")
-    return 2;
-  if (type == "uint32_t" || type == "int32_t" || type == "float")
-    return 4;
-  if (type == "uint64_t" || type == "int64_t" || type == "double")
-    return 8;
-  return 0;
+  int size = 0;
+  withType(type, [&](auto zero) { size = static_cast<int>(sizeof(zero)); });
+  return size;
 }
 
 std::vector<FieldDef> wireOrder(const MessageDef& def) {
@@ -226,9 +233,9 @@ std::uint8_t crcExtra(const MessageDef& def) {
 }
 
 std::vector<std::uint8_t> encodePayload(const MessageDef& def, const Fields& fields) {
-  std::vector<std::uint8_t> out(static_cast<std::size_t>(payloadLength(def)), 0);
+  std::vector<std::uint8_t> out(static_cast<std::size_t>(def.length), 0);
   std::size_t at = 0;
-  for (const FieldDef& fd : wireOrder(def)) {
+  for (const FieldDef& fd : def.wire) {
     const int size = typeSize(fd.type);
     const int count = std::max(1, fd.array_length);
     if (fd.type == "char") {
@@ -245,11 +252,11 @@ std::vector<std::uint8_t> encodePayload(const MessageDef& def, const Fields& fie
 }
 
 Fields decodePayload(const MessageDef& def, const std::vector<std::uint8_t>& payload) {
-  std::vector<std::uint8_t> full(static_cast<std::size_t>(payloadLength(def)), 0);
+  std::vector<std::uint8_t> full(static_cast<std::size_t>(def.length), 0);
   std::copy_n(payload.begin(), std::min(payload.size(), full.size()), full.begin());
   Fields out;
   std::size_t at = 0;
-  for (const FieldDef& fd : wireOrder(def)) {
+  for (const FieldDef& fd : def.wire) {
     const int size = typeSize(fd.type);
     const int count = std::max(1, fd.array_length);
     if (fd.type == "char") {
@@ -284,7 +291,7 @@ std::vector<std::uint8_t> encodeFrame(const MessageDef& def, const Fields& field
   std::copy(payload.begin(), payload.end(), frame.begin() + kHeaderV2);
   frame.resize(kHeaderV2 + payload.size());
   std::uint16_t crc = crcAccumulate(frame.data() + 1, frame.size() - 1);
-  const std::uint8_t extra = crcExtra(def);
+  const std::uint8_t extra = def.crc_extra;
   crc = crcAccumulate(&extra, 1, crc);
   frame.push_back(static_cast<std::uint8_t>(crc & 0xFF));
   frame.push_back(static_cast<std::uint8_t>(crc >> 8));
@@ -335,7 +342,7 @@ std::vector<Frame> FrameParser::feed(const std::uint8_t* data, std::size_t n) {
       continue;
     }
     std::uint16_t crc = crcAccumulate(buffer_.data() + at + 1, kHeaderV2 - 1 + len);
-    const std::uint8_t extra = crcExtra(*def);
+    const std::uint8_t extra = def->crc_extra;
     crc = crcAccumulate(&extra, 1, crc);
     const std::uint16_t sent = static_cast<std::uint16_t>(buffer_[at + kHeaderV2 + len] |
                                                           (buffer_[at + kHeaderV2 + len + 1] << 8));
@@ -344,7 +351,7 @@ std::vector<Frame> FrameParser::feed(const std::uint8_t* data, std::size_t n) {
       skip(1);
       continue;
     }
-    if (len > static_cast<std::size_t>(payloadLength(*def))) {
+    if (len > static_cast<std::size_t>(def->length)) {
       ++counters_.malformed;
       skip(total);
       continue;

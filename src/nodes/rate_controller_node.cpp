@@ -37,8 +37,8 @@ class RateNode {
       : platform_(platform),
         c_(c),
         loop_(c.mode, platform.inertia_kg_m2, c.attitude, c.rate, c.mixer, c.l1, c.dob) {
-    ROS_INFO("rate_controller: mode %s, K_k in the %s form", rateModeName(c.mode),
-             c.rate.iags_form == IagsForm::kPx4Param ? "px4_param (MC_*RATE_K)" : "paper (Eq. 11)");
+    ROS_INFO("rate_controller: mode %s, iags_form %s", rateModeName(c.mode),
+             iagsFormName(c.rate.iags_form));
     pnh.param("target_timeout_s", target_timeout_s_, 1.0);
     std::string inertia_topic = "system_inertia";
     pnh.param("inertia_topic", inertia_topic, inertia_topic);

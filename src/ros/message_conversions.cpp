@@ -57,6 +57,12 @@ visualization_msgs::Marker comMarker(const SystemInertia& si, bool loaded) {
   return mk;
 }
 
+std::int32_t shapeMarkerType(const std::string& shape) {
+  return shape == "cylinder" ? visualization_msgs::Marker::CYLINDER
+         : shape == "sphere" ? visualization_msgs::Marker::SPHERE
+                             : visualization_msgs::Marker::CUBE;
+}
+
 visualization_msgs::Marker textMarker(const std::string& ns, const std::string& frame,
                                       const ros::Time& stamp, double height_m,
                                       const std::string& text) {

@@ -39,14 +39,11 @@ Result<ControlParams> loadControlFromRos(const ros::NodeHandle& pnh,
   }
   std::string form;
   if (pnh.getParam("iags_form", form)) {  // rate.iags_form for one run
-    if (form == "paper")
-      params.rate.iags_form = IagsForm::kPaper;
-    else if (form == "px4_param")
-      params.rate.iags_form = IagsForm::kPx4Param;
-    else
-      return makeError(ErrorCode::kInvalidArgument, "parameter '" + pnh.resolveName("iags_form") +
-                                                        "': unknown value '" + form +
-                                                        "' (paper or px4_param)");
+    Result<IagsForm> f = parseIagsForm(form);
+    if (!f)
+      return makeError(f.error().code,
+                       "parameter '" + pnh.resolveName("iags_form") + "': " + f.error().message);
+    params.rate.iags_form = *f;
   }
   // The position loop's body-rate feed-forward (position.rate_feedforward) for one run.
   pnh.param("rate_feedforward", params.position.rate_feedforward, params.position.rate_feedforward);

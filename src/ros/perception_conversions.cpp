@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "flyaware/ros/conversions.h"
+#include "flyaware/ros/message_conversions.h"
 
 namespace flyaware {
 
@@ -38,6 +39,13 @@ Eigen::Isometry3d toIsometry(const geometry_msgs::Transform& t) {
   T.translation() = Eigen::Vector3d(t.translation.x, t.translation.y, t.translation.z);
   T.linear() =
       Eigen::Quaterniond(t.rotation.w, t.rotation.x, t.rotation.y, t.rotation.z).toRotationMatrix();
+  return T;
+}
+
+Eigen::Isometry3d toIsometry(const geometry_msgs::Pose& p) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.translation() = toEigen(p.position);
+  T.linear() = toEigen(p.orientation).normalized().toRotationMatrix();
   return T;
 }
 
@@ -171,18 +179,13 @@ visualization_msgs::MarkerArray objectMarkers(const ObjectEstimate& e,
   visualization_msgs::Marker box;
   box.header = e.header;
   box.ns = "object_box";
-  box.type = e.shape == "cylinder" ? visualization_msgs::Marker::CYLINDER
-             : e.shape == "sphere" ? visualization_msgs::Marker::SPHERE
-                                   : visualization_msgs::Marker::CUBE;
+  box.type = shapeMarkerType(e.shape);
   box.pose = e.pose;
   // "Up" for the label: world z, or in the optical frame (z ahead, y down) -y.
   Eigen::Vector3d up = -Eigen::Vector3d::UnitY();
   if (T_wc) {
     box.header.frame_id = world_frame;
-    Eigen::Isometry3d T_co = Eigen::Isometry3d::Identity();
-    T_co.translation() = toEigen(e.pose.position);
-    T_co.linear() = toEigen(e.pose.orientation).normalized().toRotationMatrix();
-    box.pose = toPoseMsg(*T_wc * T_co);
+    box.pose = toPoseMsg(*T_wc * toIsometry(e.pose));
     up = Eigen::Vector3d::UnitZ();
   }
   box.scale = e.size;

@@ -19,7 +19,7 @@ import tempfile
 import unittest
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))  # (nosetests -P adds no path)
-from test_rviz_screenshot import free_display, free_port, run, wait_for  # noqa: E402
+from test_rviz_screenshot import free_display, free_port, run, stop_all, wait_for  # noqa: E402
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 CONFIG = os.path.join(ROOT, "config", "rviz", "flyaware.rviz")
@@ -67,12 +67,7 @@ class RvizMissionTest(unittest.TestCase):
 
     @classmethod
     def tearDownClass(cls):
-        for p in reversed(cls.procs):
-            p.terminate()
-            try:
-                p.wait(30)
-            except subprocess.TimeoutExpired:
-                p.kill()
+        stop_all(cls.procs, 30)
         cls.launch_log.close()
 
     def capture(self, name):

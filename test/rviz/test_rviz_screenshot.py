@@ -45,6 +45,16 @@ def run(cmd, **kw):
         return subprocess.CompletedProcess(cmd, -1, "", "timed out after 30 s")
 
 
+def stop_all(procs, wait_s):
+    """Terminates the processes, the last started first; kills one that is not gone in wait_s."""
+    for p in reversed(procs):
+        p.terminate()
+        try:
+            p.wait(wait_s)
+        except subprocess.TimeoutExpired:
+            p.kill()
+
+
 class RvizScreenshotTest(unittest.TestCase):
     def setUp(self):
         self.procs = []
@@ -55,12 +65,7 @@ class RvizScreenshotTest(unittest.TestCase):
         self.env["DISPLAY"] = self.display
 
     def tearDown(self):
-        for p in reversed(self.procs):
-            p.terminate()
-            try:
-                p.wait(10)
-            except subprocess.TimeoutExpired:
-                p.kill()
+        stop_all(self.procs, 10)
 
     def start(self, *cmd, **kw):
         p = subprocess.Popen(list(cmd), env=self.env, stdout=subprocess.DEVNULL, stderr=kw.get("stderr", subprocess.DEVNULL))

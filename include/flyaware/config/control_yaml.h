@@ -17,6 +17,9 @@ namespace flyaware {
 
 Result<RateMode> parseRateMode(const std::string& name);
 const char* rateModeName(RateMode mode);
+/// rate.iags_form by its name in control.yaml ("paper", "px4_param"); an error lists the names.
+Result<IagsForm> parseIagsForm(const std::string& name);
+const char* iagsFormName(IagsForm form);
 
 struct ControlParams {
   RateMode mode = RateMode::kIags;

@@ -24,16 +24,21 @@ struct FieldDef {
   bool extension = false;
 };
 
-/// A message definition: its id, name and fields in definition order.
+/// A message definition: its id, name and fields in definition order, and what messages()
+/// derives from them once (for the codec's per-frame work): the fields in wire order, the full
+/// payload length and CRC_EXTRA.
 struct MessageDef {
   std::uint32_t id = 0;
   std::string name;
   std::vector<FieldDef> fields;
+  std::vector<FieldDef> wire;
+  int length = 0;
+  std::uint8_t crc_extra = 0;
 };
 
-/// The messages of the bridge: HEARTBEAT, PARAM_REQUEST_READ, PARAM_VALUE, PARAM_SET,
-/// ATTITUDE_QUATERNION, COMMAND_LONG, COMMAND_ACK, SET_ATTITUDE_TARGET, HIGHRES_IMU, ESC_STATUS,
-/// ODOMETRY.
+/// The messages of the bridge (their derived members filled): HEARTBEAT, PARAM_REQUEST_READ,
+/// PARAM_VALUE, PARAM_SET, ATTITUDE_QUATERNION, COMMAND_LONG, COMMAND_ACK, SET_ATTITUDE_TARGET,
+/// HIGHRES_IMU, ESC_STATUS, ODOMETRY.
 const std::vector<MessageDef>& messages();
 /// The definition of a message id or name; nullptr if it is not one of messages().
 const MessageDef* find(std::uint32_t id);
@@ -65,7 +70,8 @@ struct Frame {
   std::vector<std::uint8_t> payload;  ///< as received (trailing zeros may be truncated)
 };
 
-/// The payload of `def` with `fields` (little-endian, wire order, trailing zeros kept).
+/// The payload of a message of messages() with `fields` (little-endian, wire order, trailing zeros
+/// kept).
 std::vector<std::uint8_t> encodePayload(const MessageDef& def, const Fields& fields);
 /// The fields of a payload (a truncated payload is zero-extended).
 Fields decodePayload(const MessageDef& def, const std::vector<std::uint8_t>& payload);

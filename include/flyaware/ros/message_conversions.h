@@ -4,6 +4,7 @@
 
 #include <visualization_msgs/Marker.h>
 
+#include <cstdint>
 #include <string>
 
 #include "flyaware/MassEstimate.h"
@@ -25,6 +26,9 @@ SystemInertia toSystemInertiaMsg(const PostGraspOutput::System& sys, const ros::
 
 /// The system CoM c_t as an rviz sphere in the manipulator frame (red when loaded).
 visualization_msgs::Marker comMarker(const SystemInertia& si, bool loaded);
+
+/// The rviz marker type of a shape name: "cylinder", "sphere", else a cube (a box).
+std::int32_t shapeMarkerType(const std::string& shape);
 
 /// rviz text `height_m` above the origin of `frame` (TEXT_VIEW_FACING, 8 cm letters, white).
 visualization_msgs::Marker textMarker(const std::string& ns, const std::string& frame,

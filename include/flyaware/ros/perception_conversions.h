@@ -30,6 +30,7 @@ Result<perception::ColorCloud> cloudOf(const RgbdFrames::Selection& f, double ma
                                        double depth_scale);
 
 Eigen::Isometry3d toIsometry(const geometry_msgs::Transform& t);
+Eigen::Isometry3d toIsometry(const geometry_msgs::Pose& p);  ///< the inverse of toPoseMsg
 geometry_msgs::Pose toPoseMsg(const Eigen::Isometry3d& T);
 
 /// The service request for a prior query (the crop as rgb8, when there is one).

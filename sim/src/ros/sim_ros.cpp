@@ -9,6 +9,7 @@
 #include "flyaware/SimStatus.h"
 #include "flyaware/ros/conversions.h"
 #include "flyaware/ros/log_throttle.h"
+#include "flyaware/ros/message_conversions.h"
 #include "flyaware/sim/sim_config_yaml.h"
 
 namespace flyaware::sim {
@@ -165,9 +166,7 @@ visualization_msgs::MarkerArray toSceneMarkers(const std::vector<SceneGeom>& geo
     mk.header.frame_id = "world";
     mk.ns = g.moves ? "scene_object" : "scene";
     mk.id = id++;
-    mk.type = g.type == "cylinder" ? visualization_msgs::Marker::CYLINDER
-              : g.type == "sphere" ? visualization_msgs::Marker::SPHERE
-                                   : visualization_msgs::Marker::CUBE;
+    mk.type = shapeMarkerType(g.type);
     mk.action = visualization_msgs::Marker::ADD;
     mk.pose.position = toPointMsg(g.position_m);
     mk.pose.orientation = toQuaternionMsg(g.orientation);
