@@ -128,16 +128,23 @@ class Probe:
         if m.found and self.estimate is None:
             self.estimate = m
 
+    @staticmethod
+    def append_once(samples, stamp, *values):
+        """One sample per stamp: the simulator sends its first tick again until every node has
+        answered it, so a probe that connected late still gets it, and one in time gets it twice."""
+        if not samples or samples[-1][0] != stamp:
+            samples.append((stamp,) + values)
+
     def on_sim(self, m):
         if m.attached_object and self.contact is None:
             self.contact = m.header.stamp.to_sec()
         self.attached = m.attached_object
-        self.attached_at.append((m.header.stamp.to_sec(), m.attached_object))
+        self.append_once(self.attached_at, m.header.stamp.to_sec(), m.attached_object)
 
     def on_object_pose(self, m):
         if self.rest_z is None:
             self.rest_z = m.pose.position.z
-        self.object_poses.append((m.header.stamp.to_sec(), m.pose.position))
+        self.append_once(self.object_poses, m.header.stamp.to_sec(), m.pose.position)
 
     def lift_off(self):
         """When the held object left the table (the whole load on the vehicle): the first pose
@@ -151,7 +158,7 @@ class Probe:
         return None
 
     def on_odom(self, m):
-        self.odom.append((m.header.stamp.to_sec(), m.pose.pose.position, m.pose.pose.orientation))
+        self.append_once(self.odom, m.header.stamp.to_sec(), m.pose.pose.position, m.pose.pose.orientation)
 
     @staticmethod
     def at(stamps, values, t):
@@ -253,6 +260,19 @@ class Probe:
         return ["mission_probe: no mission/status between t = %.2f and %.2f s" % (a, b)
                 for a, b in zip(t, t[1:]) if b - a > 0.105][:5]
 
+    def odom_gaps(self, end):
+        """The ground truth (100 Hz) from the mission's first status to its end, every sample: a
+        missing one (the first included, sent before the probe's connection was up) would change
+        the tracking errors of one run only, reported like a stall."""
+        if not self.phases:
+            return []
+        t = [s for s, _, _ in self.odom if s <= end]
+        first = min(s for s, _ in self.phases)
+        if not t or t[0] > first + 1e-6:
+            return ["mission_probe: no ground-truth odometry at the mission's first sample (t = %.2f s)" % first]
+        return ["mission_probe: no ground-truth odometry between t = %.2f and %.2f s" % (a, b)
+                for a, b in zip(t, t[1:]) if b - a > 0.0105][:5]
+
     def finish(self):
         with self.lock:
             self.frozen = True  # the data stay as they are from here
@@ -266,7 +286,7 @@ class Probe:
                   "reason": st.reason if st else "no mission status",
                   "estimate_ready_s": min(ready) if ready else float("nan"),
                   "contact_s": self.contact if self.contact is not None else float("nan"),
-                  "duration_s": end, "lockstep_stalls": self.stalls.result() + self.status_gaps(end)}
+                  "duration_s": end, "lockstep_stalls": self.stalls.result() + self.status_gaps(end) + self.odom_gaps(end)}
         result.update(self.tracking(end))
         if self.estimate is not None:
             result["presensed"] = {"label": self.estimate.label, "mass_kg": self.estimate.mass_kg,

@@ -44,6 +44,14 @@ class SweepTest(unittest.TestCase):
     def setUpClass(cls):
         cls.sequential = experiment(*TRIALS)
 
+    def assertSameJson(self, out):
+        # A lockstep wait that gave up or a sample a probe missed makes a run not the run of its
+        # seed: named first, per trial, before the whole JSON is compared.
+        for r in (json.loads(out), json.loads(self.sequential)):
+            for t in r["per_object"]["coffee_can"]["trials"]:
+                self.assertEqual(t["lockstep_stalls"], [], "seed %d" % t["seed"])
+        self.assertEqual(out, self.sequential)
+
     def test_sequential_run_is_real(self):
         r = json.loads(self.sequential)
         self.assertEqual(r["trials_total"], 4)
@@ -54,7 +62,7 @@ class SweepTest(unittest.TestCase):
         self.assertEqual(len({t["pos_rmse_m"] for t in trials}), 4)
 
     def test_parallel_jobs_give_the_sequential_json(self):
-        self.assertEqual(experiment(*(TRIALS + ["--jobs", "2"])), self.sequential)
+        self.assertSameJson(experiment(*(TRIALS + ["--jobs", "2"])))
 
     def test_slurm_array_and_merge_give_the_sequential_json(self):
         with tempfile.TemporaryDirectory(prefix="flyaware_slurm_") as d:
@@ -71,7 +79,7 @@ class SweepTest(unittest.TestCase):
             run_tasks(d, 4)
             subprocess.run(["bash", os.path.join(d, "merge.sbatch")], check=True, timeout=300)
             with open(os.path.join(d, "result.json")) as f:
-                self.assertEqual(f.read(), self.sequential)
+                self.assertSameJson(f.read())
 
     def test_on_a_reachable_slurm_cluster(self):
         # Runs only where sinfo reaches a Slurm controller with an idle node (not on CI's machine,
@@ -92,7 +100,7 @@ class SweepTest(unittest.TestCase):
                 time.sleep(2)  # polling interval of the wait for the merge job
             self.assertTrue(os.path.exists(result), "the Slurm sweep wrote no result: %s" % os.listdir(os.path.join(d, "logs")))
             with open(result) as f:
-                self.assertEqual(f.read(), self.sequential)
+                self.assertSameJson(f.read())
 
 
 if __name__ == "__main__":

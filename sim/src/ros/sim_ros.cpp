@@ -192,8 +192,9 @@ void SimTopics::publishTick(Simulator& sim, const ros::Time& stamp, const Status
     const GroundTruth g = sim.groundTruth();
     last_joints_ = toJointStateMsg(sim, g, stamp);
     joint_pub_.publish(last_joints_);
-    const nav_msgs::Odometry odom =
+    last_gt_odom_ =
         toOdometryMsg(g.position_m, g.orientation, g.velocity_m_s, g.angular_velocity_rad_s, stamp);
+    const nav_msgs::Odometry& odom = last_gt_odom_;
     gt_odom_pub_.publish(odom);
     geometry_msgs::TransformStamped tf;
     tf.header = odom.header;
@@ -203,12 +204,12 @@ void SimTopics::publishTick(Simulator& sim, const ros::Time& stamp, const Status
     tf_.sendTransform(tf);
     last_gt_inertia_ = toGroundTruthInertiaMsg(g, vehicle_mass_kg_, stamp);
     gt_inertia_pub_.publish(last_gt_inertia_);
-    geometry_msgs::PoseStamped obj;
+    geometry_msgs::PoseStamped& obj = last_gt_object_;
     obj.header = odom.header;
     obj.pose.position = toPointMsg(g.object_position_m);
     obj.pose.orientation = toQuaternionMsg(g.object_orientation);
     gt_object_pub_.publish(obj);
-    SimStatus st;
+    SimStatus& st = last_status_;
     st.header.stamp = stamp;
     st.tick = sim.tick();
     st.real_time_factor = status.real_time_factor;
@@ -246,8 +247,12 @@ void SimTopics::republishTick(const ros::Time& stamp) {
   esc_pub_.publish(last_esc_);
   if (last_joints_.header.stamp == stamp)
     joint_pub_.publish(last_joints_);
-  if (last_gt_inertia_.header.stamp == stamp)
+  if (last_gt_inertia_.header.stamp == stamp) {
     gt_inertia_pub_.publish(last_gt_inertia_);
+    gt_odom_pub_.publish(last_gt_odom_);
+    gt_object_pub_.publish(last_gt_object_);
+    status_pub_.publish(last_status_);
+  }
   if (last_mocap_.header.stamp == stamp)
     mocap_pub_.publish(last_mocap_);
   imu_pub_.publish(last_imu_);

@@ -3,6 +3,7 @@
 // ground truth.
 #pragma once
 
+#include <geometry_msgs/PoseStamped.h>
 #include <nav_msgs/Odometry.h>
 #include <ros/node_handle.h>
 #include <rosgraph_msgs/Clock.h>
@@ -16,6 +17,7 @@
 #include <cstdint>
 
 #include "flyaware/MotorSpeeds.h"
+#include "flyaware/SimStatus.h"
 #include "flyaware/SystemInertia.h"
 #include "flyaware/core/result.h"
 #include "flyaware/sim/render_worker.h"
@@ -77,7 +79,10 @@ class SimTopics {
   /// only while someone listens (else its noise draw is taken and the render saved).
   void publishTick(Simulator& sim, const ros::Time& stamp, const Status& status,
                    RenderWorker& renderer);
-  /// The tick's data again, for a participant that joins late (the simulator's first tick).
+  /// The tick's data again, for a participant that joins late (the simulator's first tick):
+  /// every stream stamped at the tick, the ground truth and sim/status included, so a
+  /// subscriber that connected after the tick's first publication still gets its sample
+  /// (a repeat carries the stamp of the first; subscribers keep one sample per stamp).
   void republishTick(const ros::Time& stamp);
   /// A rendered frame as realsense2_camera's topics.
   void publishFrame(Result<RgbdFrame> frame, const ros::Time& stamp);
@@ -94,6 +99,9 @@ class SimTopics {
   sensor_msgs::JointState last_joints_;
   MotorSpeeds last_esc_;
   SystemInertia last_gt_inertia_;
+  nav_msgs::Odometry last_gt_odom_;
+  geometry_msgs::PoseStamped last_gt_object_;
+  SimStatus last_status_;
 };
 
 }  // namespace flyaware::sim
