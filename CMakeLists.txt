@@ -147,13 +147,18 @@ target_compile_definitions(flyaware_nodelets PRIVATE FLYAWARE_NODELET
 target_link_libraries(flyaware_nodelets flyaware_perception_ros ${catkin_LIBRARIES})
 add_dependencies(flyaware_nodelets ${PROJECT_NAME}_generate_messages_cpp)
 
+add_executable(px4_bridge src/nodes/px4_bridge_node.cpp)
+target_link_libraries(px4_bridge flyaware_ros flyaware_mavlink ${catkin_LIBRARIES})
+add_dependencies(px4_bridge ${PROJECT_NAME}_generate_messages_cpp)
+
 add_executable(loop_latency bench/loop_latency_node.cpp)
 target_link_libraries(loop_latency flyaware_ros ${catkin_LIBRARIES})
 add_dependencies(loop_latency ${PROJECT_NAME}_generate_messages_cpp)
 
 # --- The `flyaware` command-line tool (no ROS master) -------------------------------------------
 # MAVLink 2 codec (ROS-free) and its stdin/stdout tool for cross-checks (test/mavlink).
-add_library(flyaware_mavlink src/mavlink/mavlink.cpp)
+add_library(flyaware_mavlink src/mavlink/mavlink.cpp src/mavlink/px4_link.cpp src/mavlink/transport.cpp)
+target_link_libraries(flyaware_mavlink PUBLIC Eigen3::Eigen)
 add_executable(flyaware_mavlink_tool src/tools/mavlink_tool.cpp)
 set_target_properties(flyaware_mavlink_tool PROPERTIES OUTPUT_NAME flyaware_mavlink)
 target_link_libraries(flyaware_mavlink_tool flyaware_mavlink nlohmann_json::nlohmann_json)
@@ -268,6 +273,10 @@ if(CATKIN_ENABLE_TESTING)
     rate_controller flight_controller delta_arm physical_prior_server presensing)
   catkin_add_gtest(test_mavlink test/mavlink/test_mavlink.cpp)
   target_link_libraries(test_mavlink flyaware_mavlink gtest_main)
+  add_rostest(test/mavlink/px4_bridge.test DEPENDENCIES px4_bridge)
+  target_link_libraries(test_onboard_yaml flyaware_mavlink)
+  catkin_add_gtest(test_px4_link test/mavlink/test_px4_link.cpp)
+  target_link_libraries(test_px4_link flyaware_mavlink gtest_main)
   catkin_add_nosetests(test/mavlink/test_node_mavlink.py DEPENDENCIES flyaware_mavlink_tool)
   catkin_add_nosetests(test/rviz/test_rviz_screenshot.py)
   catkin_add_nosetests(test/rviz/test_rviz_mission.py DEPENDENCIES mujoco_sim rate_controller

@@ -19,6 +19,25 @@ rate_controller:
   wait_for_inertia: false         # lockstep: wait for the SystemInertia in use
   target_timeout_s: 1.0           # wall seconds the attitude target of a sample is waited for
 
+px4_bridge:                       # onboard.launch px4:=true (src/nodes/px4_bridge_node.cpp)
+  url: "udp://:14540@127.0.0.1:14580"  # PX4 SITL's offboard link; on the vehicle (launch arg px4_url)
+  #                               # serial:///dev/ttyTHS1:921600 (TELEM2) or /dev/ttyACM0:921600 (USB)
+  sysid: 1                        # ours: the vehicle's system
+  compid: 191                     # ours: MAV_COMP_ID_ONBOARD_COMPUTER
+  target_sysid: 1                 # PX4's MAV_SYS_ID
+  target_compid: 1                # MAV_COMP_ID_AUTOPILOT1
+  rate_hz: 250.0                  # link polling [Hz]; setpoints go out as they come (100 Hz)
+  link_timeout_s: 1.5             # no HEARTBEAT from PX4 this long: link lost (PX4 sends 1 Hz)
+  input_timeout_s: 0.5            # arming needs PX4's IMU, our setpoints and the mocap this fresh
+  param_timeout_s: 0.3            # wait for PX4's PARAM_VALUE after a PARAM_SET or read [s]
+  param_tries: 3                  # sends of one PARAM_SET before it is given up (an error)
+  command_timeout_s: 0.5          # wait for a COMMAND_ACK [s] (3 tries)
+  kk_threshold: 0.02              # write MC_*RATE_K when K_k moved this much (relative)
+  kk_min_period_s: 0.2            # at most one write of a parameter per period [s]
+  restore_timeout_s: 3.0          # on exit, how long the original MC_*RATE_K writes may take [s]
+  # max_thrust_n: T               # collective thrust sent as 1.0; unset: the mixer's 4 c_T w_max^2
+  # esc_order: [0, 1, 2, 3]       # ESC_STATUS index of each mixer rotor (PX4 quad-X order)
+
 delta_arm:
   trajectory: hold                # hold | sweep (Table II's end-effector sweep)
   amplitude_m: 0.05               # sweep amplitude [m]

@@ -1,13 +1,26 @@
-// Fuzzes the MAVLink 2 frame parser and payload decoder (the PX4 link's input): the bytes fed in
-// two pieces at a split point the input chooses; every frame it returns is decoded.
+// Fuzzes the MAVLink 2 frame parser and payload decoder and the PX4 link that reads their
+// frames (the bridge's input from PX4): the bytes fed in two pieces at a split point the input
+// chooses; every frame the parser returns is decoded, and the same bytes go through a Px4Link,
+// which is polled after each piece (its answers: parameter reads, commands).
 #include "flyaware/mavlink/mavlink.h"
+#include "flyaware/mavlink/px4_link.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   using namespace flyaware::mavlink;
   FrameParser parser;
+  flyaware::px4::Px4Link link{flyaware::px4::LinkConfig{}};
   const size_t split = size > 0 ? data[0] % (size + 1) : 0;
-  for (const auto& part : {std::make_pair(data, split), std::make_pair(data + split, size - split)})
+  double t = 0.0;
+  for (const auto& part :
+       {std::make_pair(data, split), std::make_pair(data + split, size - split)}) {
     for (const Frame& f : parser.feed(part.first, part.second))
       (void)decodePayload(*find(f.msgid), f.payload);
+    link.receive(part.first, part.second, t);
+    (void)link.poll(t);
+    t += 0.5;
+  }
+  (void)link.takeImu();
+  (void)link.takeOdometry();
+  (void)link.takeEsc();
   return 0;
 }

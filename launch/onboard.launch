@@ -51,6 +51,14 @@
   <arg name="fuse_prior" default="true"/>                 <!-- variance-weighted prior + DOB (else Eq. 4 alone) -->
   <arg name="estimate_com_offset" default="true"/>        <!-- lateral object CoM from the residual torque -->
 
+  <!-- px4:=true: a PX4 v1.14 flight controller flies the attitude and rate loops (IAGS through
+       MC_*RATE_K): no rate_controller here; px4_bridge links to PX4 over px4_url (serial or UDP,
+       flyaware/mavlink/transport.h) and publishes PX4's IMU and ESC telemetry on imu_topic and
+       esc_topic. Arm and switch to OFFBOARD with `rostopic pub -1 /px4/offboard std_msgs/Bool true`;
+       false lands. README "On the vehicle". -->
+  <arg name="px4" default="false"/>
+  <arg name="px4_url" default="serial:///dev/ttyTHS1:921600"/>
+
   <!-- nodelets:=true: the nodes below run as nodelets in one manager (onboard_manager), their
        messages passed in process; the same parameters, topics and results. -->
   <arg name="nodelets" default="false"/>
@@ -76,7 +84,16 @@
     <rosparam param="hold_position" subst_value="true">$(arg hold_position)</rosparam>
     <remap from="mocap/odom" to="$(arg odom_topic)"/>
   </node>
-  <node name="rate_controller" pkg="$(eval 'nodelet' if nodelets else 'flyaware')" type="$(eval 'nodelet' if nodelets else 'rate_controller')"
+  <node if="$(arg px4)" name="px4_bridge" pkg="flyaware" type="px4_bridge" output="screen" required="true">
+    <param name="platform_file" value="$(arg platform_file)"/>
+    <param name="control_file" value="$(arg control_file)"/>
+    <param name="url" value="$(arg px4_url)"/>
+    <remap from="imu/data_raw" to="$(arg imu_topic)"/>
+    <remap from="esc/rotor_speeds" to="$(arg esc_topic)"/>
+    <remap from="mocap/odom" to="$(arg odom_topic)"/>
+    <remap from="system_inertia" to="$(arg inertia_topic)"/>
+  </node>
+  <node unless="$(arg px4)" name="rate_controller" pkg="$(eval 'nodelet' if nodelets else 'flyaware')" type="$(eval 'nodelet' if nodelets else 'rate_controller')"
         args="$(eval 'load flyaware/rate_controller onboard_manager' if nodelets else '')" output="screen" required="true">
     <param name="platform_file" value="$(arg platform_file)"/>
     <param name="control_file" value="$(arg control_file)"/>

@@ -1,6 +1,6 @@
-// config/onboard.yaml holds every onboard node's parameters with their defaults: the estimator's
-// and the mission's parameter structs default to exactly the file's values, and the file names
-// every one of their keys.
+// config/onboard.yaml holds every onboard node's parameters with their defaults: the estimator's,
+// the mission's and the PX4 link's parameter structs default to exactly the file's values, and
+// the file names every one of their keys.
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
@@ -10,6 +10,7 @@
 
 #include "flyaware/core/grasp_mission.h"
 #include "flyaware/core/post_grasp_estimator.h"
+#include "flyaware/mavlink/px4_link.h"
 
 namespace flyaware {
 namespace {
@@ -98,6 +99,22 @@ TEST(OnboardYamlTest, TheMissionsDefaultsAreTheFiles) {
                                       {"presense_wait_s", number(p.presense_wait_s)},
                                       {"presense_timeout_s", number(p.presense_timeout_s)}}),
       "");
+}
+
+TEST(OnboardYamlTest, ThePx4BridgesLinkDefaultsAreTheFiles) {
+  const px4::LinkConfig c;
+  EXPECT_EQ(mismatches(section("px4_bridge"), {{"sysid", number(c.sysid)},
+                                               {"compid", number(c.compid)},
+                                               {"target_sysid", number(c.target_sysid)},
+                                               {"target_compid", number(c.target_compid)},
+                                               {"link_timeout_s", number(c.link_timeout_s)},
+                                               {"input_timeout_s", number(c.input_timeout_s)},
+                                               {"param_timeout_s", number(c.param_timeout_s)},
+                                               {"param_tries", number(c.param_tries)},
+                                               {"command_timeout_s", number(c.command_timeout_s)},
+                                               {"kk_threshold", number(c.kk_threshold)},
+                                               {"kk_min_period_s", number(c.kk_min_period_s)}}),
+            "");
 }
 
 TEST(OnboardYamlTest, TheFilesValuesAreValid) {

@@ -5,12 +5,10 @@
 //   node peer.mjs encode   JSON lines {msg, seq, sysid, compid, fields} on stdin -> hex frames
 import { Readable } from 'node:stream'
 import { createInterface } from 'node:readline'
-import { MavLinkPacketSplitter, MavLinkPacketParser, MavLinkProtocolV2, minimal, common } from 'node-mavlink'
+import { MavLinkPacketSplitter, MavLinkPacketParser, MavLinkProtocolV2 } from 'node-mavlink'
+import { REGISTRY, decodePacket } from './decode.mjs'
 
-const REGISTRY = { ...minimal.REGISTRY, ...common.REGISTRY }
 const BY_NAME = Object.fromEntries(Object.values(REGISTRY).map(c => [c.MSG_NAME, c]))
-
-const plain = v => (typeof v === 'bigint' ? Number(v) : Array.isArray(v) ? v.map(plain) : v)
 
 async function readAll() {
   const chunks = []
@@ -24,13 +22,8 @@ async function decode() {
   const parser = splitter.pipe(new MavLinkPacketParser())
   const out = []
   parser.on('data', packet => {
-    const clazz = REGISTRY[packet.header.msgid]
-    if (!clazz) return
-    const data = packet.protocol.data(packet.payload, clazz)
-    const fields = {}
-    for (const f of clazz.FIELDS) fields[f.source] = plain(data[f.name])
-    out.push({ msg: clazz.MSG_NAME, msgid: packet.header.msgid, seq: packet.header.seq,
-               sysid: packet.header.sysid, compid: packet.header.compid, fields })
+    const d = decodePacket(packet)
+    if (d) out.push(d)
   })
   const done = new Promise(resolve => parser.on('end', resolve))
   Readable.from([Buffer.from(hex, 'hex')]).pipe(splitter)
