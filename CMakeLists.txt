@@ -117,6 +117,9 @@ add_executable(flyaware_sysid sim/tools/sysid_main.cpp)
 target_link_libraries(flyaware_sysid flyaware_sim)
 add_executable(flyaware_presense_eval sim/tools/presense_eval_main.cpp)
 target_link_libraries(flyaware_presense_eval flyaware_sim flyaware_perception nlohmann_json::nlohmann_json)
+add_executable(px4_sitl sim/src/nodes/px4_sitl_node.cpp)
+target_link_libraries(px4_sitl flyaware_ros flyaware_mavlink ${catkin_LIBRARIES})
+add_dependencies(px4_sitl ${PROJECT_NAME}_generate_messages_cpp)
 add_executable(sim_hover_harness sim/src/nodes/sim_hover_harness_node.cpp)
 target_link_libraries(sim_hover_harness flyaware_sim flyaware_ros ${catkin_LIBRARIES})
 
@@ -157,7 +160,8 @@ add_dependencies(loop_latency ${PROJECT_NAME}_generate_messages_cpp)
 
 # --- The `flyaware` command-line tool (no ROS master) -------------------------------------------
 # MAVLink 2 codec (ROS-free) and its stdin/stdout tool for cross-checks (test/mavlink).
-add_library(flyaware_mavlink src/mavlink/mavlink.cpp src/mavlink/px4_link.cpp src/mavlink/transport.cpp)
+add_library(flyaware_mavlink src/mavlink/mavlink.cpp src/mavlink/px4_link.cpp src/mavlink/px4_vehicle.cpp
+  src/mavlink/transport.cpp)
 target_link_libraries(flyaware_mavlink PUBLIC Eigen3::Eigen)
 add_executable(flyaware_mavlink_tool src/tools/mavlink_tool.cpp)
 set_target_properties(flyaware_mavlink_tool PROPERTIES OUTPUT_NAME flyaware_mavlink)
@@ -286,6 +290,9 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_nosetests(test/experiments/test_results_scripts.py)
   catkin_add_nosetests(test/experiments/test_repeatable.py DEPENDENCIES mujoco_sim rate_controller
     flight_controller delta_arm inertia_aggregator presensing physical_prior_server mission)
+  catkin_add_nosetests(test/experiments/test_px4_path.py DEPENDENCIES mujoco_sim rate_controller
+    flight_controller delta_arm inertia_aggregator presensing physical_prior_server mission px4_bridge
+    px4_sitl)
   catkin_add_nosetests(test/experiments/test_release.py DEPENDENCIES mujoco_sim rate_controller
     flight_controller delta_arm inertia_aggregator presensing physical_prior_server mission)
 endif()

@@ -26,6 +26,9 @@ px4_bridge:                       # onboard.launch px4:=true (src/nodes/px4_brid
   compid: 191                     # ours: MAV_COMP_ID_ONBOARD_COMPUTER
   target_sysid: 1                 # PX4's MAV_SYS_ID
   target_compid: 1                # MAV_COMP_ID_AUTOPILOT1
+  mode: iags                      # iags: K_k written as MC_*RATE_K; px4: PX4 keeps its gains
+  setpoint_mode: rates            # rates: our attitude loop, PX4's rate loop; attitude: PX4's own
+  #                               # attitude loop (no roll/pitch rate feed-forward in PX4)
   rate_hz: 250.0                  # link polling [Hz]; setpoints go out as they come (100 Hz)
   link_timeout_s: 1.5             # no HEARTBEAT from PX4 this long: link lost (PX4 sends 1 Hz)
   input_timeout_s: 0.5            # arming needs PX4's IMU, our setpoints and the mocap this fresh

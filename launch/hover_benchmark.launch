@@ -17,6 +17,13 @@
   <arg name="integral_handover_min_step_kg" default=""/>
   <arg name="rate_feedforward" default=""/>
   <arg name="iags_form" default=""/>                      <!-- paper/px4_param: override control.yaml's rate.iags_form -->
+  <!-- px4:=true: fly through the MAVLink path: px4_bridge to px4_sitl (PX4 v1.14's attitude and
+       rate loops, IAGS as MC_*RATE_K) on UDP instead of rate_controller (README, On the vehicle) -->
+  <arg name="px4" default="false"/>
+  <arg name="px4_bridge_port" default="14540"/>
+  <arg name="px4_sitl_port" default="14580"/>
+  <arg name="px4_link_delay" default="0.0"/>
+  <arg name="px4_link_loss" default="0.0"/>
   <include file="$(find flyaware)/launch/sim.launch">
     <arg name="scene" value="scene_hover.xml"/>
     <arg name="object" value="$(arg object)"/>
@@ -27,7 +34,17 @@
     <arg name="initial_position" value="[0.0, 0.0, 1.0]"/>
     <arg name="initial_rotor_speed" value="$(arg initial_rotor_speed)"/>
   </include>
+  <include if="$(arg px4)" file="$(find flyaware)/launch/px4_sitl.launch">
+    <arg name="bridge_port" value="$(arg px4_bridge_port)"/>
+    <arg name="sitl_port" value="$(arg px4_sitl_port)"/>
+    <arg name="link_delay" value="$(arg px4_link_delay)"/>
+    <arg name="link_loss" value="$(arg px4_link_loss)"/>
+    <arg name="seed" value="$(arg seed)"/>
+  </include>
   <include file="$(find flyaware)/launch/onboard.launch">
+    <arg name="px4" value="$(arg px4)"/>
+    <arg name="px4_sim" value="true"/>
+    <arg name="px4_url" value="udp://127.0.0.1:$(arg px4_bridge_port)@127.0.0.1:$(arg px4_sitl_port)"/>
     <arg name="nodelets" value="$(arg nodelets)"/>
     <arg name="sim_lockstep" value="true"/>
     <arg name="presensing" value="false"/>

@@ -58,6 +58,9 @@
        false lands. README "On the vehicle". -->
   <arg name="px4" default="false"/>
   <arg name="px4_url" default="serial:///dev/ttyTHS1:921600"/>
+  <!-- In the simulator (px4_sitl on the link's far end): the bridge's telemetry goes to px4/...,
+       the onboard nodes keep the simulator's sensor topics (their lockstep). -->
+  <arg name="px4_sim" default="false"/>
 
   <!-- nodelets:=true: the nodes below run as nodelets in one manager (onboard_manager), their
        messages passed in process; the same parameters, topics and results. -->
@@ -88,8 +91,9 @@
     <param name="platform_file" value="$(arg platform_file)"/>
     <param name="control_file" value="$(arg control_file)"/>
     <param name="url" value="$(arg px4_url)"/>
-    <remap from="imu/data_raw" to="$(arg imu_topic)"/>
-    <remap from="esc/rotor_speeds" to="$(arg esc_topic)"/>
+    <param name="mode" value="$(arg mode)"/>
+    <remap from="imu/data_raw" to="$(eval 'px4/imu/data_raw' if px4_sim else imu_topic)"/>
+    <remap from="esc/rotor_speeds" to="$(eval 'px4/esc/rotor_speeds' if px4_sim else esc_topic)"/>
     <remap from="mocap/odom" to="$(arg odom_topic)"/>
     <remap from="system_inertia" to="$(arg inertia_topic)"/>
   </node>

@@ -126,6 +126,18 @@ for form in paper px4_param; do
 done
 
 echo
+echo "== the MAVLink path: Table II and a Task 1 trial through px4_bridge and px4_sitl beside the direct path =="
+for c in px4 iags; do
+  for path in direct px4; do
+    flag=""; [[ $path == px4 ]] && flag="--px4"
+    "$here/scripts/experiment" hover --controller "$c" --jobs "$jobs" $flag > "$results/mavlink_path_hover_${path}_$c.json"
+    "$here/scripts/experiment" pick-place --controller "$c" --object coffee_can --trials 1 --seed 1 $flag \
+      > "$results/mavlink_path_pick_place_${path}_$c.json"
+  done
+  /usr/bin/python3 -c "import json; r=lambda n: json.load(open('$results/mavlink_path_%s_$c.json' % n)); print('%-4s hover pos direct %.4f m, MAVLink %.4f m; pick-place pos direct %.4f m, MAVLink %.4f m' % ('$c', r('hover_direct')['pos_rmse_m'], r('hover_px4')['pos_rmse_m'], r('pick_place_direct')['pos_rmse_m_mean'], r('pick_place_px4')['pos_rmse_m_mean']))"
+done
+
+echo
 echo "== experiment sweeps: Task 1 trials per hour, one at a time and through GNU parallel =="
 /usr/bin/python3 "$here/scripts/sweep_throughput.py" --jobs-list "1,$jobs" > "$results/sweep_throughput.json"
 /usr/bin/python3 -c "import json; d=json.load(open('$results/sweep_throughput.json')); print(', '.join('%d job(s): %.0f trials/h' % (r['jobs'], r['trials_per_hour']) for r in d['runs']) + ('; the same JSON' if d['same_json'] else '; DIFFERENT JSON'))"

@@ -49,6 +49,7 @@ SECTIONS = (("## Pre-sensing", ("presense_eval.", "perception_bench.", "real_fra
             ("## Task 2", ("gate_wind_",)),
             ("## Table IV", ("ablation_",)),
             ("## IAGS forms", ("iags_form_",)),
+            ("## The MAVLink path", ("mavlink_path_",)),
             ("## Simulator", ("sim_bench.",)),
             ("## Inner-loop latency", ("loop_latency_",)),
             ("## Experiment sweeps", ("sweep_throughput.",)),
@@ -514,6 +515,45 @@ def iags_forms_section(out, results):
           "\nMeasured at commit %s.\n" % ", ".join(commits))
 
 
+def mavlink_path_section(out, results):
+    """Table II and a Task 1 trial through px4_bridge and px4_sitl beside the direct path."""
+    runs = {(exp, path, c): load(results, "mavlink_path_%s_%s_%s.json" % (exp, path, c))
+            for exp in ("hover", "pick_place") for path in ("direct", "px4") for c in ("px4", "iags")}
+    if not any(runs.values()):
+        return
+    out.append("## The MAVLink path: through px4_bridge and a PX4 stand-in\n")
+    out.append("The same flights on the direct path (rate_controller) and through the MAVLink path "
+               "(`scripts/experiment ... --px4`: px4_bridge over UDP to px4_sitl, which flies PX4 v1.14's rate loop with "
+               "its dt, NaN, derivative and start-up handling and K = MC_*RATE_K written by the bridge from K_k; "
+               "README, On the vehicle). The bridge sends body rates from its attitude loop (`setpoint_mode: rates`). "
+               "Table II: all nine objects, seed 1; Task 1: one trial on the coffee can, seed 1.\n")
+    rows = []
+    for c in ("px4", "iags"):
+        a, b = runs[("hover", "direct", c)], runs[("hover", "px4", c)]
+        if a and b:
+            for key, label in (("pos_rmse_m", "position RMSE [m]"), ("roll_rmse_rad", "roll RMSE [rad]")):
+                rows.append("| Table II | %s | %s | %.5f | %.5f | %+.2f %% |" % (
+                    c.upper() if c == "px4" else "IAGS", label, a[key], b[key], 100.0 * (b[key] / a[key] - 1.0)))
+    trial = lambda r: r["per_object"]["coffee_can"]["trials"][0] if r else None
+    delays = []
+    for c in ("px4", "iags"):
+        a, b = trial(runs[("pick_place", "direct", c)]), trial(runs[("pick_place", "px4", c)])
+        if a and b:
+            for key, label in (("pos_rmse_m", "position RMSE [m]"), ("att_rmse_rad", "attitude RMSE [rad]")):
+                rows.append("| Task 1 | %s | %s | %.5f | %.5f | %+.2f %% |" % (
+                    c.upper() if c == "px4" else "IAGS", label, a[key], b[key], 100.0 * (b[key] / a[key] - 1.0)))
+            rows.append("| Task 1 | %s | placed | %s | %s | |" % (c.upper() if c == "px4" else "IAGS", a["success"], b["success"]))
+            if b.get("px4_gain_delay"):
+                delays.append((c, b["px4_gain_delay"]))
+    commits = sorted({r["commit"] for r in runs.values() if r})
+    table(out, "| | controller | | direct | MAVLink | MAVLink vs direct |\n|---|---|---|---:|---:|---:|", rows, "")
+    for c, d in delays:
+        out.append("From a K_k change to PX4 flying it (%s, Task 1): %s of sim time (roll, pitch, yaw; nan: yaw's K_k "
+                   "never moved by the bridge's 2 %% threshold), %d MC_*RATE_K changes flown in the flight.\n" % (
+                       "IAGS" if c == "iags" else c, ", ".join("%.3f s" % x for x in d["delay_s"]), d["changes_flown"]))
+    out.append("Measured at commit %s.\n" % ", ".join(commits))
+
+
 def simulator_section(out, results):
     """The simulator's real-time factor and render cost."""
     sb = load(results, "sim_bench.json")
@@ -557,6 +597,7 @@ def main(results, keep=False):
     task2_section(out, results)
     table4_section(out, results)
     iags_forms_section(out, results)
+    mavlink_path_section(out, results)
     simulator_section(out, results)
     latency(out, results)
     sweeps(out, results)

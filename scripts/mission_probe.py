@@ -20,7 +20,7 @@ import threading
 import numpy as np
 import rospy
 from flyaware.msg import AttitudeTarget, MassEstimate, MissionStatus, ObjectEstimate, SimStatus, SystemInertia, TrajectorySetpoint
-from geometry_msgs.msg import PoseStamped
+from geometry_msgs.msg import PoseStamped, Vector3Stamped
 from nav_msgs.msg import Odometry
 from rosgraph_msgs.msg import Clock
 from std_msgs.msg import Bool
@@ -85,6 +85,10 @@ class Probe:
         self.sub("flight/attitude_target", AttitudeTarget,
                          lambda m: self.att_targets.__setitem__(m.header.stamp.to_sec(), m), queue_size=1000)
         self.sub("ground_truth/object_pose", PoseStamped, self.on_object_pose, queue_size=1000)
+        # Through the MAVLink path (px4:=true): MC_*RATE_K as px4_sitl flies them, from the tick
+        # each change is first used (latched; no publisher on the direct path).
+        self.px4_gains = []  # (stamp, (K_roll, K_pitch, K_yaw))
+        self.px4_sub = rospy.Subscriber("px4_sitl/gains", Vector3Stamped, self.on_px4_gains, queue_size=100)
 
     def sub(self, topic, msg_type, callback, **kwargs):
         """A subscription whose callback stops once the results are being computed."""
@@ -156,6 +160,28 @@ class Probe:
             if p.z > self.rest_z + 0.002 and self.at(att_t, att_v, t):
                 return t
         return None
+
+    def on_px4_gains(self, m):
+        with self.lock:
+            if not self.frozen:
+                self.px4_gains.append((m.header.stamp.to_sec(), (m.vector.x, m.vector.y, m.vector.z)))
+
+    def gain_delay(self):
+        """The delay from a K_k change to PX4 flying it, per axis: from the first SystemInertia
+        whose diag(K_k) left its first value by more than px4_bridge's 2 % threshold to the first
+        tick px4_sitl flies an MC_*RATE_K that did the same; and how many gain changes it flew."""
+        if not self.px4_gains or not self.est:
+            return None
+        stamps = sorted(self.est)
+        kk = [(s, (self.est[s].K_k_diag.x, self.est[s].K_k_diag.y, self.est[s].K_k_diag.z)) for s in stamps]
+        out = {"changes_flown": len(self.px4_gains) - 1, "delay_s": []}
+        for axis in range(3):
+            k0, g0 = kk[0][1][axis], self.px4_gains[0][1][axis]
+            moved = lambda v, ref: abs(v - ref) > 0.02 * abs(ref)
+            t_k = next((s for s, v in kk if moved(v[axis], k0)), None)
+            t_g = next((s for s, v in self.px4_gains if moved(v[axis], g0)), None)
+            out["delay_s"].append(t_g - t_k if t_k is not None and t_g is not None else float("nan"))
+        return out
 
     def on_odom(self, m):
         self.append_once(self.odom, m.header.stamp.to_sec(), m.pose.pose.position, m.pose.pose.orientation)
@@ -294,6 +320,9 @@ class Probe:
                                    "prior_source": self.estimate.prior_source}
         if self.c_T is not None:
             result["thrust_coefficient_error"] = self.c_T / self.true_c_T - 1.0
+        delay = self.gain_delay()
+        if delay is not None:
+            result["px4_gain_delay"] = delay
         result.update(self.table3(self.release_t - 0.05 if self.release_t is not None else end))
         o = self.at([x[0] for x in self.object_poses], [x[1] for x in self.object_poses], end)
         attached = self.at([x[0] for x in self.attached_at], [x[1] for x in self.attached_at], end) or ""

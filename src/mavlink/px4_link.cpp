@@ -300,8 +300,6 @@ void Px4Link::sendCommands(double now_s, std::vector<std::uint8_t>& out) {
 }
 
 std::vector<std::uint8_t> Px4Link::poll(double now_s) {
-  if (std::isnan(boot_s_))
-    boot_s_ = now_s;
   std::vector<std::uint8_t> out;
   if (now_s - last_heartbeat_out_s_ >= config_.heartbeat_period_s) {
     last_heartbeat_out_s_ = now_s;
@@ -358,22 +356,41 @@ void Px4Link::requestLand(double /*now_s*/) {
   queueCommand(kMavCmdNavLand, {0, 0, 0, NAN, NAN, NAN, NAN});
 }
 
-std::vector<std::uint8_t> Px4Link::attitudeTarget(const Eigen::Quaterniond& q_enu_flu,
-                                                  double thrust_n, double now_s) {
-  if (!finite(q_enu_flu) || !std::isfinite(thrust_n) || !std::isfinite(now_s))
+std::vector<std::uint8_t> Px4Link::setpointFrame(const Eigen::Quaterniond& q,
+                                                 const Eigen::Vector3d& rates_frd, double thrust_n,
+                                                 double stamp_s, double now_s, int type_mask) {
+  if (!finite(q) || !finite(rates_frd) || !std::isfinite(thrust_n) || !std::isfinite(stamp_s) ||
+      stamp_s < config_.time_origin_s)
     return {};
   markSetpoint(now_s);
-  const Eigen::Quaterniond q = enuFluToNedFrd(q_enu_flu);
   const double thrust = std::clamp(thrust_n / config_.max_thrust_n, 0.0, 1.0);
   Fields f;
-  f.numbers["time_boot_ms"] = {std::floor(1e3 * (now_s - (std::isnan(boot_s_) ? now_s : boot_s_)))};
+  f.numbers["time_boot_ms"] = {std::round(1e3 * (stamp_s - config_.time_origin_s))};
   f.numbers["target_system"] = {double(config_.target_sysid)};
   f.numbers["target_component"] = {double(config_.target_compid)};
-  f.numbers["type_mask"] = {7.0};  // body rates ignored: PX4 flies the attitude
+  f.numbers["type_mask"] = {double(type_mask)};
   f.numbers["q"] = {q.w(), q.x(), q.y(), q.z()};
+  f.numbers["body_roll_rate"] = {rates_frd.x()};
+  f.numbers["body_pitch_rate"] = {rates_frd.y()};
+  f.numbers["body_yaw_rate"] = {rates_frd.z()};
   f.numbers["thrust"] = {thrust};
   f.numbers["thrust_body"] = {0.0, 0.0, -thrust};
   return frame("SET_ATTITUDE_TARGET", f);
+}
+
+std::vector<std::uint8_t> Px4Link::attitudeTarget(const Eigen::Quaterniond& q_enu_flu,
+                                                  double thrust_n, double stamp_s, double now_s) {
+  if (!finite(q_enu_flu))
+    return {};
+  // PX4 flies the attitude; its body rates are ignored.
+  return setpointFrame(enuFluToNedFrd(q_enu_flu), Eigen::Vector3d::Zero(), thrust_n, stamp_s, now_s,
+                       kTypeMaskBodyRatesIgnore);
+}
+
+std::vector<std::uint8_t> Px4Link::rateTarget(const Eigen::Vector3d& rates_flu, double thrust_n,
+                                              double stamp_s, double now_s) {
+  return setpointFrame(Eigen::Quaterniond::Identity(), fluToFrd(rates_flu), thrust_n, stamp_s,
+                       now_s, kTypeMaskAttitudeIgnore);
 }
 
 std::vector<std::uint8_t> Px4Link::mocapOdometry(const Odometry& o, double now_s) {
@@ -384,7 +401,7 @@ std::vector<std::uint8_t> Px4Link::mocapOdometry(const Odometry& o, double now_s
   const Eigen::Quaterniond q = enuFluToNedFrd(o.q_enu_flu);
   const Eigen::Vector3d p = enuToNed(o.p_enu), v = fluToFrd(o.v_flu), w = fluToFrd(o.w_flu);
   Fields f;
-  f.numbers["time_usec"] = {std::floor(1e6 * o.t_s)};
+  f.numbers["time_usec"] = {std::round(1e6 * o.t_s)};
   // The mocap's world is not aligned with north: a local FRD frame (NED's axis order).
   f.numbers["frame_id"] = {double(kMavFrameLocalFrd)};
   f.numbers["child_frame_id"] = {double(kMavFrameBodyFrd)};

@@ -1,8 +1,13 @@
 // px4_bridge: the onboard stack to a PX4 v1.14 flight controller over MAVLink 2 (~url: UDP or a
 // serial port, flyaware/mavlink/transport.h). The link itself is flyaware::px4::Px4Link; this
 // node moves its bytes and converts messages:
-//   in:  flight/attitude_target -> SET_ATTITUDE_TARGET (attitude and collective thrust)
-//        system_inertia (K_k_diag) -> MC_ROLLRATE_K, MC_PITCHRATE_K, MC_YAWRATE_K (PARAM_SET)
+//   in:  flight/attitude_target -> SET_ATTITUDE_TARGET: ~setpoint_mode "rates" (default): the
+//        body rates of our attitude loop (AttitudeController, control.yaml, with the position
+//        loop's rate feed-forward) on the motion capture of the target's stamp, PX4 flying its
+//        rate loop; "attitude": the attitude, PX4 flying its own attitude loop (PX4 takes no
+//        roll/pitch rate feed-forward with it); both with the collective thrust
+//        system_inertia (K_k_diag) -> MC_ROLLRATE_K, MC_PITCHRATE_K, MC_YAWRATE_K (PARAM_SET), with
+//        ~mode iags (with ~mode px4 PX4 keeps its gains)
 //        mocap/odom -> ODOMETRY (PX4's EKF)
 //        px4/offboard (Bool): true arms and switches to OFFBOARD (refused unless every input is
 //        alive), false lands (MAV_CMD_NAV_LAND)
@@ -19,6 +24,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <deque>
 #include <memory>
 #include <thread>
 
@@ -26,6 +32,7 @@
 #include "flyaware/MotorSpeeds.h"
 #include "flyaware/Px4Status.h"
 #include "flyaware/SystemInertia.h"
+#include "flyaware/core/attitude_controller.h"
 #include "flyaware/mavlink/px4_link.h"
 #include "flyaware/mavlink/transport.h"
 #include "flyaware/ros/conversions.h"
@@ -73,6 +80,8 @@ px4::LinkConfig linkConfig(const ros::NodeHandle& pnh) {
   c.kk_threshold = positiveParam(pnh, "kk_threshold", c.kk_threshold);
   c.kk_min_period_s = positiveParam(pnh, "kk_min_period_s", c.kk_min_period_s);
   c.kk_upper = platform.params.kk_bounds;
+  // time_boot_ms counts from the simulator's t = 0, or from the bridge's start on the vehicle.
+  c.time_origin_s = ros::Time::isSimTime() ? 0.0 : ros::Time::now().toSec();
   // The mixer's full thrust: four rotors at their top speed (T = c_T w^2).
   const double w = control.mixer.max_speed_rad_s;
   c.max_thrust_n =
@@ -90,9 +99,28 @@ px4::LinkConfig linkConfig(const ros::NodeHandle& pnh) {
   return c;
 }
 
+AttitudeControlParams attitudeParams(const ros::NodeHandle& pnh) {
+  const LoadedPlatform platform = orConfigError(loadPlatformFromRos(pnh));
+  return orConfigError(loadControlFromRos(pnh, platform.params)).attitude;
+}
+
 class Px4BridgeNode {
  public:
-  Px4BridgeNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) : link_(linkConfig(pnh)) {
+  Px4BridgeNode(ros::NodeHandle& nh, ros::NodeHandle& pnh)
+      : link_(linkConfig(pnh)), attitude_(attitudeParams(pnh)) {
+    std::string mode = "rates";
+    pnh.param("setpoint_mode", mode, mode);
+    if (mode != "rates" && mode != "attitude")
+      throw ConfigError(pnh.resolveName("setpoint_mode") + " must be rates or attitude, got \"" +
+                        mode + "\"");
+    rates_mode_ = mode == "rates";
+    // The controller PX4 flies: its own rate PID (px4), or IAGS with K_k as MC_*RATE_K (iags).
+    std::string controller = "iags";
+    pnh.param("mode", controller, controller);
+    if (controller != "iags" && controller != "px4")
+      throw ConfigError(pnh.resolveName("mode") + " must be iags or px4 (PX4 has no " + controller +
+                        " augmentation), got \"" + controller + "\"");
+    write_gains_ = controller == "iags";
     std::string url = "udp://:14540@127.0.0.1:14580";  // PX4 SITL's offboard link
     pnh.param("url", url, url);
     auto t = mavlink::openTransport(url);
@@ -226,12 +254,36 @@ class Px4BridgeNode {
   }
 
   void onAttitude(const AttitudeTarget& m) {
-    send(link_.attitudeTarget(toEigen(m.orientation), m.thrust_n, wallNow()));
+    const double stamp = m.header.stamp.toSec();
+    if (!rates_mode_) {
+      send(link_.attitudeTarget(toEigen(m.orientation), m.thrust_n, stamp, wallNow()));
+      return;
+    }
+    // The attitude the position loop computed this target from: the mocap sample of its stamp.
+    while (mocap_.size() > 1 && mocap_[1].header.stamp <= m.header.stamp)
+      mocap_.pop_front();
+    if (mocap_.empty() || mocap_.front().header.stamp > m.header.stamp)
+      return;  // no attitude yet
+    if (mocap_.front().header.stamp != m.header.stamp)
+      ROS_WARN_THROTTLE(1.0, "px4_bridge: no motion capture at t = %.3f s; the attitude of %.3f s",
+                        stamp, mocap_.front().header.stamp.toSec());
+    bool ok = true;
+    const Eigen::Vector3d rates =
+        attitude_.update(toEigen(mocap_.front().pose.pose.orientation), toEigen(m.orientation),
+                         toEigen(m.body_rate), &ok);
+    if (ok)
+      send(link_.rateTarget(rates, m.thrust_n, stamp, wallNow()));
   }
   void onInertia(const SystemInertia& m) {
-    link_.setRateGains(Eigen::Vector3d(m.K_k_diag.x, m.K_k_diag.y, m.K_k_diag.z), wallNow());
+    if (write_gains_)
+      link_.setRateGains(Eigen::Vector3d(m.K_k_diag.x, m.K_k_diag.y, m.K_k_diag.z), wallNow());
   }
   void onMocap(const nav_msgs::Odometry& m) {
+    if (rates_mode_) {
+      mocap_.push_back(m);
+      if (mocap_.size() > 50)
+        mocap_.pop_front();
+    }
     px4::Odometry o;
     o.t_s = m.header.stamp.toSec();
     o.p_enu = toEigen(m.pose.pose.position);
@@ -251,6 +303,9 @@ class Px4BridgeNode {
   }
 
   px4::Px4Link link_;
+  AttitudeController attitude_;
+  bool rates_mode_ = true, write_gains_ = true;
+  std::deque<nav_msgs::Odometry> mocap_;  // the recent samples, for the attitude of a target
   std::unique_ptr<mavlink::Transport> transport_;
   double restore_timeout_s_ = 3.0, last_status_s_ = -1e9;
   px4::LinkStatus last_;

@@ -1,6 +1,7 @@
 // RateLoop, the inner loops at the IMU rate: at the target attitude it mixes the thrust alone,
 // an attitude error turns into a restoring torque, IAGS scales it by diag(K_k) where the PX4
-// baseline does not, and a non-finite input holds the last good output.
+// baseline does not, below an offboard attitude loop it flies the same, and a non-finite input
+// holds the last good output.
 #include "flyaware/core/rate_loop.h"
 
 #include <gtest/gtest.h>
@@ -61,6 +62,29 @@ TEST(RateLoopTest, IagsScalesTheTorqueByKkWhereThePx4BaselineDoesNot) {
       iags.update(kLevel, kLevel, kHoverThrust, gyro, kk, kDt, false).torque_demand_nm;
   EXPECT_TRUE(t_px4_kk.isApprox(t_px4, 1e-12));  // the schedule is ignored
   EXPECT_TRUE(t_iags.isApprox(Eigen::Vector3d(kk.cwiseProduct(t_px4)), 1e-9));  // Eq. (11)
+}
+
+TEST(RateLoopTest, BelowAnOffboardAttitudeLoopItFliesTheSameRates) {
+  // updateRates given the attitude loop's rate setpoint (PX4 taking SET_ATTITUDE_TARGET with body
+  // rates from px4_bridge's attitude loop) flies what update() flies from the attitude.
+  RateLoop full = loop(RateMode::kIags), below = loop(RateMode::kIags);
+  const PlatformParams platform;
+  const ControlParams c =
+      loadControlFile(FLYAWARE_SOURCE_DIR "/config/control.yaml", platform).value();
+  AttitudeController offboard(c.attitude);
+  const Eigen::Quaterniond q_des(Eigen::AngleAxisd(0.2, Eigen::Vector3d(1, 2, 0.5).normalized()));
+  const Eigen::Vector3d ff(0.1, -0.2, 0.05), kk(2.0, 2.2, 1.3);
+  for (int i = 0; i < 50; ++i) {
+    const Eigen::Quaterniond q(Eigen::AngleAxisd(0.002 * i, Eigen::Vector3d::UnitX()));
+    const Eigen::Vector3d gyro(0.3 * std::sin(0.1 * i), 0.1, -0.05);
+    const RateLoopOutput a =
+        full.update(q, q_des, kHoverThrust, gyro, kk, kDt, false, Eigen::Vector3d::Zero(), ff);
+    const RateLoopOutput b =
+        below.updateRates(offboard.update(q, q_des, ff), kHoverThrust, gyro, kk, kDt, false);
+    ASSERT_TRUE(a.rate_sp_rad_s.isApprox(b.rate_sp_rad_s, 1e-12)) << i;
+    for (int k = 0; k < 4; ++k)
+      ASSERT_DOUBLE_EQ(a.mixer.speed_rad_s[k], b.mixer.speed_rad_s[k]) << i;
+  }
 }
 
 TEST(RateLoopTest, ANonFiniteGyroHoldsTheLastGoodOutput) {

@@ -3,7 +3,8 @@
 an implementation independent of ours) over UDP: the link comes up and the bridge reads
 MC_*RATE_K; PX4's telemetry reaches the onboard topics converted from NED/FRD to ENU/FLU; K_k
 is written as MC_*RATE_K and confirmed; arming and OFFBOARD follow the operator's request; the
-attitude setpoints and the motion capture go out as SET_ATTITUDE_TARGET and ODOMETRY, every
+attitude setpoints (body rates of the bridge's attitude loop) and the motion capture go out as
+SET_ATTITUDE_TARGET and ODOMETRY, every
 frame passing node-mavlink's CRC check; a corrupted frame and stray bytes are counted and
 skipped; a bad ~url or gain threshold stops the node naming it; a write PX4 does not confirm is retried and given up with an error; a silent link
 trips the watchdog; on exit the bridge writes back the gains it found. Run by rostest
@@ -32,6 +33,7 @@ BRIDGE = os.path.join(os.environ.get("FLYAWARE_BUILD_DIR", os.path.join(ROOT, "b
 # The setpoint the test streams: yaw 30 deg in ENU, 12 N of collective thrust.
 YAW = math.radians(30.0)
 THRUST_N = 12.0
+FF = (0.1, -0.2, 0.3)  # the position loop's body-rate feed-forward [rad/s]
 MAX_THRUST_N = 4 * 1.81712e-6 * 2500.0 ** 2  # the mixer's four rotors at full speed
 
 
@@ -94,11 +96,6 @@ class Px4BridgeTest(unittest.TestCase):
         t_next = time.monotonic()
         while cls.streaming and not rospy.is_shutdown():
             stamp = rospy.Time.now()
-            a = AttitudeTarget()
-            a.header.stamp = stamp
-            a.orientation.w, a.orientation.z = math.cos(YAW / 2), math.sin(YAW / 2)
-            a.thrust_n = THRUST_N
-            cls.att_pub.publish(a)
             o = Odometry()
             o.header.stamp = stamp
             o.pose.pose.position.x, o.pose.pose.position.y, o.pose.pose.position.z = 1.5, -0.5, 2.0
@@ -106,6 +103,13 @@ class Px4BridgeTest(unittest.TestCase):
             o.twist.twist.linear.x, o.twist.twist.linear.y = 0.3, 0.1
             o.twist.twist.angular.z = 0.2
             cls.mocap_pub.publish(o)
+            # At the mocap's attitude, with the position loop's rate feed-forward.
+            a = AttitudeTarget()
+            a.header.stamp = stamp
+            a.orientation.w, a.orientation.z = math.cos(YAW / 2), math.sin(YAW / 2)
+            a.body_rate.x, a.body_rate.y, a.body_rate.z = FF
+            a.thrust_n = THRUST_N
+            cls.att_pub.publish(a)
             s = SystemInertia()
             s.header.stamp = stamp
             s.K_k_diag.x, s.K_k_diag.y, s.K_k_diag.z = cls.kk
@@ -190,13 +194,14 @@ class Px4BridgeTest(unittest.TestCase):
         t_end = self.frames()[-1]["t"]
         sp = [f for f in self.frames("SET_ATTITUDE_TARGET") if t_end - 2.0 <= f["t"] <= t_end]
         self.assertGreaterEqual(len(sp) / 2.0, 90.0, "SET_ATTITUDE_TARGET rate (the onboard loop streams 100 Hz)")
+        # ~setpoint_mode rates (the default): the body rates of the bridge's attitude loop, here at
+        # the target attitude, so the feed-forward alone, in FRD; the attitude ignored.
         f = sp[-1]["fields"]
-        # ENU yaw 30 deg is NED yaw 60 deg.
-        w, x, y, z = f["q"]
-        self.assertAlmostEqual(abs(w), math.cos(math.radians(30)), places=5)
-        self.assertAlmostEqual(abs(z), math.sin(math.radians(30)), places=5)
+        self.assertEqual(f["type_mask"], 128)
+        self.assertAlmostEqual(f["body_roll_rate"], FF[0], places=3)
+        self.assertAlmostEqual(f["body_pitch_rate"], -FF[1], places=3)
+        self.assertAlmostEqual(f["body_yaw_rate"], -FF[2], places=3)
         self.assertAlmostEqual(f["thrust"], THRUST_N / MAX_THRUST_N, places=5)
-        self.assertEqual(f["type_mask"], 7)
         o = self.frames("ODOMETRY")[-1]["fields"]
         self.assertEqual((o["frame_id"], o["child_frame_id"], o["estimator_type"]), (20, 12, 6))
         self.assertAlmostEqual(o["x"], -0.5, places=5)

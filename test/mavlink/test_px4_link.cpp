@@ -7,8 +7,10 @@
 #include <unistd.h>
 
 #include <map>
+#include <memory>
 
 #include "flyaware/mavlink/px4_link.h"
+#include "flyaware/mavlink/px4_vehicle.h"
 #include "flyaware/mavlink/transport.h"
 
 namespace flyaware::px4 {
@@ -329,7 +331,7 @@ TEST(Px4Link, SetpointAndMocapFramesCarryPx4Frames) {
   Px4Link link(c);
   mavlink::FrameParser parser;
   const Eigen::Quaterniond q = yawPitchRoll(0.3, 0.05, -0.1);
-  auto frames = parser.feed(link.attitudeTarget(q, 18.0, 1.0));
+  auto frames = parser.feed(link.attitudeTarget(q, 18.0, 2.345, 1.0));
   ASSERT_EQ(frames.size(), 1u);
   Fields f = mavlink::decodePayload(*mavlink::find("SET_ATTITUDE_TARGET"), frames[0].payload);
   const auto& qn = f.numbers["q"];
@@ -337,11 +339,13 @@ TEST(Px4Link, SetpointAndMocapFramesCarryPx4Frames) {
   EXPECT_NEAR(f.numbers["thrust"][0], 18.0 / 40.0, 1e-6);
   EXPECT_NEAR(f.numbers["thrust_body"][2], -18.0 / 40.0, 1e-6);
   EXPECT_EQ(f.numbers["type_mask"][0], 7);
-  EXPECT_TRUE(link.attitudeTarget(q, NAN, 1.0).empty());
-  EXPECT_NEAR(mavlink::decodePayload(*mavlink::find("SET_ATTITUDE_TARGET"),
-                                     parser.feed(link.attitudeTarget(q, 90.0, 1.0))[0].payload)
-                  .numbers["thrust"][0],
-              1.0, 1e-9);
+  EXPECT_EQ(f.numbers["time_boot_ms"][0], 2345);  // the setpoint's stamp
+  EXPECT_TRUE(link.attitudeTarget(q, NAN, 2.345, 1.0).empty());
+  EXPECT_NEAR(
+      mavlink::decodePayload(*mavlink::find("SET_ATTITUDE_TARGET"),
+                             parser.feed(link.attitudeTarget(q, 90.0, 2.345, 1.0))[0].payload)
+          .numbers["thrust"][0],
+      1.0, 1e-9);
 
   Odometry m;
   m.t_s = 12.5;
@@ -429,3 +433,120 @@ TEST(Transport, SerialPortIsRaw8N1AtTheGivenBaud) {
 
 }  // namespace
 }  // namespace flyaware::mavlink
+
+// Px4Link and Px4Vehicle (the simulator's stand-in for PX4) on the two ends of one link.
+
+namespace flyaware::px4 {
+namespace {
+
+struct Pair {
+  LinkConfig lc;
+  VehicleConfig vc;
+  std::unique_ptr<Px4Link> link;
+  std::unique_ptr<Px4Vehicle> vehicle;
+  double t = 0.0;
+
+  void start() {
+    link = std::make_unique<Px4Link>(lc);
+    vehicle = std::make_unique<Px4Vehicle>(vc);
+  }
+  void run(double seconds) {
+    for (const double end = t + seconds; t < end; t += 0.01) {
+      vehicle->receive(link->poll(t), t);
+      link->receive(vehicle->poll(t), t);
+      link->receive(vehicle->imu(t, {0, 0, 9.81}, {0, 0, 0}), t);
+      link->markSetpoint(t);
+      link->markMocap(t);
+    }
+  }
+};
+
+TEST(Px4Vehicle, TakesTheLinksGainsSetpointsAndCommands) {
+  Pair p;
+  p.lc.max_thrust_n = 45.0;
+  p.vc.max_thrust_n = 45.0;
+  p.start();
+  p.run(1.5);
+  ASSERT_TRUE(p.link->status().gains_known);
+  p.link->setRateGains({2.5, 2.75, 1.5}, p.t);
+  p.run(0.5);
+  EXPECT_TRUE(p.vehicle->rateGains().isApprox(Eigen::Vector3d(2.5, 2.75, 1.5), 1e-6));
+  EXPECT_EQ(p.vehicle->paramWrites(), 3u);
+  EXPECT_FALSE(p.vehicle->armed());
+  ASSERT_TRUE(p.link->requestOffboard(p.t));
+  p.run(1.5);
+  EXPECT_TRUE(p.vehicle->armed());
+  EXPECT_TRUE(p.vehicle->offboard());
+  EXPECT_TRUE(p.link->status().armed && p.link->status().offboard);
+
+  const Eigen::Quaterniond q = yawPitchRoll(-0.8, 0.1, 0.05);
+  p.vehicle->receive(p.link->attitudeTarget(q, 20.0, 3.25, p.t), p.t);
+  const VehicleSetpoint& sp = p.vehicle->setpoint();
+  ASSERT_TRUE(sp.valid);
+  EXPECT_DOUBLE_EQ(sp.t_s, 3.25);
+  EXPECT_LT(angle(sp.q_enu_flu, q), 1e-6);
+  EXPECT_NEAR(sp.thrust_n, 20.0, 1e-5);
+
+  Odometry m;
+  m.t_s = 3.25;
+  m.p_enu = {1.0, -2.0, 0.75};
+  m.q_enu_flu = q;
+  m.v_flu = {0.1, 0.2, 0.3};
+  m.w_flu = {0.01, 0.02, 0.03};
+  p.vehicle->receive(p.link->mocapOdometry(m, p.t), p.t);
+  ASSERT_TRUE(p.vehicle->haveMocap());
+  EXPECT_DOUBLE_EQ(p.vehicle->mocap().t_s, 3.25);
+  EXPECT_TRUE(p.vehicle->mocap().p_enu.isApprox(m.p_enu, 1e-6));
+  EXPECT_TRUE(p.vehicle->mocap().v_flu.isApprox(m.v_flu, 1e-6));
+  EXPECT_LT(angle(p.vehicle->mocap().q_enu_flu, q), 1e-6);
+
+  // Telemetry back: PX4's estimate and the rotor speeds.
+  (void)p.link->takeOdometry();
+  p.link->receive(p.vehicle->odometry(m), p.t);
+  p.link->receive(p.vehicle->esc(3.25, {1000.0, 1100.0, 1200.0, 1300.0}), p.t);
+  const auto o = p.link->takeOdometry();
+  ASSERT_EQ(o.size(), 1u);
+  EXPECT_TRUE(o[0].p_enu.isApprox(m.p_enu, 1e-6));
+  EXPECT_TRUE(o[0].v_flu.isApprox(m.v_flu, 1e-6));
+  const auto e = p.link->takeEsc();
+  ASSERT_EQ(e.size(), 1u);
+  EXPECT_NEAR(e[0].speed_rad_s[3], 1300.0, 2 * M_PI / 60);  // rpm resolution
+}
+
+TEST(Px4Vehicle, TakesBodyRatesWithTheAttitudeIgnored) {
+  Pair p;
+  p.lc.max_thrust_n = 45.0;
+  p.vc.max_thrust_n = 45.0;
+  p.start();
+  p.vehicle->receive(p.link->rateTarget({0.1, -0.2, 0.3}, 15.0, 4.5, 0.0), 0.0);
+  const VehicleSetpoint& sp = p.vehicle->setpoint();
+  ASSERT_TRUE(sp.valid);
+  EXPECT_TRUE(sp.rates);
+  EXPECT_DOUBLE_EQ(sp.t_s, 4.5);
+  EXPECT_TRUE(sp.rates_flu.isApprox(Eigen::Vector3d(0.1, -0.2, 0.3), 1e-6));
+  EXPECT_NEAR(sp.thrust_n, 15.0, 1e-5);
+  mavlink::FrameParser parser;
+  const auto f = mavlink::decodePayload(
+      *mavlink::find("SET_ATTITUDE_TARGET"),
+      parser.feed(p.link->rateTarget({0.1, -0.2, 0.3}, 15.0, 4.5, 0.0))[0].payload);
+  EXPECT_EQ(f.numbers.at("type_mask")[0], kTypeMaskAttitudeIgnore);
+  EXPECT_NEAR(f.numbers.at("body_pitch_rate")[0], 0.2, 1e-6);  // FRD
+  EXPECT_NEAR(f.numbers.at("body_yaw_rate")[0], -0.3, 1e-6);
+  EXPECT_TRUE(p.link->rateTarget({NAN, 0, 0}, 15.0, 4.5, 0.0).empty());
+}
+
+TEST(Px4Vehicle, OutOfRangeWriteIsRefusedAndTheLinkGivesUp) {
+  Pair p;
+  p.vc.param_max = 2.0;  // a firmware whose MC_ROLLRATE_K stops at 2
+  p.start();
+  p.run(1.5);
+  p.link->setRateGains({3.0, 1.5, 1.2}, p.t);
+  p.run(2.0);
+  EXPECT_DOUBLE_EQ(p.vehicle->rateGains().x(), 1.0);
+  EXPECT_NEAR(p.vehicle->rateGains().y(), 1.5, 1e-6);
+  EXPECT_EQ(p.link->status().param_failures, 1u);
+  EXPECT_DOUBLE_EQ(p.link->status().kk_written.x(), 1.0);
+}
+
+}  // namespace
+}  // namespace flyaware::px4

@@ -48,10 +48,18 @@ class RateLoop {
                         const Eigen::Vector3d& injection_nm = Eigen::Vector3d::Zero(),
                         const Eigen::Vector3d& rate_ff = Eigen::Vector3d::Zero());
 
+  /// The same below the attitude loop: a body-rate setpoint [rad/s] given (an offboard attitude
+  /// loop's, as PX4 takes SET_ATTITUDE_TARGET with body rates).
+  RateLoopOutput updateRates(const Eigen::Vector3d& rate_sp_rad_s, double thrust_n,
+                             const Eigen::Vector3d& gyro_rad_s, const Eigen::Vector3d& kk_diag,
+                             double dt, bool landed);
   RateMode mode() const { return mode_; }
   const RateController& rate() const { return rate_; }
 
  private:
+  RateLoopOutput rates(RateLoopOutput out, double thrust, const Eigen::Vector3d& gyro,
+                       const Eigen::Vector3d& kk_diag, double dt, bool landed,
+                       const Eigen::Vector3d& injection);
   RateMode mode_;
   AttitudeController att_;
   RateController rate_;

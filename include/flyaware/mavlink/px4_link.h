@@ -44,6 +44,9 @@ constexpr std::uint8_t kMavResultAccepted = 0, kMavParamTypeReal32 = 9;
 constexpr std::uint8_t kMavFrameLocalNed = 1, kMavFrameBodyFrd = 12, kMavFrameLocalFrd = 20;
 constexpr std::uint8_t kMavEstimatorTypeMocap = 6;
 constexpr std::uint32_t kPx4MainModeOffboard = 6;
+// SET_ATTITUDE_TARGET's type_mask (ATTITUDE_TARGET_TYPEMASK): the body rates ignored (bits 0-2),
+// the attitude ignored (bit 7).
+constexpr int kTypeMaskBodyRatesIgnore = 7, kTypeMaskAttitudeIgnore = 128;
 
 struct LinkConfig {
   std::uint8_t sysid = 1, compid = 191;              ///< ours (MAV_COMP_ID_ONBOARD_COMPUTER)
@@ -60,6 +63,7 @@ struct LinkConfig {
   Eigen::Vector3d kk_lower{1.0, 1.0, 1.0}, kk_upper{3.52, 3.79, 1.61};  ///< kk_bounds
   double max_thrust_n = 1.0;                 ///< collective thrust at a normalized thrust of 1
   std::array<int, 4> esc_order{0, 1, 2, 3};  ///< ESC_STATUS index of each mixer rotor
+  double time_origin_s = 0.0;  ///< stamps' origin for time_boot_ms (0 in simulated time)
 };
 
 /// What the link has decoded from PX4 (onboard frames), each with PX4's time stamp.
@@ -111,10 +115,15 @@ class Px4Link {
   std::vector<std::uint8_t> poll(double now_s);
 
   /// SET_ATTITUDE_TARGET: the attitude (rates ignored by PX4 with an attitude) and the
-  /// collective thrust normalized by config.max_thrust_n (clamped to [0, 1]). Refused (empty) for
-  /// a non-finite input.
+  /// collective thrust normalized by config.max_thrust_n (clamped to [0, 1]); time_boot_ms is the
+  /// setpoint's stamp since config.time_origin_s. Refused (empty) for a non-finite input.
   std::vector<std::uint8_t> attitudeTarget(const Eigen::Quaterniond& q_enu_flu, double thrust_n,
-                                           double now_s);
+                                           double stamp_s, double now_s);
+  /// SET_ATTITUDE_TARGET with body rates (FLU, sent in FRD) and the collective thrust, the
+  /// attitude ignored (type_mask ATTITUDE_IGNORE): PX4 flies only its rate loop, below an
+  /// attitude loop on the offboard computer. Refused (empty) for a non-finite input.
+  std::vector<std::uint8_t> rateTarget(const Eigen::Vector3d& rates_flu, double thrust_n,
+                                       double stamp_s, double now_s);
   /// ODOMETRY of the motion capture for PX4's EKF (MAV_ESTIMATOR_TYPE_MOCAP, pose in NED,
   /// velocity and rates in body FRD). Refused (empty) for a non-finite input.
   std::vector<std::uint8_t> mocapOdometry(const Odometry& odom, double now_s);
@@ -166,6 +175,9 @@ class Px4Link {
   };
 
   std::vector<std::uint8_t> frame(const char* name, const mavlink::Fields& f);
+  std::vector<std::uint8_t> setpointFrame(const Eigen::Quaterniond& q_ned_frd,
+                                          const Eigen::Vector3d& rates_frd, double thrust_n,
+                                          double stamp_s, double now_s, int type_mask);
   void handle(const mavlink::Frame& f, double now_s);
   void onParamValue(const mavlink::Fields& f);
   void fail(const std::string& what);
@@ -180,7 +192,6 @@ class Px4Link {
   LinkStatus status_;
   double last_heartbeat_in_s_ = -1e9, last_heartbeat_out_s_ = -1e9;
   double last_setpoint_s_ = -1e9, last_mocap_s_ = -1e9, last_imu_s_ = -1e9;
-  double boot_s_ = std::numeric_limits<double>::quiet_NaN();
   std::array<Pending, 3> pending_{};
   std::array<bool, 3> original_known_{};
   std::array<double, 3> last_write_s_{-1e9, -1e9, -1e9};
