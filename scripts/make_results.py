@@ -543,14 +543,16 @@ def mavlink_path_section(out, results):
                 rows.append("| Task 1 | %s | %s | %.5f | %.5f | %+.2f %% |" % (
                     c.upper() if c == "px4" else "IAGS", label, a[key], b[key], 100.0 * (b[key] / a[key] - 1.0)))
             rows.append("| Task 1 | %s | placed | %s | %s | |" % (c.upper() if c == "px4" else "IAGS", a["success"], b["success"]))
-            if b.get("px4_gain_delay"):
-                delays.append((c, b["px4_gain_delay"]))
+            if c == "iags" and b.get("px4_gain_delay"):  # (the PX4 baseline writes no gains)
+                delays.append(b["px4_gain_delay"])
     commits = sorted({r["commit"] for r in runs.values() if r})
     table(out, "| | controller | | direct | MAVLink | MAVLink vs direct |\n|---|---|---|---:|---:|---:|", rows, "")
-    for c, d in delays:
-        out.append("From a K_k change to PX4 flying it (%s, Task 1): %s of sim time (roll, pitch, yaw; nan: yaw's K_k "
-                   "never moved by the bridge's 2 %% threshold), %d MC_*RATE_K changes flown in the flight.\n" % (
-                       "IAGS" if c == "iags" else c, ", ".join("%.3f s" % x for x in d["delay_s"]), d["changes_flown"]))
+    for d in delays:
+        out.append("From a K_k change to PX4 flying it (IAGS, Task 1; `px4_gain_delay`): %s of sim time for roll, "
+                   "pitch and yaw (nan: that K_k never moved by the bridge's 2 %% threshold); %d MC_*RATE_K changes "
+                   "flown in the flight. The writes go at the bridge's wall-clock pace while the lockstep waits only "
+                   "for the setpoints, so the delay varies from run to run by a few ticks.\n" % (
+                       ", ".join("%.3f s" % x for x in d["delay_s"]), d["changes_flown"]))
     out.append("Measured at commit %s.\n" % ", ".join(commits))
 
 
