@@ -290,6 +290,8 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_nosetests(test/experiments/test_results_scripts.py)
   catkin_add_nosetests(test/experiments/test_repeatable.py DEPENDENCIES mujoco_sim rate_controller
     flight_controller delta_arm inertia_aggregator presensing physical_prior_server mission)
+  catkin_add_nosetests(test/experiments/test_soak.py DEPENDENCIES mujoco_sim rate_controller
+    flight_controller delta_arm inertia_aggregator presensing physical_prior_server mission)
   catkin_add_nosetests(test/experiments/test_px4_path.py DEPENDENCIES mujoco_sim rate_controller
     flight_controller delta_arm inertia_aggregator presensing physical_prior_server mission px4_bridge
     px4_sitl)

@@ -33,6 +33,7 @@
   <arg name="bag" default=""/>                            <!-- a path: record every topic to this rosbag -->
   <arg name="output" default=""/>                         <!-- a JSON path: run the metrics probe -->
   <arg name="record" default=""/>                         <!-- a JSON path for the probe's time series -->
+  <arg name="resources" default="false"/>                 <!-- the probe samples every node's RSS, fds, threads (the soak) -->
   <arg name="object_height" default="0.12"/>
   <arg name="timeout" default="120.0"/>
 
@@ -124,6 +125,7 @@
     <param name="timeout_s" value="$(arg timeout)"/>
     <param name="object_height_m" value="$(arg object_height)"/>
     <param name="record" value="$(arg record)"/>
+    <param name="resources" value="$(arg resources)"/>
     <rosparam param="place_position" subst_value="true">$(arg place_position)</rosparam>
   </node>
   <node if="$(eval bag != '')" name="rosbag_record" pkg="rosbag" type="record" args="-a -O $(arg bag)"/>

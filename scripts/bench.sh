@@ -138,6 +138,11 @@ for c in px4 iags; do
 done
 
 echo
+echo "== soak: ${FLYAWARE_SOAK_MISSIONS:-100} consecutive Task 1 missions (random objects, placements, seeds) =="
+"$here/scripts/experiment" soak --missions "${FLYAWARE_SOAK_MISSIONS:-100}" --seed 1 --jobs "$jobs" > "$results/soak.json"
+/usr/bin/python3 -c "import json; d=json.load(open('$results/soak.json')); print('%d missions, %d failed, %d stalls' % (d['missions'], d['failed'], d['stalls']))"
+
+echo
 echo "== experiment sweeps: Task 1 trials per hour, one at a time and through GNU parallel =="
 /usr/bin/python3 "$here/scripts/sweep_throughput.py" --jobs-list "1,$jobs" > "$results/sweep_throughput.json"
 /usr/bin/python3 -c "import json; d=json.load(open('$results/sweep_throughput.json')); print(', '.join('%d job(s): %.0f trials/h' % (r['jobs'], r['trials_per_hour']) for r in d['runs']) + ('; the same JSON' if d['same_json'] else '; DIFFERENT JSON'))"

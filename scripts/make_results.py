@@ -53,7 +53,7 @@ SECTIONS = (("## Pre-sensing", ("presense_eval.", "perception_bench.", "real_fra
             ("## Simulator", ("sim_bench.",)),
             ("## Inner-loop latency", ("loop_latency_",)),
             ("## Experiment sweeps", ("sweep_throughput.",)),
-            ("## Reliability", ("fuzz.",)),
+            ("## Reliability", ("fuzz.", "soak.")),
             ("## Plots", ("tracking_controllers.", "track_", "demo", "bode.")),
             ("## Core", ("core_bench.",)))
 CARRIED = "(Carried over unchanged from the RESULTS.md generated at commit %s: none of this section's inputs was in results/.)\n"
@@ -271,6 +271,27 @@ def reliability(out, results):
           "PCD inputs that crashed PCL's reader or conversion, a control.yaml section given as a scalar that "
           "threw out of the parser, integers of presensing.yaml and sim.yaml beyond int's range (undefined "
           "behaviour).\n")
+
+
+def soak_section(out, results):
+    """The soak: consecutive Task 1 missions, failures, stalls and each node's resources."""
+    sk = load(results, "soak.json")
+    if not sk:
+        return
+    out.append("### Soak\n")
+    out.append("`scripts/experiment soak --missions %d --seed %d` (commit %s): %d Task 1 missions with random objects, "
+               "placements (within 0.1 m) and seeds, IAGS; **%d failed, %d lockstep stalls**. grasp_mission.launch flies "
+               "one mission, so each mission runs on a fresh launch of the graph: the figures below are each node's "
+               "at the start of the first mission and the end of the last, and the largest growth from the start to "
+               "the end of one mission (which includes each node's first-use allocations, e.g. pre-sensing's first "
+               "segmentation), not growth across missions in one process.\n" % (
+                   sk["missions"], sk["seed"], sk["commit"], sk["missions"], sk["failed"], sk["stalls"]))
+    rows = ["| %s | %d | %d | %+.1f %% | %d -> %d (%+d) | %d -> %d (%+d) |" % (
+        node, n["rss_start_kb"], n["rss_end_kb"], n["rss_growth_pct_max"], n["fds_start"], n["fds_end"],
+        n["fd_growth_max"], n["threads_start"], n["threads_end"], n["thread_growth_max"])
+        for node, n in sorted(sk["nodes"].items())]
+    table(out, "| node | RSS first start [kB] | RSS last end [kB] | largest RSS growth in a mission | fds (largest growth) | threads (largest growth) |\n|---|---:|---:|---:|---|---|",
+          rows, "")
 
 
 def header(out, results):
@@ -604,6 +625,7 @@ def main(results, keep=False):
     latency(out, results)
     sweeps(out, results)
     reliability(out, results)
+    soak_section(out, results)
     plots_section(out, results)
     core_section(out, results)
     text = "\n".join(out) + "\n"

@@ -9,7 +9,9 @@ pick-place). It waits for the mission to end (done or abort), then writes:
   kept), contact being the moment the suction cup takes hold (simulator truth), and the same
   after lift-off (the object leaves the table);
 - Task 1: `success` (mission done, the object released within 5 cm of the place target on the
-  drop table), `pos_rmse_m` (vehicle against the reference, take-off to end), the place error.
+  drop table), `pos_rmse_m` (vehicle against the reference, take-off to end), the place error;
+- with ~resources (the soak): every node's resident memory, file descriptors and threads when
+  the mission starts and when it ends.
 Every sample is paired with the others by its stamp (the setpoint, attitude target and mission
 phase in force at it), never by arrival, so the same seed gives the same numbers."""
 import bisect
@@ -28,6 +30,29 @@ from probe_util import StallWatch, write_json
 
 
 MOVING_TAIL_S = 1.0  # the settling after a reference segment that the "moving" errors include
+
+
+def node_resources():
+    """Every node of the graph on this machine (the probe excepted): resident memory [kB], open
+    file descriptors and threads, from /proc of the pid the node reports (getPid)."""
+    import rosgraph
+    import rosnode
+    import xmlrpc.client
+    out = {}
+    me = rospy.get_name()
+    master = rosgraph.Master(me)
+    for name in rosnode.get_node_names():
+        if name == me:
+            continue
+        try:
+            _, _, pid = xmlrpc.client.ServerProxy(master.lookupNode(name)).getPid(me)
+            with open("/proc/%d/status" % pid) as f:
+                status = dict(line.split(":", 1) for line in f if ":" in line)
+            out[name] = {"rss_kb": int(status["VmRSS"].split()[0]), "threads": int(status["Threads"]),
+                         "fds": len(os.listdir("/proc/%d/fd" % pid))}
+        except (OSError, KeyError, ValueError, TypeError, xmlrpc.client.Error, rosgraph.MasterError) as e:
+            rospy.logwarn("mission_probe: no resources of %s: %s", name, e)
+    return out
 
 
 def principal(msg):
@@ -50,6 +75,8 @@ class Probe:
         self.place = np.array(rospy.get_param("~place_position", [8.0, 0.0, 0.75]))
         self.object_h = rospy.get_param("~object_height_m", 0.1)
         self.record = rospy.get_param("~record", "")  # a JSON path for the time series (plots)
+        self.resources = rospy.get_param("~resources", False)  # every node's RSS, fds, threads
+        self.resources_start = {}
         self.track = []  # (t, position, reference, phase, attitude error)
         self.phase_errors = {}  # phase -> [samples, sum pos^2, sum att^2, att samples]
         self.odom = []  # (stamp, position, orientation) of the ground truth
@@ -109,6 +136,8 @@ class Probe:
         missing = [s.name for s in self.subscribers if s.get_num_connections() == 0]
         if missing:
             rospy.logwarn("mission_probe: no publisher on %s; starting anyway", ", ".join(missing))
+        if self.resources:
+            self.resources_start = node_resources()
         self.start_pub.publish(Bool(data=True))
 
     def on_status(self, m):
@@ -324,6 +353,12 @@ class Probe:
         if delay is not None:
             result["px4_gain_delay"] = delay
         result.update(self.table3(self.release_t - 0.05 if self.release_t is not None else end))
+        if self.resources:
+            end_r = node_resources()
+            result["resources"] = {n: {"rss_start_kb": r["rss_kb"], "rss_end_kb": end_r[n]["rss_kb"],
+                                       "fds_start": r["fds"], "fds_end": end_r[n]["fds"],
+                                       "threads_start": r["threads"], "threads_end": end_r[n]["threads"]}
+                                   for n, r in self.resources_start.items() if n in end_r}
         o = self.at([x[0] for x in self.object_poses], [x[1] for x in self.object_poses], end)
         attached = self.at([x[0] for x in self.attached_at], [x[1] for x in self.attached_at], end) or ""
         if o is not None:

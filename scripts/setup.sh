@@ -12,7 +12,7 @@ PACKAGES=(
   clang-14 libclang-rt-14-dev libfuzzer-14-dev
   # ROS 1 (Debian's packages; ROS lives in /usr)
   catkin ros-core-dev ros-base-dev ros-message-generation ros-message-runtime
-  librostest-dev python3-rostest python3-roslaunch rosbash python3-nose
+  librostest-dev python3-rostest python3-roslaunch python3-rosnode rosbash python3-nose
   libtf2-ros-dev libtf2-eigen-dev libtf2-geometry-msgs-dev libsensor-msgs-dev
   libgeometry-msgs-dev libvisualization-msgs-dev libstd-srvs-dev libnav-msgs-dev
   libmessage-filters-dev libnodeletlib-dev libnodeletlib-tools libnodelet-dev pluginlib-dev
