@@ -15,21 +15,25 @@ import os
 import signal
 import socket
 import subprocess
+import sys
 import tempfile
 import threading
 import time
 import unittest
 
-import rospy
-from flyaware.msg import AttitudeTarget, Px4Status, SystemInertia
-from nav_msgs.msg import Odometry
-from sensor_msgs.msg import Imu
-from std_msgs.msg import Bool
-
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
+BUILD = os.environ.get("FLYAWARE_BUILD_DIR", os.path.join(ROOT, "build"))
+# The package's messages from the build's devel space (make run_tests does not put it on the path).
+sys.path.insert(0, os.path.join(BUILD, "devel", "lib", "python3", "dist-packages"))
+
+import rospy  # noqa: E402
+from flyaware.msg import AttitudeTarget, Px4Status, SystemInertia  # noqa: E402
+from nav_msgs.msg import Odometry  # noqa: E402
+from sensor_msgs.msg import Imu  # noqa: E402
+from std_msgs.msg import Bool  # noqa: E402
+
 PEER = os.path.join(ROOT, "test", "mavlink", "px4_peer.mjs")
-BRIDGE = os.path.join(os.environ.get("FLYAWARE_BUILD_DIR", os.path.join(ROOT, "build")), "devel", "lib",
-                      "flyaware", "px4_bridge")
+BRIDGE = os.path.join(BUILD, "devel", "lib", "flyaware", "px4_bridge")
 # The setpoint the test streams: yaw 30 deg in ENU, 12 N of collective thrust.
 YAW = math.radians(30.0)
 THRUST_N = 12.0
