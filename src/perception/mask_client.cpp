@@ -84,6 +84,8 @@ Result<std::vector<ObjectMask>> parseMaskResponse(const std::string& body, int w
     om.score = m["score"].get<double>();
     if (!(std::isfinite(om.score) && om.score >= 0.0 && om.score <= 1.0))
       return makeError(ErrorCode::kInvalidArgument, where + ": score must be in [0, 1]");
+    if (m.contains("label") && !m["label"].is_string())
+      return makeError(ErrorCode::kInvalidArgument, where + ": label must be a string");
     om.label = m.value("label", std::string());
     bool ok = false;
     const std::vector<std::uint8_t> png = base64Decode(m["mask"].get<std::string>(), &ok);

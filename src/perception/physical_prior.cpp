@@ -53,9 +53,14 @@ Result<PhysicalPrior> parseVlmResponse(const std::string& body) {
   } catch (const json::exception&) {
     return makeError(ErrorCode::kInvalidArgument, "VLM response is not JSON");
   }
-  if (reply.contains("error"))
-    return makeError(ErrorCode::kInvalidArgument,
-                     "VLM API error: " + reply["error"].value("message", std::string("?")));
+  if (reply.contains("error")) {
+    // OpenAI-style {"error": {"message": ...}}; any other shape is reported without its text.
+    const json& e = reply["error"];
+    const bool text = e.is_object() && e.contains("message") && e["message"].is_string();
+    return makeError(
+        ErrorCode::kInvalidArgument,
+        "VLM API error: " + (text ? e["message"].get<std::string>() : std::string("?")));
+  }
   if (!reply.contains("choices") || !reply["choices"].is_array() || reply["choices"].empty() ||
       !reply["choices"][0].contains("message") ||
       !reply["choices"][0]["message"].contains("content") ||

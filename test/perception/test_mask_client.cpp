@@ -114,6 +114,15 @@ TEST(MaskClientTest, BadAnswersAreErrors) {
             "score")
           .find("score"),
       std::string::npos);
+  // A label that is not a string is an error, not an exception out of the parser
+  // (fuzz/corpus/mask_reply/regression-label-number).
+  EXPECT_NE(
+      fails({200,
+             json{{"masks", {{{"mask", f.maskOf({200, 30, 30})}, {"score", 0.8}, {"label", 0.8}}}}}
+                 .dump()},
+            "label")
+          .find("label must be a string"),
+      std::string::npos);
   EXPECT_NE(fails({503, "{}"}, "status").find("503"), std::string::npos);
   EXPECT_NE(fails({200, R"({"masks": []})", 3.0}, "slow").find("request failed"),
             std::string::npos);

@@ -187,7 +187,16 @@ TEST(VlmResponseTest, StrictParsing) {
       R"({"beta": 0.8, "alpha": [1, 1, 1], "density_kg_m3": 90000, "rationale": "osmium+"})"));
   ASSERT_FALSE(absurd.ok());
   EXPECT_NE(absurd.error().message.find("implausible"), std::string::npos);
-  EXPECT_FALSE(parseVlmResponse(R"({"error": {"message": "rate limited"}})").ok());
+  Result<PhysicalPrior> limited = parseVlmResponse(R"({"error": {"message": "rate limited"}})");
+  ASSERT_FALSE(limited.ok());
+  EXPECT_NE(limited.error().message.find("rate limited"), std::string::npos);
+  // An error of another shape is an error, not an exception out of the parser.
+  for (const char* odd :
+       {R"({"error": "quota"})", R"({"error": {"message": 429}})", R"({"error": null})"}) {
+    Result<PhysicalPrior> r = parseVlmResponse(odd);
+    ASSERT_FALSE(r.ok()) << odd;
+    EXPECT_NE(r.error().message.find("VLM API error"), std::string::npos) << odd;
+  }
 }
 
 TEST(PromptTemplateTest, PlaceholdersAndCommentsAreRendered) {
