@@ -161,8 +161,8 @@ add_dependencies(loop_latency ${PROJECT_NAME}_generate_messages_cpp)
 # --- The `flyaware` command-line tool (no ROS master) -------------------------------------------
 # MAVLink 2 codec (ROS-free) and its stdin/stdout tool for cross-checks (test/mavlink).
 add_library(flyaware_mavlink src/mavlink/mavlink.cpp src/mavlink/px4_link.cpp src/mavlink/px4_vehicle.cpp
-  src/mavlink/transport.cpp)
-target_link_libraries(flyaware_mavlink PUBLIC Eigen3::Eigen)
+  src/mavlink/transport.cpp src/mavlink/offboard_rates.cpp)
+target_link_libraries(flyaware_mavlink PUBLIC flyaware_core Eigen3::Eigen)
 add_executable(flyaware_mavlink_tool src/tools/mavlink_tool.cpp)
 set_target_properties(flyaware_mavlink_tool PROPERTIES OUTPUT_NAME flyaware_mavlink)
 target_link_libraries(flyaware_mavlink_tool flyaware_mavlink nlohmann_json::nlohmann_json)

@@ -24,7 +24,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <deque>
 #include <memory>
 #include <thread>
 
@@ -32,7 +31,7 @@
 #include "flyaware/MotorSpeeds.h"
 #include "flyaware/Px4Status.h"
 #include "flyaware/SystemInertia.h"
-#include "flyaware/core/attitude_controller.h"
+#include "flyaware/mavlink/offboard_rates.h"
 #include "flyaware/mavlink/px4_link.h"
 #include "flyaware/mavlink/transport.h"
 #include "flyaware/ros/conversions.h"
@@ -64,9 +63,8 @@ double positiveParam(const ros::NodeHandle& pnh, const std::string& key, double 
   return v;
 }
 
-px4::LinkConfig linkConfig(const ros::NodeHandle& pnh) {
-  const LoadedPlatform platform = orConfigError(loadPlatformFromRos(pnh));
-  const ControlParams control = orConfigError(loadControlFromRos(pnh, platform.params));
+px4::LinkConfig linkConfig(const ros::NodeHandle& pnh, const PlatformParams& platform,
+                           const ControlParams& control) {
   px4::LinkConfig c;
   c.sysid = static_cast<std::uint8_t>(intParam(pnh, "sysid", 1, 1, 255));
   c.compid = static_cast<std::uint8_t>(intParam(pnh, "compid", 191, 1, 255));
@@ -79,7 +77,7 @@ px4::LinkConfig linkConfig(const ros::NodeHandle& pnh) {
   c.command_timeout_s = positiveParam(pnh, "command_timeout_s", c.command_timeout_s);
   c.kk_threshold = positiveParam(pnh, "kk_threshold", c.kk_threshold);
   c.kk_min_period_s = positiveParam(pnh, "kk_min_period_s", c.kk_min_period_s);
-  c.kk_upper = platform.params.kk_bounds;
+  c.kk_upper = platform.kk_bounds;
   // time_boot_ms counts from the simulator's t = 0, or from the bridge's start on the vehicle.
   c.time_origin_s = ros::Time::isSimTime() ? 0.0 : ros::Time::now().toSec();
   // The mixer's full thrust: four rotors at their top speed (T = c_T w^2).
@@ -99,15 +97,15 @@ px4::LinkConfig linkConfig(const ros::NodeHandle& pnh) {
   return c;
 }
 
-AttitudeControlParams attitudeParams(const ros::NodeHandle& pnh) {
-  const LoadedPlatform platform = orConfigError(loadPlatformFromRos(pnh));
-  return orConfigError(loadControlFromRos(pnh, platform.params)).attitude;
-}
-
 class Px4BridgeNode {
  public:
   Px4BridgeNode(ros::NodeHandle& nh, ros::NodeHandle& pnh)
-      : link_(linkConfig(pnh)), attitude_(attitudeParams(pnh)) {
+      : Px4BridgeNode(nh, pnh, orConfigError(loadPlatformFromRos(pnh)).params) {}
+  Px4BridgeNode(ros::NodeHandle& nh, ros::NodeHandle& pnh, const PlatformParams& platform)
+      : Px4BridgeNode(nh, pnh, platform, orConfigError(loadControlFromRos(pnh, platform))) {}
+  Px4BridgeNode(ros::NodeHandle& nh, ros::NodeHandle& pnh, const PlatformParams& platform,
+                const ControlParams& control)
+      : link_(linkConfig(pnh, platform, control)), rates_(control.attitude) {
     std::string mode = "rates";
     pnh.param("setpoint_mode", mode, mode);
     if (mode != "rates" && mode != "attitude")
@@ -260,30 +258,21 @@ class Px4BridgeNode {
       return;
     }
     // The attitude the position loop computed this target from: the mocap sample of its stamp.
-    while (mocap_.size() > 1 && mocap_[1].header.stamp <= m.header.stamp)
-      mocap_.pop_front();
-    if (mocap_.empty() || mocap_.front().header.stamp > m.header.stamp)
-      return;  // no attitude yet
-    if (mocap_.front().header.stamp != m.header.stamp)
+    const auto sp = rates_.rates(stamp, toEigen(m.orientation), toEigen(m.body_rate));
+    if (!sp)
+      return;
+    if (sp->attitude_t_s != stamp)
       ROS_WARN_THROTTLE(1.0, "px4_bridge: no motion capture at t = %.3f s; the attitude of %.3f s",
-                        stamp, mocap_.front().header.stamp.toSec());
-    bool ok = true;
-    const Eigen::Vector3d rates =
-        attitude_.update(toEigen(mocap_.front().pose.pose.orientation), toEigen(m.orientation),
-                         toEigen(m.body_rate), &ok);
-    if (ok)
-      send(link_.rateTarget(rates, m.thrust_n, stamp, wallNow()));
+                        stamp, sp->attitude_t_s);
+    send(link_.rateTarget(sp->rates_flu, m.thrust_n, stamp, wallNow()));
   }
   void onInertia(const SystemInertia& m) {
     if (write_gains_)
       link_.setRateGains(Eigen::Vector3d(m.K_k_diag.x, m.K_k_diag.y, m.K_k_diag.z), wallNow());
   }
   void onMocap(const nav_msgs::Odometry& m) {
-    if (rates_mode_) {
-      mocap_.push_back(m);
-      if (mocap_.size() > 50)
-        mocap_.pop_front();
-    }
+    if (rates_mode_)
+      rates_.addAttitude(m.header.stamp.toSec(), toEigen(m.pose.pose.orientation));
     px4::Odometry o;
     o.t_s = m.header.stamp.toSec();
     o.p_enu = toEigen(m.pose.pose.position);
@@ -303,9 +292,8 @@ class Px4BridgeNode {
   }
 
   px4::Px4Link link_;
-  AttitudeController attitude_;
+  px4::OffboardRates rates_;
   bool rates_mode_ = true, write_gains_ = true;
-  std::deque<nav_msgs::Odometry> mocap_;  // the recent samples, for the attitude of a target
   std::unique_ptr<mavlink::Transport> transport_;
   double restore_timeout_s_ = 3.0, last_status_s_ = -1e9;
   px4::LinkStatus last_;

@@ -9,6 +9,7 @@
 #include <map>
 #include <memory>
 
+#include "flyaware/mavlink/offboard_rates.h"
 #include "flyaware/mavlink/px4_link.h"
 #include "flyaware/mavlink/px4_vehicle.h"
 #include "flyaware/mavlink/transport.h"
@@ -546,6 +547,34 @@ TEST(Px4Vehicle, OutOfRangeWriteIsRefusedAndTheLinkGivesUp) {
   EXPECT_NEAR(p.vehicle->rateGains().y(), 1.5, 1e-6);
   EXPECT_EQ(p.link->status().param_failures, 1u);
   EXPECT_DOUBLE_EQ(p.link->status().kk_written.x(), 1.0);
+}
+
+}  // namespace
+}  // namespace flyaware::px4
+
+// The body-rate mode's attitude loop: the attitude of the target's stamp, the feed-forward.
+
+namespace flyaware::px4 {
+namespace {
+
+TEST(OffboardRates, UsesTheAttitudeOfTheTargetsStamp) {
+  OffboardRates r{AttitudeControlParams{}};
+  const Eigen::Vector3d ff(0.1, -0.2, 0.3);
+  EXPECT_FALSE(r.rates(1.0, Eigen::Quaterniond::Identity(), ff)) << "no attitude yet";
+  r.addAttitude(1.00, Eigen::Quaterniond::Identity());
+  r.addAttitude(1.01, yawPitchRoll(0.0, 0.0, 0.2));
+  // At its own attitude a target gives the feed-forward alone.
+  auto sp = r.rates(1.00, Eigen::Quaterniond::Identity(), ff);
+  ASSERT_TRUE(sp);
+  EXPECT_DOUBLE_EQ(sp->attitude_t_s, 1.00);
+  EXPECT_TRUE(sp->rates_flu.isApprox(ff, 1e-12));
+  // The next target: rolled 0.2 rad, its level target rolls back (negative roll rate).
+  sp = r.rates(1.01, Eigen::Quaterniond::Identity(), Eigen::Vector3d::Zero());
+  ASSERT_TRUE(sp);
+  EXPECT_DOUBLE_EQ(sp->attitude_t_s, 1.01);
+  EXPECT_LT(sp->rates_flu.x(), 0.0);
+  // A target after the latest attitude uses the latest.
+  EXPECT_DOUBLE_EQ(r.rates(1.015, Eigen::Quaterniond::Identity(), ff)->attitude_t_s, 1.01);
 }
 
 }  // namespace
