@@ -58,7 +58,8 @@ add_library(flyaware_core
   src/core/post_grasp.cpp
   src/core/post_grasp_estimator.cpp
   src/core/grasp_mission.cpp
-  src/core/hover_thrust_estimator.cpp)
+  src/core/hover_thrust_estimator.cpp
+  src/core/sensor_failsafe.cpp)
 target_link_libraries(flyaware_core PUBLIC Eigen3::Eigen)
 
 # --- Config loaders: ROS-free, yaml-cpp kept out of public headers ---------------------------
@@ -95,7 +96,8 @@ add_library(flyaware_sim
   sim/src/inprocess_flight.cpp
   sim/src/presense_views.cpp
   sim/src/clutter_views.cpp
-  sim/src/render_worker.cpp)
+  sim/src/render_worker.cpp
+  sim/src/faults.cpp)
 target_include_directories(flyaware_sim PUBLIC sim/include PRIVATE src/config)
 target_compile_definitions(flyaware_sim PRIVATE FLYAWARE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # No GL library is linked: the renderer opens EGL (or, failing that, OSMesa) at run time and
@@ -203,7 +205,7 @@ if(CATKIN_ENABLE_TESTING)
       attitude_controller position_controller mixer rate_augmentation robustness
       external_force_observer grasp_detector mass_observer thrust_calibrator control_yaml
       hover_thrust_estimator post_grasp_estimator
-      grasp_mission onboard_yaml rate_loop)
+      grasp_mission onboard_yaml rate_loop sensor_failsafe)
     catkin_add_gtest(test_${name} test/core/test_${name}.cpp)
     target_link_libraries(test_${name} flyaware_config gtest_main)
     target_compile_definitions(test_${name} PRIVATE
@@ -229,6 +231,8 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_simulator sim/test/test_simulator.cpp)
   target_link_libraries(test_simulator flyaware_sim yaml-cpp gtest_main)
   target_compile_definitions(test_simulator PRIVATE FLYAWARE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  catkin_add_gtest(test_faults sim/test/test_faults.cpp)
+  target_link_libraries(test_faults flyaware_sim gtest_main)
   catkin_add_gtest(test_closed_loop sim/test/test_closed_loop.cpp)
   target_link_libraries(test_closed_loop flyaware_sim gtest_main)
   target_compile_definitions(test_closed_loop PRIVATE FLYAWARE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -273,6 +277,7 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_nosetests(test/cli/test_cli.py DEPENDENCIES flyaware_cli flyaware_presense_eval)
   catkin_add_nosetests(test/cli/test_render_fallback.py DEPENDENCIES test_simulator)
   catkin_add_nosetests(test/ros/test_api_key.py DEPENDENCIES physical_prior_server)
+  catkin_add_nosetests(test/ros/test_tls.py DEPENDENCIES physical_prior_server)
   catkin_add_nosetests(test/ros/test_bad_config.py DEPENDENCIES inertia_aggregator mission
     rate_controller flight_controller delta_arm physical_prior_server presensing)
   catkin_add_gtest(test_mavlink test/mavlink/test_mavlink.cpp)
@@ -291,6 +296,8 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_nosetests(test/experiments/test_repeatable.py DEPENDENCIES mujoco_sim rate_controller
     flight_controller delta_arm inertia_aggregator presensing physical_prior_server mission)
   catkin_add_nosetests(test/experiments/test_soak.py DEPENDENCIES mujoco_sim rate_controller
+    flight_controller delta_arm inertia_aggregator presensing physical_prior_server mission)
+  catkin_add_nosetests(test/experiments/test_faults.py DEPENDENCIES mujoco_sim rate_controller
     flight_controller delta_arm inertia_aggregator presensing physical_prior_server mission)
   catkin_add_nosetests(test/experiments/test_px4_path.py DEPENDENCIES mujoco_sim rate_controller
     flight_controller delta_arm inertia_aggregator presensing physical_prior_server mission px4_bridge

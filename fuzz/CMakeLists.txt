@@ -25,7 +25,7 @@ file(GLOB CORE_SOURCES ${ROOT}/src/core/*.cpp)
 file(GLOB CONFIG_SOURCES ${ROOT}/src/config/*.cpp)
 file(GLOB PERCEPTION_SOURCES ${ROOT}/src/perception/*.cpp)
 add_library(fuzz_parsers STATIC ${CORE_SOURCES} ${CONFIG_SOURCES} ${PERCEPTION_SOURCES}
-  ${ROOT}/sim/src/sim_config_yaml.cpp ${ROOT}/src/tools/cli_args.cpp ${ROOT}/src/mavlink/mavlink.cpp
+  ${ROOT}/sim/src/sim_config_yaml.cpp ${ROOT}/sim/src/faults.cpp ${ROOT}/src/tools/cli_args.cpp ${ROOT}/src/mavlink/mavlink.cpp
   ${ROOT}/src/mavlink/px4_link.cpp ${ROOT}/src/mavlink/px4_vehicle.cpp)
 target_include_directories(fuzz_parsers PUBLIC ${ROOT}/include ${ROOT}/sim/include
   ${ROOT}/src/config ${ROOT}/src/tools)
@@ -37,7 +37,7 @@ target_link_libraries(fuzz_parsers PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::
   ${PCL_LIBRARIES} ${OpenCV_LIBS} CURL::libcurl)
 
 foreach(t platform_yaml control_yaml sim_yaml presensing_yaml knowledge_base description prompt
-    vlm_reply mask_reply pcd png cli_args mavlink)
+    vlm_reply mask_reply pcd png cli_args mavlink faults)
   add_executable(fuzz_${t} fuzz_${t}.cpp)
   target_compile_definitions(fuzz_${t} PRIVATE FLYAWARE_SOURCE_DIR="${ROOT}")
   target_compile_options(fuzz_${t} PRIVATE -fsanitize=fuzzer ${SANITIZE} -g -O1)

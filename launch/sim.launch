@@ -14,6 +14,7 @@
   <arg name="object_attached" default="false"/>
   <arg name="lockstep_servo" default="false"/>
   <arg name="rviz" default="false"/>
+  <arg name="faults" default=""/>                          <!-- FAULT@START[:DURATION][=VALUE],... injected in flight (sim/README.md) -->
   <arg name="wind" default="false"/>
   <arg name="object_offset" default="[0.0, 0.0]"/>       <!-- x, y added to sim.yaml's object position [m] -->                     <!-- the lateral wind region of sim.yaml (Task 2) -->
 
@@ -35,6 +36,7 @@
     <param name="object_attached" value="$(arg object_attached)"/>
     <param name="lockstep_servo" value="$(arg lockstep_servo)"/>
     <param name="wind" value="$(arg wind)"/>
+    <param name="faults" value="$(arg faults)"/>
     <rosparam param="object_offset_m" subst_value="true">$(arg object_offset)</rosparam>
   </node>
 

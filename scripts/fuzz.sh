@@ -21,7 +21,7 @@ while [[ $# -gt 0 ]]; do
   esac
 done
 all=(platform_yaml control_yaml sim_yaml presensing_yaml knowledge_base description prompt
-  vlm_reply mask_reply pcd png cli_args mavlink)
+  vlm_reply mask_reply pcd png cli_args mavlink faults)
 [[ ${#targets[@]} -gt 0 ]] || targets=("${all[@]}")
 
 mkdir -p "$build"
@@ -40,7 +40,7 @@ run_one() {
   mkdir -p "$build/corpus/$t"
   rm -f "$build/artifacts/$t-"*
   local max_len=8192  # a config file or a reply; a description, prompt or command line is short
-  case "$t" in description|prompt|cli_args) max_len=1024 ;; esac
+  case "$t" in description|prompt|cli_args|faults) max_len=1024 ;; esac
   "$build/fuzz_$t" "${budget[@]}" -rss_limit_mb=2048 -timeout=25 -max_len="$max_len" -print_final_stats=1 \
     -artifact_prefix="$build/artifacts/$t-" "$build/corpus/$t" "$here/fuzz/corpus/$t" \
     > "$build/logs/$t.log" 2>&1

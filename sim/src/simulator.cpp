@@ -100,6 +100,9 @@ struct Simulator::Impl {
   bool suction_on = false;
   int attached = -1;
   Eigen::Vector3d wind_force = Eigen::Vector3d::Zero();
+  std::array<double, 4> rotor_thrust_scale{1.0, 1.0, 1.0, 1.0};  // injected faults
+  Eigen::Vector3d gust = Eigen::Vector3d::Zero();
+  std::array<bool, 3> servo_stalled{false, false, false};
   std::uint64_t ticks = 0;
   double next_camera = 0.0, next_mocap = 0.0, last_imu = 0.0;
 
@@ -579,10 +582,15 @@ void Simulator::stepPhysics() {
   const double alpha = 1.0 - std::exp(-dt / mp.time_constant_s);  // exact first-order step
   for (int i = 0; i < kRotors; ++i) {
     s.rotor[i] += (s.rotor_cmd[i] - s.rotor[i]) * alpha;
-    s.d->ctrl[s.thrust_act[i]] = mp.thrust_coefficient * s.rotor[i] * s.rotor[i];
+    s.d->ctrl[s.thrust_act[i]] =
+        s.rotor_thrust_scale[i] * mp.thrust_coefficient * s.rotor[i] * s.rotor[i];
   }
   const ServoParams& sp = s.cfg.servo;
   for (int i = 0; i < kArms; ++i) {
+    if (s.servo_stalled[i]) {
+      s.d->ctrl[s.servo_act[i]] = s.servo_set[i];
+      continue;
+    }
     const double v =
         std::clamp(s.servo_ff[i] + sp.tracking_gain * (s.servo_cmd[i] - s.servo_set[i]),
                    -sp.max_speed_rad_s, sp.max_speed_rad_s);
@@ -594,15 +602,25 @@ void Simulator::stepPhysics() {
   s.wind_force.setZero();
   const WindParams& w = s.cfg.wind;
   const Eigen::Vector3d p = vec3(s.d->xpos + 3 * s.base);
-  if (w.enabled && (p.array() >= w.region_min_m.array()).all() &&
-      (p.array() <= w.region_max_m.array()).all()) {
-    const Eigen::Vector3d rel = w.velocity_m_s - vec3(s.d->qvel + s.base_dof);
+  const bool in_box = w.enabled && (p.array() >= w.region_min_m.array()).all() &&
+                      (p.array() <= w.region_max_m.array()).all();
+  if (in_box || s.gust.squaredNorm() > 0.0) {
+    const Eigen::Vector3d air = (in_box ? w.velocity_m_s : Eigen::Vector3d::Zero()) + s.gust;
+    const Eigen::Vector3d rel = air - vec3(s.d->qvel + s.base_dof);
     s.wind_force = w.drag_coefficient * rel.norm() * rel;
   }
   for (int k = 0; k < 3; ++k)
     s.d->xfrc_applied[6 * s.base + k] = s.wind_force[k];
   mj_step(s.m, s.d);
   s.recordContacts();
+}
+
+void Simulator::setActuatorFaults(const std::array<double, 4>& rotor_thrust_scale,
+                                  const Eigen::Vector3d& gust_m_s,
+                                  const std::array<bool, 3>& servo_stalled) {
+  impl_->rotor_thrust_scale = rotor_thrust_scale;
+  impl_->gust = gust_m_s.allFinite() ? gust_m_s : Eigen::Vector3d::Zero();
+  impl_->servo_stalled = servo_stalled;
 }
 
 void Simulator::stepTick() {

@@ -100,6 +100,47 @@ TEST(SimulatorTest, ImuReadsSpecificForce) {
   EXPECT_LT(rest.gyro_rad_s.norm(), 1e-3);
 }
 
+// The injected actuator faults (FaultSchedule): open loop from a hover, one tick of effect each.
+TEST(SimulatorTest, InjectedActuatorFaultsActOnTheVehicle) {
+  SimConfig c = quietConfig();
+  c.initial_position_m = Eigen::Vector3d(0.0, 0.0, 1.5);
+  const double w_hover = harness(platform().mass_kg).hoverSpeed();
+  c.initial_rotor_speed_rad_s = w_hover;
+  const auto hover = [&](const std::array<double, 4>& scale, const Eigen::Vector3d& gust,
+                         const std::array<bool, 3>& stalled, const Eigen::Vector3d& theta) {
+    auto sim = make(c);
+    sim->setMotorCommand({w_hover, w_hover, w_hover, w_hover});
+    sim->setServoCommand(theta, Eigen::Vector3d::Zero());
+    sim->setActuatorFaults(scale, gust, stalled);
+    while (sim->time() < 0.3)
+      sim->stepTick();
+    return sim->groundTruth();
+  };
+  const Eigen::Vector3d th0 = Eigen::Vector3d::Constant(0.5);
+  const GroundTruth ok = hover({1, 1, 1, 1}, Eigen::Vector3d::Zero(), {false, false, false}, th0);
+  EXPECT_LT(ok.velocity_m_s.norm(), 0.01);
+  // Rotor 1 at 70 %: the vehicle sinks and rolls or pitches away from it.
+  const GroundTruth weak =
+      hover({0.7, 1, 1, 1}, Eigen::Vector3d::Zero(), {false, false, false}, th0);
+  EXPECT_LT(weak.velocity_m_s.z(), -0.2);
+  EXPECT_GT(weak.angular_velocity_rad_s.head<2>().norm(), 0.5);
+  // A 5 m/s gust along +y: the drag force c_d v^2 (1 N at 5 m/s) pushes the vehicle along +y.
+  const GroundTruth gust =
+      hover({1, 1, 1, 1}, Eigen::Vector3d(0, 5, 0), {false, false, false}, th0);
+  EXPECT_NEAR(gust.wind_force_n.y(), c.wind.drag_coefficient * 25.0,
+              0.3 * c.wind.drag_coefficient * 25.0);
+  EXPECT_GT(gust.velocity_m_s.y(), 0.05);
+  // A stalled servo stays where it was when the others move.
+  const Eigen::Vector3d th1(0.9, 0.9, 0.9);
+  const GroundTruth moved =
+      hover({1, 1, 1, 1}, Eigen::Vector3d::Zero(), {false, false, false}, th1);
+  const GroundTruth stalled =
+      hover({1, 1, 1, 1}, Eigen::Vector3d::Zero(), {true, false, false}, th1);
+  EXPECT_GT(moved.theta_rad[0], 0.8);
+  EXPECT_NEAR(stalled.theta_rad[0], 0.5, 0.05);
+  EXPECT_GT(stalled.theta_rad[1], 0.8);
+}
+
 TEST(SimulatorTest, ClosedChainStaysClosedWhileTheArmMoves) {
   SimConfig c = quietConfig();
   c.initial_position_m = Eigen::Vector3d(0.0, 0.0, 1.0);

@@ -17,6 +17,7 @@
 
 #include "flyaware/MotorSpeeds.h"
 #include "flyaware/ObjectEstimate.h"
+#include "flyaware/SimWithheld.h"
 #include "flyaware/SwitchCommand.h"
 #include "flyaware/core/post_grasp_estimator.h"
 #include "flyaware/ros/conversions.h"
@@ -63,6 +64,16 @@ class Aggregator {
     imu_.subscribe(nh, "imu/data_raw", 50, &input_queue_);
     esc_.subscribe(nh, "esc/rotor_speeds", 50, &input_queue_);
     joints_.subscribe(nh, "joint_states", 20, &input_queue_);
+    // The simulator's fault injection says which samples it withheld: not waited for.
+    withheld_sub_ = subscribeOnQueue<SimWithheld>(nh, "sim/withheld", 20, &input_queue_,
+                                                  [this](const SimWithheld& m) {
+                                                    for (const std::string& s : m.streams) {
+                                                      if (s == "imu")
+                                                        imu_.watch.skipped(m.header.stamp);
+                                                      else if (s == "esc")
+                                                        esc_.watch.skipped(m.header.stamp);
+                                                    }
+                                                  });
     // ~prior_delay_s > 0: the estimate is taken that long after its frame's stamp, not on arrival
     // (the mission takes it presense_wait_s after its request: the same sample in every run).
     object_sub_ =
@@ -222,7 +233,8 @@ class Aggregator {
   std::optional<SystemInertia> last_inertia_;
   ros::Publisher mass_pub_, inertia_pub_, marker_pub_, text_pub_;
   std::uint64_t text_ticks_ = 0;
-  ros::Subscriber object_sub_, odom_sub_, calibrate_sub_, calibrate_cmd_sub_, attach_cmd_sub_;
+  ros::Subscriber object_sub_, odom_sub_, calibrate_sub_, calibrate_cmd_sub_, attach_cmd_sub_,
+      withheld_sub_;
 };
 
 }  // namespace

@@ -5,18 +5,27 @@
 // Determinism: odometry and SystemInertia are used only once stamped before the IMU sample being
 // answered (they arrived a lockstep round trip ago); the attitude target computed from that
 // odometry is waited for. So every run with the same seed sees the same data.
+//
+// Sensor faults (SensorFailsafe): an IMU sample that is non-finite or stuck is refused; a tick
+// without a valid IMU sample (announced on sim/withheld by the simulator's fault injection, or,
+// on the vehicle, an odometry sample while the IMU is silent) is answered on the motion
+// capture's body rates; stale or lost odometry is dead-reckoned, then held, then descended on.
+// rate_controller/status names what is lost (`failsafe`).
 #include <nav_msgs/Odometry.h>
 #include <ros/callback_queue.h>
 #include <ros/ros.h>
 #include <sensor_msgs/Imu.h>
 
+#include <algorithm>
 #include <deque>
 
 #include "flyaware/AttitudeTarget.h"
 #include "flyaware/MotorCommand.h"
 #include "flyaware/RateControllerStatus.h"
+#include "flyaware/SimWithheld.h"
 #include "flyaware/SystemInertia.h"
 #include "flyaware/config/control_yaml.h"
+#include "flyaware/core/sensor_failsafe.h"
 #include "flyaware/ros/conversions.h"
 #include "flyaware/ros/log_throttle.h"
 #include "flyaware/ros/node_nodelet.h"
@@ -36,7 +45,8 @@ class RateNode {
            const ControlParams& c)
       : platform_(platform),
         c_(c),
-        loop_(c.mode, platform.inertia_kg_m2, c.attitude, c.rate, c.mixer, c.l1, c.dob) {
+        loop_(c.mode, platform.inertia_kg_m2, c.attitude, c.rate, c.mixer, c.l1, c.dob),
+        failsafe_(orConfigError(loadSensorFailsafeFromRos(pnh))) {
     ROS_INFO("rate_controller: mode %s, iags_form %s", rateModeName(c.mode),
              iagsFormName(c.rate.iags_form));
     pnh.param("target_timeout_s", target_timeout_s_, 1.0);
@@ -47,8 +57,9 @@ class RateNode {
     status_pub_ = nh.advertise<RateControllerStatus>("rate_controller/status", 10);
     const auto nodelay = ros::TransportHints().tcpNoDelay();
     odom_sub_ = nh.subscribe<nav_msgs::Odometry>(
-        "mocap/odom", 20, [this](const nav_msgs::OdometryConstPtr& m) { odom_q_.push_back(*m); },
-        {}, nodelay);
+        "mocap/odom", 20, [this](const nav_msgs::OdometryConstPtr& m) { onOdom(*m); }, {}, nodelay);
+    withheld_sub_ = nh.subscribe<SimWithheld>(
+        "sim/withheld", 20, [this](const SimWithheldConstPtr& m) { onWithheld(*m); }, {}, nodelay);
     // SystemInertia arrives on the same private queue as the attitude targets: with
     // ~wait_for_inertia the one computed from the odometry in use is waited for, like the target.
     ros::SubscribeOptions inertia_opts = ros::SubscribeOptions::create<SystemInertia>(
@@ -69,6 +80,31 @@ class RateNode {
   void onImu(const sensor_msgs::Imu& imu) {
     const ros::Time t = imu.header.stamp;
     if (have_answered_ && t <= last_t_) {
+      if (t == last_t_)
+        motor_pub_.publish(last_cmd_);
+      return;
+    }
+    if (!failsafe_.imu(t.toSec(), toEigen(imu.angular_velocity), toEigen(imu.linear_acceleration)))
+      FLYAWARE_WARN_THROTTLE(
+          1.0, "rate_controller: IMU sample t = %.3f s refused (non-finite or stuck)", t.toSec());
+    answer(t);
+  }
+
+  // A tick whose IMU sample the simulator withheld (fault injection): answered without it.
+  void onWithheld(const SimWithheld& m) {
+    if (std::find(m.streams.begin(), m.streams.end(), "imu") != m.streams.end())
+      answer(m.header.stamp);
+  }
+
+  // On the vehicle, an IMU gone silent leaves no tick to answer: the odometry is one.
+  void onOdom(const nav_msgs::Odometry& m) {
+    odom_q_.push_back(m);
+    if (have_answered_ && m.header.stamp > last_t_ && failsafe_.at(m.header.stamp.toSec()).imu_lost)
+      answer(m.header.stamp);
+  }
+
+  void answer(const ros::Time& t) {
+    if (have_answered_ && t <= last_t_) {
       // A sample answered already (the simulator repeats its first tick until every node is
       // up): the same answer again, the state untouched, so the number of repeats is no input.
       if (t == last_t_)
@@ -76,7 +112,13 @@ class RateNode {
       return;
     }
     // The first tick may use odometry stamped at it (the simulator holds tick 0 until answered).
-    have_odom_ |= absorbBefore(odom_q_, t, &odom_, !have_answered_);
+    if (absorbBefore(odom_q_, t, &odom_, !have_answered_)) {
+      have_odom_ = true;
+      failsafe_.odometry({odom_.header.stamp.toSec(), toEigen(odom_.pose.pose.position),
+                          toEigen(odom_.pose.pose.orientation) * toEigen(odom_.twist.twist.linear),
+                          toEigen(odom_.pose.pose.orientation),
+                          toEigen(odom_.twist.twist.angular)});
+    }
     if (!have_odom_)
       return;  // nothing to fly on yet: do not answer (lockstep holds)
     // The attitude target of the latest odometry used: wait for it.
@@ -107,19 +149,50 @@ class RateNode {
     }
     if (!have_target_)
       return;
-    const double dt = have_answered_ ? (t - last_t_).toSec() : 0.002;
+    const SensorFailsafe::Inputs in = failsafe_.at(t.toSec());
+    // Without the IMU the loop runs once per odometry sample, on its body rates; the ticks
+    // between hold the last command.
+    const bool run =
+        !in.imu_lost || (in.rates_from == SensorFailsafe::RateSource::kMocap && in.fresh_mocap);
+    const double dt = have_answered_ ? (t - last_loop_t_).toSec() : 0.002;
     last_t_ = t;
-    const Eigen::Vector3d w = toEigen(imu.angular_velocity);
+    RateControllerStatus st;
+    st.header.stamp = t;
+    st.mode = rateModeName(c_.mode);
+    st.failsafe = SensorFailsafe::describe(in);
+    if (!st.failsafe.empty())
+      FLYAWARE_WARN_THROTTLE(1.0, "rate_controller: %s", st.failsafe.c_str());
+    if (!run) {
+      if (!have_answered_)
+        return;
+      last_cmd_.header.stamp = t;
+      motor_pub_.publish(last_cmd_);
+      st.holding = true;
+      st.K_k_diag = last_kk_;
+      status_pub_.publish(st);
+      return;
+    }
+    if (in.imu_lost)
+      failsafe_.usedMocap();
+    last_loop_t_ = t;
     Eigen::Vector3d kk = Eigen::Vector3d::Ones();
     if (schedulesInertia(c_.mode) && !inertia_.header.stamp.isZero()) {
       kk = toEigen(inertia_.K_k_diag);
     }
-    const bool landed = target_.thrust_n < 0.3 * platform_.mass_kg * 9.81;
+    Eigen::Quaterniond q_des = toEigen(target_.orientation);
+    double thrust = target_.thrust_n;
     // The position loop's feed-forward rates (zero unless enabled).
-    const Eigen::Vector3d rate_ff = toEigen(target_.body_rate);
-    const RateLoopOutput r =
-        loop_.update(toEigen(odom_.pose.pose.orientation), toEigen(target_.orientation),
-                     target_.thrust_n, w, kk, dt, landed, Eigen::Vector3d::Zero(), rate_ff);
+    Eigen::Vector3d rate_ff = toEigen(target_.body_rate);
+    if (in.odom_lost) {
+      const double mass = inertia_.header.stamp.isZero() ? platform_.mass_kg : inertia_.mass_kg;
+      const ThrustAttitude h = failsafe_.holdTarget(t.toSec(), mass, dt);
+      q_des = h.q_des;
+      thrust = h.thrust_n;
+      rate_ff.setZero();
+    }
+    const bool landed = thrust < 0.3 * platform_.mass_kg * 9.81;
+    const RateLoopOutput r = loop_.update(in.attitude, q_des, thrust, in.rates_rad_s, kk, dt,
+                                          landed, Eigen::Vector3d::Zero(), rate_ff);
     const MixerOutput& out = r.mixer;
     const Eigen::Vector3d& tau = r.torque_demand_nm;
     MotorCommand cmd;
@@ -129,11 +202,8 @@ class RateNode {
     last_cmd_ = cmd;
     have_answered_ = true;
 
-    RateControllerStatus st;
-    st.header.stamp = t;
-    st.mode = rateModeName(c_.mode);
     st.torque_nm = toVector3Msg(tau);
-    st.K_k_diag = toVector3Msg(kk);
+    st.K_k_diag = last_kk_ = toVector3Msg(kk);
     st.saturated =
         (out.saturated_positive + out.saturated_negative).sum() > 0 || out.thrust_saturated;
     st.holding = r.holding;
@@ -146,6 +216,9 @@ class RateNode {
   PlatformParams platform_;
   ControlParams c_;
   RateLoop loop_;
+  SensorFailsafe failsafe_;
+  geometry_msgs::Vector3 last_kk_;
+  ros::Time last_loop_t_;
   double target_timeout_s_ = 1.0;
   std::deque<nav_msgs::Odometry> odom_q_;
   std::deque<SystemInertia> inertia_q_;
@@ -159,7 +232,7 @@ class RateNode {
   ros::Time last_t_;
   ros::CallbackQueue target_queue_;
   ros::Publisher motor_pub_, status_pub_;
-  ros::Subscriber odom_sub_, inertia_sub_, target_sub_, imu_sub_;
+  ros::Subscriber odom_sub_, inertia_sub_, target_sub_, imu_sub_, withheld_sub_;
 };
 
 }  // namespace

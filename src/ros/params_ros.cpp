@@ -88,6 +88,19 @@ Result<PostGraspEstimatorParams> loadPostGraspFromRos(const ros::NodeHandle& pnh
   return p;
 }
 
+Result<SensorFailsafeParams> loadSensorFailsafeFromRos(const ros::NodeHandle& pnh) {
+  SensorFailsafeParams p;
+  pnh.param("failsafe/imu_timeout_s", p.imu_timeout_s, p.imu_timeout_s);
+  pnh.param("failsafe/imu_stuck_samples", p.imu_stuck_samples, p.imu_stuck_samples);
+  pnh.param("failsafe/odom_stale_s", p.odom_stale_s, p.odom_stale_s);
+  pnh.param("failsafe/odom_lost_s", p.odom_lost_s, p.odom_lost_s);
+  pnh.param("failsafe/odom_descend_s", p.odom_descend_s, p.odom_descend_s);
+  pnh.param("failsafe/descent_speed_m_s", p.descent_speed_m_s, p.descent_speed_m_s);
+  if (const std::string e = p.validate(); !e.empty())
+    return parameterError(pnh, "failsafe: " + e);
+  return p;
+}
+
 namespace {
 
 // A list parameter of n numbers into v; false (v untouched) if it is set but not n numbers.
@@ -154,6 +167,9 @@ Result<GraspMissionParams> loadGraspMissionFromRos(const ros::NodeHandle& pnh) {
   pnh.param("lockstep", p.lockstep, p.lockstep);
   pnh.param("presense_wait_s", p.presense_wait_s, p.presense_wait_s);
   pnh.param("presense_timeout_s", p.presense_timeout_s, p.presense_timeout_s);
+  pnh.param("odometry_gap_s", p.odometry_gap_s, p.odometry_gap_s);
+  pnh.param("odometry_lost_abort_s", p.odometry_lost_abort_s, p.odometry_lost_abort_s);
+  pnh.param("object_lost_s", p.object_lost_s, p.object_lost_s);
   if (const std::string e = p.validate(); !e.empty())
     return parameterError(pnh, e);
   return p;

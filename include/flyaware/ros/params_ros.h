@@ -10,6 +10,7 @@
 #include "flyaware/config/platform_yaml.h"
 #include "flyaware/core/grasp_mission.h"
 #include "flyaware/core/post_grasp_estimator.h"
+#include "flyaware/core/sensor_failsafe.h"
 
 namespace flyaware {
 
@@ -33,6 +34,10 @@ Result<std::optional<PayloadPrior>> loadPayloadPriorFromRos(const ros::NodeHandl
 
 /// The mission's parameters (config/onboard.yaml, mission), validated.
 Result<GraspMissionParams> loadGraspMissionFromRos(const ros::NodeHandle& private_nh);
+
+/// The rate controller's sensor failsafe (config/onboard.yaml, rate_controller/failsafe),
+/// validated.
+Result<SensorFailsafeParams> loadSensorFailsafeFromRos(const ros::NodeHandle& private_nh);
 
 /// The error of a parameter struct's validate() as a message naming the node's namespace.
 Error parameterError(const ros::NodeHandle& private_nh, const std::string& message);

@@ -79,6 +79,13 @@ class StreamWatch {
       last_ = stamp;
     any_ = true;
   }
+  /// No message is coming for `stamp` (its sender said so: the simulator's sim/withheld): the
+  /// stream is complete up to it, its spacing unchanged.
+  void skipped(const ros::Time& stamp) {
+    if (!any_ || stamp > last_)
+      last_ = stamp;
+    any_ = true;
+  }
   bool completeBefore(const ros::Time& t) const {
     if (!any_)
       return false;

@@ -20,6 +20,7 @@
 #include "flyaware/ros/node_main.h"
 #include "flyaware/ros/params_ros.h"
 #include "flyaware/ros/stamped_switch.h"
+#include "flyaware/sim/faults.h"
 #include "flyaware/sim/sim_ros.h"
 #include "flyaware/sim/simulator.h"
 
@@ -40,6 +41,17 @@ class SimNode {
     pnh.param("lockstep_timeout_s", lockstep_timeout_s_, 2.0);
     pnh.param("max_sim_time_s", max_sim_time_s_, 0.0);
     pnh.param("lockstep_servo", lockstep_servo_, false);
+    std::string faults;
+    pnh.param("faults", faults, faults);
+    Result<FaultSchedule> schedule = FaultSchedule::parse(faults);
+    if (!schedule)
+      throw ConfigError("parameter '" + pnh.resolveName("faults") +
+                        "': " + schedule.error().message);
+    faults_ = std::move(schedule).value();
+    for (const Fault& f : faults_.faults())
+      ROS_INFO("mujoco_sim: fault %s at t = %.3f s for %s (value %g)", faultName(f.kind), f.start_s,
+               f.duration_s > 0.0 ? (std::to_string(f.duration_s) + " s").c_str() : "good",
+               f.value);
     topics_.emplace(nh, platform_.mass_kg);
     motor_sub_ = nh.subscribe("motor_command", 10, &SimNode::onMotor, this,
                               ros::TransportHints().tcpNoDelay());
@@ -58,9 +70,14 @@ class SimNode {
     const auto wall_start = std::chrono::steady_clock::now();
     while (ros::ok() && (max_sim_time_s_ <= 0.0 || sim_->time() < max_sim_time_s_)) {
       stamp_ = ros::Time(sim_->time());
-      topics_->publishTick(*sim_, stamp_, {rtf_, suction_.on(), timeouts_}, *renderer_);
+      const ActiveFaults active = faults_.at(sim_->time());
+      applyFaults(active);
+      topics_->publishTick(*sim_, stamp_, {rtf_, suction_.on(), timeouts_}, *renderer_, active);
       if (lockstep_) {
         waitForCommand();
+        // The mission answers the motion capture: while it is withheld, no command follows.
+        if (active.mocap_withheld)
+          suction_.stream().giveUp();
         waitForSwitches();
       } else {
         ros::spinOnce();
@@ -70,7 +87,7 @@ class SimNode {
         }
       }
       if (suction_.applyDue(stamp_))
-        sim_->setSuction(suction_.on());
+        sim_->setSuction(suction_.on() && !active.suction_blocked);
       sim_->stepTick();
       rtf_ =
           sim_->time() /
@@ -81,6 +98,19 @@ class SimNode {
   }
 
  private:
+  // The actuator side of the tick's faults; each fault's start and end in the log.
+  void applyFaults(const ActiveFaults& a) {
+    if (!faults_.empty() && a.any() != faults_on_) {
+      faults_on_ = a.any();
+      ROS_WARN("mujoco_sim: t = %.3f s: injected faults %s", sim_->time(),
+               faults_on_ ? "on" : "off");
+    }
+    sim_->setActuatorFaults(a.rotor_thrust_scale, a.gust_m_s, a.servo_stalled);
+    if (a.suction_blocked)
+      sim_->setSuction(false);
+    suction_blocked_ = a.suction_blocked;
+  }
+
   void onMotor(const MotorCommand& msg) {
     if (msg.speed_rad_s.size() != 4 ||
         !sim_->setMotorCommand(
@@ -101,7 +131,7 @@ class SimNode {
   }
   void onSuction(const std_msgs::Bool& msg) {
     suction_.set(msg.data, stamp_);
-    sim_->setSuction(suction_.on());
+    sim_->setSuction(suction_.on() && !suction_blocked_);
   }
   // Stamped: switched at the first tick at or after its stamp (applyDue in run()).
   void onSuctionCommand(const SwitchCommand& msg) {
@@ -111,7 +141,7 @@ class SimNode {
           "now",
           msg.header.stamp.toSec(), stamp_.toSec());
     if (msg.header.stamp.isZero() || msg.header.stamp <= stamp_)
-      sim_->setSuction(suction_.on());
+      sim_->setSuction(suction_.on() && !suction_blocked_);
   }
 
   // True when every lockstep participant has answered tick `want`: the rate loop always, the
@@ -186,6 +216,8 @@ class SimNode {
   bool have_command_ = false, lockstep_servo_ = false, have_servo_ = false;
   ros::Time last_servo_stamp_;
   std::uint32_t timeouts_ = 0;
+  FaultSchedule faults_;
+  bool faults_on_ = false, suction_blocked_ = false;
   ros::Subscriber motor_sub_, servo_sub_, suction_sub_, suction_cmd_sub_;
   std::optional<SimTopics> topics_;
   std::optional<RenderWorker> renderer_;  // last: it stops before the publishers go

@@ -5,8 +5,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 
 #include "flyaware/SimStatus.h"
+#include "flyaware/SimWithheld.h"
 #include "flyaware/ros/conversions.h"
 #include "flyaware/ros/log_throttle.h"
 #include "flyaware/ros/message_conversions.h"
@@ -154,6 +156,7 @@ SimTopics::SimTopics(ros::NodeHandle& nh, double vehicle_mass_kg)
   gt_object_pub_ = nh.advertise<geometry_msgs::PoseStamped>("ground_truth/object_pose", 20);
   status_pub_ = nh.advertise<SimStatus>("sim/status", 20);
   scene_pub_ = nh.advertise<visualization_msgs::MarkerArray>("sim/scene_markers", 1, true);
+  withheld_pub_ = nh.advertise<SimWithheld>("sim/withheld", 20);
 }
 
 visualization_msgs::MarkerArray toSceneMarkers(const std::vector<SceneGeom>& geoms,
@@ -181,13 +184,18 @@ visualization_msgs::MarkerArray toSceneMarkers(const std::vector<SceneGeom>& geo
 }
 
 void SimTopics::publishTick(Simulator& sim, const ros::Time& stamp, const Status& status,
-                            RenderWorker& renderer) {
+                            RenderWorker& renderer, const ActiveFaults& faults) {
+  SimWithheld withheld;
+  withheld.header.stamp = stamp;
   last_clock_.clock = stamp;
   clock_pub_.publish(last_clock_);
   last_esc_.header.stamp = stamp;
   const std::array<double, 4> w = sim.rotorTelemetry();
   last_esc_.speed_rad_s.assign(w.begin(), w.end());
-  esc_pub_.publish(last_esc_);
+  if (faults.esc_withheld)
+    withheld.streams.push_back("esc");
+  else
+    esc_pub_.publish(last_esc_);
   if (sim.tick() % 5 == 0) {
     const GroundTruth g = sim.groundTruth();
     last_joints_ = toJointStateMsg(sim, g, stamp);
@@ -227,19 +235,51 @@ void SimTopics::publishTick(Simulator& sim, const ros::Time& stamp, const Status
   if (sim.tick() % scene_ticks == 0 && (scene_pub_.getNumSubscribers() > 0 || sim.tick() == 0))
     scene_pub_.publish(toSceneMarkers(sim.sceneGeoms(), stamp));
   if (sim.mocapDue()) {
-    const MocapSample m = sim.mocap();
+    mocap_history_.push_back(sim.mocap());
+    while (mocap_history_.front().time_s < stamp.toSec() - 1.0)
+      mocap_history_.pop_front();
+    MocapSample m = mocap_history_.back();
+    for (const MocapSample& old : mocap_history_)  // the newest at least the delay old
+      if (old.time_s <= stamp.toSec() - faults.mocap_delay_s + 1e-9)
+        m = old;
     last_mocap_ =
         toOdometryMsg(m.position_m, m.orientation, m.velocity_m_s, m.angular_velocity_rad_s, stamp);
-    mocap_pub_.publish(last_mocap_);
+    if (faults.mocap_withheld)
+      withheld.streams.push_back("mocap");
+    else
+      mocap_pub_.publish(last_mocap_);
   }
   if (sim.cameraDue()) {
-    if (color_pub_.getNumSubscribers() + depth_pub_.getNumSubscribers() == 0)
+    if (faults.camera_withheld) {
+      sim.skipCameraFrame();
+      withheld.streams.push_back("camera");
+    } else if (color_pub_.getNumSubscribers() + depth_pub_.getNumSubscribers() == 0) {
       sim.skipCameraFrame();  // save the render, not the frame's noise draw
-    else
+    } else {
       renderer.capture(toNs(stamp));
+    }
   }
   last_imu_ = toImuMsg(sim.imu(), stamp);
-  imu_pub_.publish(last_imu_);
+  using Imu = ActiveFaults::Imu;
+  if (faults.imu == Imu::kStuck) {
+    if (!imu_was_stuck_)
+      stuck_imu_ = last_imu_;
+    last_imu_.angular_velocity = stuck_imu_.angular_velocity;
+    last_imu_.linear_acceleration = stuck_imu_.linear_acceleration;
+  } else if (faults.imu == Imu::kNan) {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    last_imu_.angular_velocity.x = last_imu_.angular_velocity.y = nan;
+    last_imu_.linear_acceleration.z = nan;
+  }
+  imu_was_stuck_ = faults.imu == Imu::kStuck;
+  if (faults.imu == Imu::kWithheld)
+    withheld.streams.push_back("imu");
+  // Announced before the IMU sample (the controllers answer it): a node waiting for a stream
+  // withheld at this tick has its answer once the tick's data are in.
+  if (!withheld.streams.empty())
+    withheld_pub_.publish(withheld);
+  if (faults.imu != Imu::kWithheld)
+    imu_pub_.publish(last_imu_);
 }
 
 void SimTopics::republishTick(const ros::Time& stamp) {

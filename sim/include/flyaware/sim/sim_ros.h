@@ -15,11 +15,13 @@
 #include <visualization_msgs/MarkerArray.h>
 
 #include <cstdint>
+#include <deque>
 
 #include "flyaware/MotorSpeeds.h"
 #include "flyaware/SimStatus.h"
 #include "flyaware/SystemInertia.h"
 #include "flyaware/core/result.h"
+#include "flyaware/sim/faults.h"
 #include "flyaware/sim/render_worker.h"
 #include "flyaware/sim/sim_config.h"
 #include "flyaware/sim/simulator.h"
@@ -77,8 +79,11 @@ class SimTopics {
   /// motion capture and camera when due, and the IMU sample last (controllers answer the IMU,
   /// so the tick's data has been sent before they act). The camera frame renders on `renderer`
   /// only while someone listens (else its noise draw is taken and the render saved).
+  /// `faults` withholds or corrupts the tick's sensor samples (their noise is drawn all the
+  /// same, so the run after the fault is the run without it); the streams withheld are named on
+  /// sim/withheld, stamped with the tick.
   void publishTick(Simulator& sim, const ros::Time& stamp, const Status& status,
-                   RenderWorker& renderer);
+                   RenderWorker& renderer, const ActiveFaults& faults = {});
   /// The tick's data again, for a participant that joins late (the simulator's first tick):
   /// every stream stamped at the tick, the ground truth and sim/status included, so a
   /// subscriber that connected after the tick's first publication still gets its sample
@@ -91,7 +96,7 @@ class SimTopics {
   double vehicle_mass_kg_;
   ros::Publisher clock_pub_, imu_pub_, esc_pub_, joint_pub_, mocap_pub_, color_pub_,
       color_info_pub_, depth_pub_, depth_info_pub_, gt_odom_pub_, gt_inertia_pub_, gt_object_pub_,
-      status_pub_, scene_pub_;
+      status_pub_, scene_pub_, withheld_pub_;
   tf2_ros::TransformBroadcaster tf_;
   rosgraph_msgs::Clock last_clock_;
   sensor_msgs::Imu last_imu_;
@@ -102,6 +107,9 @@ class SimTopics {
   nav_msgs::Odometry last_gt_odom_;
   geometry_msgs::PoseStamped last_gt_object_;
   SimStatus last_status_;
+  std::deque<MocapSample> mocap_history_;  // the last second, for odom_delay
+  sensor_msgs::Imu stuck_imu_;             // the sample an imu_stuck fault repeats
+  bool imu_was_stuck_ = false;
 };
 
 }  // namespace flyaware::sim

@@ -116,6 +116,11 @@ class Simulator {
   /// Vacuum on: the cup grips the first object it touches. Off: releases it.
   void setSuction(bool on);
 
+  /// Actuator faults (FaultSchedule): each rotor's share of its thrust, a wind [m/s] everywhere
+  /// (on top of the wind box), servos that hold where they are.
+  void setActuatorFaults(const std::array<double, 4>& rotor_thrust_scale,
+                         const Eigen::Vector3d& gust_m_s, const std::array<bool, 3>& servo_stalled);
+
   /// Advances one control tick (control_decimation physics steps).
   void stepTick();
   /// Advances one physics step.
