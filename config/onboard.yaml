@@ -18,6 +18,13 @@ rate_controller:
   inertia_topic: system_inertia   # SystemInertia giving K_k (Eq. 14) to IAGS
   wait_for_inertia: false         # lockstep: wait for the SystemInertia in use
   target_timeout_s: 1.0           # wall seconds the attitude target of a sample is waited for
+  failsafe:                       # SensorFailsafe (README, Sensor faults in flight)
+    imu_timeout_s: 0.005          # no valid IMU sample this long: fly on the mocap body rates
+    imu_stuck_samples: 5          # this many identical IMU samples in a row: stuck
+    odom_stale_s: 0.015           # odometry older: attitude and state dead-reckoned on the IMU
+    odom_lost_s: 0.1              # odometry older: position hold on dead reckoning
+    odom_descend_s: 1.0           # odometry older: controlled descent
+    descent_speed_m_s: 0.3
 
 px4_bridge:                       # onboard.launch px4:=true (src/nodes/px4_bridge_node.cpp)
   url: "udp://:14540@127.0.0.1:14580"  # PX4 SITL's offboard link; on the vehicle (launch arg px4_url)
@@ -103,6 +110,9 @@ mission:
   lockstep: false                       # the simulator's lockstep (repeatable runs)
   presense_wait_s: 0.5                  # lockstep: the answer is taken this long after the request [s]
   presense_timeout_s: 10.0              # [s]
+  odometry_gap_s: 0.05                  # a longer odometry gap pauses the mission's clock [s]
+  odometry_lost_abort_s: 1.0            # ... and one this long aborts to a hover [s]
+  object_lost_s: 0.2                    # no load this long in lift, hover or transport: lost, abort [s]
   wait_for_start: false                 # hold the first sample until mission/start
   input_timeout_s: 1.0                  # [s]
   tf_timeout_s: 5.0                     # wall seconds the object's tf frame is waited for [s]
@@ -110,6 +120,7 @@ mission:
 presensing:
   world_frame: world
   prior_service: estimate_physical_prior  # the local knowledge base when absent or failing
+  prior_timeout_s: 5.0                    # ... or not answering within this [s] (wall)
   depth_scale: 0.001                      # metres per 16UC1 count
   max_pair_skew_s: 0.02                   # colour and depth stamps at most this apart [s]
   tf_timeout_s: 1.0                       # [s]

@@ -14,6 +14,7 @@ float64 density_kg_m3           # rho~ [kg/m^3]
 float64 beta                    # volume factor [-]
 float64[3] alpha                # MoI factors [-]
 string prior_source             # knowledge_base | vlm | ...
+string[] warnings               # what this answer fell back on: an RGB-D pair older than the request, the local knowledge base for the prior service
 float64 mass_kg                 # m~_o, Eq. (3a) [kg]
 float64 mass_stddev_kg          # 1-sigma of m~_o from the density range [kg]
 float64[9] inertia_kg_m2        # J~_o about O_O in box axes, row-major, Eq. (3b) [kg m^2]

@@ -82,6 +82,12 @@ std::string GraspMissionParams::validate() const {
     return "presense_wait_s must be a non-negative number";
   if (!positive(presense_timeout_s))
     return "presense_timeout_s must be a positive number";
+  if (!nonneg(object_lost_s))
+    return "object_lost_s must be a non-negative number";
+  if (!positive(odometry_gap_s) || !positive(odometry_lost_abort_s) ||
+      odometry_lost_abort_s < odometry_gap_s)
+    return "odometry_gap_s and odometry_lost_abort_s must be positive numbers, the first not "
+           "above the second";
   return {};
 }
 
@@ -95,8 +101,11 @@ const GraspMission::Row GraspMission::kTable[] = {
     {MissionPhase::kDescend, &GraspMission::touched, &GraspMission::grasp},
     {MissionPhase::kGrasp, &GraspMission::graspConfirmed, &GraspMission::lift},
     {MissionPhase::kGrasp, &GraspMission::liftedWithoutLoad, &GraspMission::abortNoGrasp},
+    {MissionPhase::kLift, &GraspMission::objectLost, &GraspMission::abortObjectLost},
     {MissionPhase::kLift, &GraspMission::segmentDone, &GraspMission::hover},
+    {MissionPhase::kHover, &GraspMission::objectLost, &GraspMission::abortObjectLost},
     {MissionPhase::kHover, &GraspMission::hoverDone, &GraspMission::transportOrDone},
+    {MissionPhase::kTransport, &GraspMission::objectLost, &GraspMission::abortObjectLost},
     {MissionPhase::kTransport, &GraspMission::abovePlaceSettled, &GraspMission::place},
     {MissionPhase::kPlace, &GraspMission::placedSettled, &GraspMission::release},
     {MissionPhase::kRelease, &GraspMission::released, &GraspMission::retreat},
@@ -120,6 +129,27 @@ MissionOutput GraspMission::step(const MissionInputs& in,
   in_ = in;
   pos_ = in.p_w;
   now_ = in.t_s;
+  const double gap = last_t_ ? now_ - *last_t_ : 0.0;
+  last_t_ = now_;
+  if (gap > p_.odometry_gap_s) {
+    // The mission's clock stood still over the gap: every timer moves on by it (less one period).
+    const double paused = gap - period_;
+    phase_start_ += paused;
+    seg_start_ += paused;
+    presense_request_t_ += paused;
+    if (gap > p_.odometry_lost_abort_s && phase_ != MissionPhase::kIdle &&
+        phase_ != MissionPhase::kDone && phase_ != MissionPhase::kAbort) {
+      abort("odometry lost for " + std::to_string(gap).substr(0, 4) + " s: hovering where it is");
+      ref_ = seg_.at(now_ - seg_start_);
+      out.reference = ref_;
+      out_ = nullptr;
+      poll_ = nullptr;
+      return out;
+    }
+  } else if (gap > 0.0) {
+    period_ = gap;
+  }
+  free_for_ = in.grasp_state == GraspState::kFree ? free_for_ + gap : 0.0;
   if (phase_ == MissionPhase::kIdle) {
     ref_.p = pos_;
     seg_ = MinJerkSegment(pos_, pos_ + Eigen::Vector3d(0, 0, p_.takeoff_height_m),
@@ -295,6 +325,11 @@ void GraspMission::grasp() {
   command(MissionSwitch::kAttach, true);
   moveTo(ref_.p + Eigen::Vector3d(0, 0, p_.lift_height_m), p_.lift_speed_m_s);
   enter(MissionPhase::kGrasp);
+}
+
+void GraspMission::abortObjectLost() {
+  abort(std::string("the object was lost in ") + phaseName(phase_) +
+        " (the load left the vehicle): hovering where it is");
 }
 
 void GraspMission::abortNoGrasp() {

@@ -15,8 +15,14 @@
 #include <tf2_ros/transform_listener.h>
 
 #include <atomic>
+#include <chrono>
+#include <cmath>
+#include <future>
+#include <list>
 #include <mutex>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include "flyaware/Presense.h"
 #include "flyaware/perception/mask_client.h"
@@ -54,6 +60,10 @@ class PresensingNode {
         tf_listener_(tf_buffer_) {
     pnh.param("world_frame", world_frame_, world_frame_);
     pnh.param("prior_service", prior_service_, prior_service_);
+    pnh.param("prior_timeout_s", prior_timeout_s_, prior_timeout_s_);
+    if (!(prior_timeout_s_ > 0.0 && std::isfinite(prior_timeout_s_)))
+      throw ConfigError("parameter '" + pnh.resolveName("prior_timeout_s") +
+                        "' must be a positive number of seconds");
     pnh.param("depth_scale", depth_scale_, depth_scale_);
     if (!(depth_scale_ > 0.0 && depth_scale_ < 1.0))
       throw ConfigError("parameter '" + pnh.resolveName("depth_scale") +
@@ -140,18 +150,40 @@ class PresensingNode {
     return true;
   }
 
-  PhysicalPrior prior(const PriorQuery& q) {
+  // The prior service's answer within ~prior_timeout_s of wall time; a call still running then
+  // is left to finish on its own thread (kept in prior_calls_) and the local knowledge base
+  // answers, so a hung server cannot hold pre-sensing.
+  PhysicalPrior prior(const PriorQuery& q, std::string* note) {
     std::optional<Result<PhysicalPrior>> remote;
     if (ros::service::exists(prior_service_, false)) {
+      std::lock_guard<std::mutex> lock(prior_mutex_);
+      prior_calls_.remove_if([](const std::future<std::optional<EstimatePhysicalPrior>>& f) {
+        return f.wait_for(std::chrono::seconds(0)) == std::future_status::ready;
+      });
       EstimatePhysicalPrior srv;
       srv.request = toPriorRequest(q);
-      if (ros::service::call(prior_service_, srv) && srv.response.success)
-        remote = fromPriorResponse(srv.response);
-      else
-        remote = makeError(ErrorCode::kInvalidArgument, srv.response.message);
+      const std::string name = prior_service_;
+      std::future<std::optional<EstimatePhysicalPrior>> call =
+          std::async(std::launch::async, [name, srv]() mutable {
+            return ros::service::call(name, srv) ? std::optional(srv) : std::nullopt;
+          });
+      if (call.wait_for(std::chrono::duration<double>(prior_timeout_s_)) !=
+          std::future_status::ready) {
+        remote = makeError(ErrorCode::kInvalidArgument,
+                           "did not answer within " + std::to_string(prior_timeout_s_) + " s");
+        prior_calls_.push_back(std::move(call));
+      } else if (const std::optional<EstimatePhysicalPrior> r = call.get();
+                 r && r->response.success) {
+        remote = fromPriorResponse(r->response);
+      } else {
+        remote = makeError(ErrorCode::kInvalidArgument,
+                           r ? r->response.message : std::string("the call failed"));
+      }
     }
     std::string why;
     PhysicalPrior p = perception::choosePrior(remote, local_, q, &why);
+    if (!why.empty())
+      *note = prior_service_ + " " + why;
     if (!why.empty())
       ROS_WARN("presensing: %s %s; using the local knowledge base", prior_service_.c_str(),
                why.c_str());
@@ -165,8 +197,11 @@ class PresensingNode {
     out.header.stamp = not_before.isZero() ? ros::Time::now() : not_before;
     const RgbdFrames::Selection frame =
         frames_.select(out.header.stamp, wait_for_new_frame_, frame_timeout_s_);
-    if (!frame.warning.empty())
+    std::vector<std::string> warnings;  // what the answer fell back on (ObjectEstimate.warnings)
+    if (!frame.warning.empty()) {
       ROS_WARN("presensing: %s", frame.warning.c_str());
+      warnings.push_back(frame.warning);
+    }
     Result<perception::ColorCloud> c = cloudOf(frame, max_pair_skew_s_, depth_scale_);
     if (!c) {
       out.reason = c.error().message;
@@ -178,8 +213,10 @@ class PresensingNode {
     std::string tf_warning;
     const auto tf = lookupTransformOrLatest(tf_buffer_, world_frame_, out.header.frame_id,
                                             out.header.stamp, tf_timeout_s_, &tf_warning);
-    if (!tf_warning.empty())
+    if (!tf_warning.empty()) {
       ROS_WARN("presensing: %s; using the latest", tf_warning.c_str());
+      warnings.push_back(tf_warning + "; using the latest");
+    }
     std::optional<Eigen::Isometry3d> T_wc;
     std::optional<Eigen::Vector3d> up;
     if (tf) {
@@ -193,12 +230,17 @@ class PresensingNode {
       mask_server = [this](const perception::RgbImage& img, const std::string& p) {
         return masks_->segment(img, p);
       };
+    std::string prior_note;
     const perception::ObjectEstimateData r = perception::presense(
-        *c, prompt, params_, [this](const PriorQuery& q) { return prior(q); }, up, mask_server);
+        *c, prompt, params_, [&](const PriorQuery& q) { return prior(q, &prior_note); }, up,
+        mask_server);
     if (!r.mask_server_error.empty())
       ROS_WARN("presensing: the mask server did not answer '%s' (%s); the classical answer stands",
                prompt.c_str(), r.mask_server_error.c_str());
     fillObjectEstimate(r, &out);
+    if (!prior_note.empty())
+      warnings.push_back(prior_note);
+    out.warnings = warnings;
     if (!out.found)
       return out;
     ROS_INFO("presensing: '%s' -> %s (%.2f), %s %.3f x %.3f x %.3f m, %.3f kg (%s), %.0f ms",
@@ -221,6 +263,9 @@ class PresensingNode {
   std::string world_frame_ = "world";
   std::optional<Eigen::Isometry3d> last_T_wc_;  // world <- camera of the last found estimate
   std::string prior_service_ = "estimate_physical_prior";
+  double prior_timeout_s_ = 5.0;
+  std::mutex prior_mutex_;
+  std::list<std::future<std::optional<EstimatePhysicalPrior>>> prior_calls_;
   std::string auto_prompt_;
   std::atomic<bool> auto_done_{false};
   double depth_scale_ = 0.001;

@@ -58,7 +58,7 @@ class Flight {
       touch_t_ = t_;
     if (suction && touch_t_ >= 0.0 && t_ - touch_t_ > grasp_delay_s_)
       grasp_ = GraspState::kGrasped;
-    if (!suction && grasp_ == GraspState::kGrasped)
+    if ((!suction || dropped_) && grasp_ == GraspState::kGrasped)
       grasp_ = GraspState::kFree;
     t_ += 0.01;
   }
@@ -73,6 +73,7 @@ class Flight {
   Eigen::Vector3d p_ = Eigen::Vector3d(0.0, 0.0, 0.22);
   GraspState grasp_ = GraspState::kFree;
   bool touching_ = false;
+  bool dropped_ = false;  // the object fell off the cup: the estimator's grasp state is free
   std::vector<MissionPhase> phases_;
   std::map<MissionSwitch, std::vector<bool>> switched_;
   std::vector<std::pair<double, double>> polls_;
@@ -180,6 +181,43 @@ TEST(GraspMissionTest, NoTransportHoldsTheObjectInHover) {
   EXPECT_EQ(f.mission_.phase(), MissionPhase::kDone);
   EXPECT_EQ(f.mission_.status().reason, "holding the object in hover");
   EXPECT_EQ(f.grasp_, GraspState::kGrasped);
+}
+
+// An odometry gap: the reference resumes where it stopped (the mission's clock paused), and a
+// gap beyond odometry_lost_abort_s aborts to a hover where the vehicle is.
+TEST(GraspMissionTest, AnOdometryGapPausesTheMissionAndALongOneAborts) {
+  Flight f;
+  f.run(2.0);  // climbing / on its way to the pre-sensing pose
+  const MissionPhase phase = f.mission_.phase();
+  const Eigen::Vector3d before = f.p_;
+  f.t_ += 0.3;  // 0.3 s of odometry lost
+  f.step();
+  EXPECT_EQ(f.mission_.phase(), phase);
+  EXPECT_LT((f.p_ - before).norm(), 0.05);  // one sample on, not 0.3 s along the segment
+  f.run(1.0);
+  const Eigen::Vector3d hold = f.p_;
+  f.t_ += 1.5;  // 1.5 s lost
+  f.step();
+  EXPECT_EQ(f.mission_.phase(), MissionPhase::kAbort);
+  EXPECT_TRUE(f.mission_.status().failed);
+  EXPECT_NE(f.mission_.status().reason.find("odometry lost"), std::string::npos);
+  EXPECT_LT((f.p_ - hold).norm(), 0.05);  // hovers where it is
+}
+
+TEST(GraspMissionTest, AnObjectLostInTransportAbortsToAHover) {
+  Flight f;
+  f.ee_z_ = eeOffsetZ(f.platform_);
+  for (int i = 0; i < 6000 && f.mission_.phase() != MissionPhase::kTransport; ++i)
+    f.step();
+  ASSERT_EQ(f.mission_.phase(), MissionPhase::kTransport);
+  f.run(0.5);
+  EXPECT_EQ(f.mission_.phase(), MissionPhase::kTransport);
+  f.dropped_ = true;
+  f.run(0.1);  // free, but not yet for object_lost_s
+  EXPECT_EQ(f.mission_.phase(), MissionPhase::kTransport);
+  f.run(0.15);
+  EXPECT_EQ(f.mission_.phase(), MissionPhase::kAbort);
+  EXPECT_NE(f.mission_.status().reason.find("the object was lost in transport"), std::string::npos);
 }
 
 TEST(GraspMissionTest, ValidateNamesTheKey) {

@@ -10,6 +10,7 @@
 
 #include "flyaware/core/grasp_mission.h"
 #include "flyaware/core/post_grasp_estimator.h"
+#include "flyaware/core/sensor_failsafe.h"
 #include "flyaware/mavlink/px4_link.h"
 
 namespace flyaware {
@@ -73,6 +74,18 @@ TEST(OnboardYamlTest, TheEstimatorsDefaultsAreTheFiles) {
             "");
 }
 
+TEST(OnboardYamlTest, TheRateControllersFailsafeDefaultsAreTheFiles) {
+  const SensorFailsafeParams p;
+  EXPECT_EQ(mismatches(section("rate_controller")["failsafe"],
+                       {{"imu_timeout_s", number(p.imu_timeout_s)},
+                        {"imu_stuck_samples", number(p.imu_stuck_samples)},
+                        {"odom_stale_s", number(p.odom_stale_s)},
+                        {"odom_lost_s", number(p.odom_lost_s)},
+                        {"odom_descend_s", number(p.odom_descend_s)},
+                        {"descent_speed_m_s", number(p.descent_speed_m_s)}}),
+            "");
+}
+
 TEST(OnboardYamlTest, TheMissionsDefaultsAreTheFiles) {
   const GraspMissionParams p;
   EXPECT_EQ(
@@ -97,7 +110,10 @@ TEST(OnboardYamlTest, TheMissionsDefaultsAreTheFiles) {
                                       {"phase_timeout_s", number(p.phase_timeout_s)},
                                       {"lockstep", flag(p.lockstep)},
                                       {"presense_wait_s", number(p.presense_wait_s)},
-                                      {"presense_timeout_s", number(p.presense_timeout_s)}}),
+                                      {"presense_timeout_s", number(p.presense_timeout_s)},
+                                      {"odometry_gap_s", number(p.odometry_gap_s)},
+                                      {"odometry_lost_abort_s", number(p.odometry_lost_abort_s)},
+                                      {"object_lost_s", number(p.object_lost_s)}}),
       "");
 }
 

@@ -89,6 +89,16 @@ class BadConfigTest(unittest.TestCase):
         self.refuses("rate_controller", "__name:=rate_c", "_platform_file:=" + PLATFORM,
                      "_control_file:=/nonexistent/control.yaml", key="control_file")
 
+    def test_bad_fault_and_failsafe_parameters_are_named(self):
+        out = self.refuses("mujoco_sim", "__name:=sim_a", "_platform_file:=" + PLATFORM,
+                           "_faults:=imu_dropout@1:0.2,warp_drive@3", key="faults")
+        self.assertIn("warp_drive", out)
+        self.refuses("rate_controller", "__name:=rate_d", "_platform_file:=" + PLATFORM,
+                     "_failsafe/odom_lost_s:=5.0", key="failsafe")
+        self.refuses("presensing", "__name:=presensing_c", "_prior_timeout_s:=-1", key="prior_timeout_s")
+        self.refuses("mission", "__name:=mission_d", "_platform_file:=" + PLATFORM, "_prompt:=the can",
+                     "_odometry_lost_abort_s:=0.01", key="odometry_lost_abort_s")
+
 
 if __name__ == "__main__":
     unittest.main()

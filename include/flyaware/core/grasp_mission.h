@@ -67,6 +67,15 @@ struct GraspMissionParams {
   bool lockstep = false;
   double presense_wait_s = 0.5;
   double presense_timeout_s = 10.0;
+  /// A gap in the odometry longer than odometry_gap_s pauses the mission's clock: the reference
+  /// resumes where it stopped instead of jumping ahead along its segment. Longer than
+  /// odometry_lost_abort_s (the rate controller's failsafe has held and descended meanwhile): the
+  /// mission aborts to a hover where the vehicle is [s].
+  double odometry_gap_s = 0.05;
+  double odometry_lost_abort_s = 1.0;
+  /// The estimator's grasp state free this long while the object should be held: it was lost,
+  /// and the mission aborts to a hover [s].
+  double object_lost_s = 0.2;
   /// Empty when valid, else a message naming the offending key.
   std::string validate() const;
 };
@@ -163,6 +172,9 @@ class GraspMission {
   bool graspConfirmed() const { return in_.grasp_state == GraspState::kGrasped; }
   bool liftedWithoutLoad() const { return segmentDone() && settledFor(1.0); }
   bool hoverDone() const { return inPhase() >= p_.hover_s; }
+  /// The estimator has seen no load for object_lost_s while the object should be held (lift,
+  /// hover, transport): a moment of "free" (an estimator restarting) is not a loss.
+  bool objectLost() const { return free_for_ >= p_.object_lost_s; }
   bool abovePlaceSettled() const { return arrived(0.1) && settledFor(1.0); }
   bool placedSettled() const { return segmentDone() && settledFor(0.5); }
   bool released() const { return in_.grasp_state == GraspState::kFree; }
@@ -174,6 +186,7 @@ class GraspMission {
   void grasp();
   void lift() { enter(MissionPhase::kLift); }
   void abortNoGrasp();
+  void abortObjectLost();
   void hover() { enter(MissionPhase::kHover); }
   void transportOrDone();
   void place();
@@ -189,6 +202,9 @@ class GraspMission {
   MissionInputs in_;
   Eigen::Vector3d pos_ = Eigen::Vector3d::Zero();  ///< the vehicle's, this sample
   double now_ = 0.0;
+  std::optional<double> last_t_;  // the previous sample's time
+  double period_ = 0.0;           // the odometry's spacing (the last gap up to odometry_gap_s)
+  double free_for_ = 0.0;         // how long the estimator's grasp state has been free [s]
   MissionPhase phase_ = MissionPhase::kIdle;
   std::string note_, label_;
   bool failed_ = false;
