@@ -15,6 +15,12 @@
   <arg name="rviz" default="false"/>
   <arg name="nodelets" default="false"/>                  <!-- the onboard nodes as nodelets in one manager -->
   <arg name="backend" default="knowledge_base"/>
+  <arg name="vlm_base_url" default="https://api.openai.com/v1"/>
+  <arg name="vlm_api_key_env" default="OPENAI_API_KEY"/>
+  <arg name="prior_server" default="true"/>               <!-- false: no physical_prior_server (a fault case) -->
+  <arg name="respawn" default="false"/>                   <!-- true: the inertia aggregator and presensing respawn when they die -->
+  <arg name="kill_node" default=""/>                      <!-- the probe kills this node (SIGKILL) at kill_at (a fault case) -->
+  <arg name="kill_at" default="-1"/>
   <arg name="grasp_offset" default="[0.0, 0.0]"/>          <!-- grasp this far off the top's centre [m] -->
   <arg name="estimate_com_offset" default="true"/>
   <arg name="fuse_prior" default="true"/>
@@ -36,6 +42,9 @@
   <arg name="resources" default="false"/>                 <!-- the probe samples every node's RSS, fds, threads (the soak) -->
   <arg name="object_height" default="0.12"/>
   <arg name="timeout" default="120.0"/>
+  <arg name="faults" default=""/>                         <!-- faults the simulator injects (FAULT@START[:DURATION][=VALUE],...) -->
+  <arg name="observe_until" default="-1"/>                <!-- s: the probe watches until this sim time even after the mission ended -->
+  <arg name="fault_start" default="-1"/>                  <!-- s: the probe measures the fault's effect from here (scripts/experiment faults) -->
 
   <arg name="aggregator_start_delay" default="0"/>  <!-- s: start the inertia aggregator this late (the repeatability test) -->
   <arg name="release_camera_when_idle" default="true"/>  <!-- no frame rendered after pre-sensing unless someone else (rviz) listens -->
@@ -61,6 +70,7 @@
     <arg name="rviz" value="$(arg rviz)"/>
     <arg name="object_offset" value="$(arg object_offset)"/>
     <arg name="lockstep_timeout" value="20.0"/>
+    <arg name="faults" value="$(arg faults)"/>
   </include>
   <include if="$(arg px4)" file="$(find flyaware)/launch/px4_sitl.launch">
     <arg name="bridge_port" value="$(arg px4_bridge_port)"/>
@@ -93,6 +103,10 @@
     <arg name="use_object_estimate" value="$(arg use_object_estimate)"/>
     <arg name="thrust_coefficient" value="$(arg thrust_coefficient)"/>
     <arg name="backend" value="$(arg backend)"/>
+    <arg name="vlm_base_url" value="$(arg vlm_base_url)"/>
+    <arg name="vlm_api_key_env" value="$(arg vlm_api_key_env)"/>
+    <arg name="prior_server" value="$(arg prior_server)"/>
+    <arg name="respawn" value="$(arg respawn)"/>
     <arg name="lockstep" value="true"/>
     <!-- The ObjectEstimate is taken this long after its frame: past the mission's presense_wait_s
          (0.5 s, where it holds the simulator for the answer), with a second of slack for its
@@ -126,6 +140,11 @@
     <param name="object_height_m" value="$(arg object_height)"/>
     <param name="record" value="$(arg record)"/>
     <param name="resources" value="$(arg resources)"/>
+    <param name="fault_start_s" value="$(arg fault_start)"/>
+    <param name="object" value="$(arg object)"/>
+    <param name="observe_until_s" value="$(arg observe_until)"/>
+    <param name="kill_node" value="$(arg kill_node)"/>
+    <param name="kill_at_s" value="$(arg kill_at)"/>
     <rosparam param="place_position" subst_value="true">$(arg place_position)</rosparam>
   </node>
   <node if="$(eval bag != '')" name="rosbag_record" pkg="rosbag" type="record" args="-a -O $(arg bag)"/>

@@ -22,6 +22,10 @@
   <arg name="prior_shape" default="box"/>
   <arg name="presensing" default="true"/>                 <!-- presensing + physical_prior_server -->
   <arg name="backend" default="knowledge_base"/>          <!-- physical prior: knowledge_base | vlm -->
+  <arg name="vlm_base_url" default="https://api.openai.com/v1"/>  <!-- backend vlm: the OpenAI-compatible endpoint -->
+  <arg name="vlm_api_key_env" default="OPENAI_API_KEY"/>  <!-- backend vlm: the environment variable holding its key -->
+  <arg name="prior_server" default="true"/>               <!-- false: presensing without physical_prior_server -->
+  <arg name="respawn" default="false"/>                   <!-- true: the inertia aggregator and presensing respawn when they die (not required) -->
   <arg name="mask_server_url" default=""/>                <!-- a Grounded-SAM-style server, "" = classical -->
   <arg name="mission" default="false"/>                   <!-- run the grasp mission -->
   <!-- In the simulator's lockstep: the flight controller waits for the setpoint of each odometry
@@ -117,7 +121,8 @@
     <param name="cycles" value="$(arg arm_cycles)"/>
   </node>
   <node if="$(arg aggregator)" name="inertia_aggregator" pkg="$(eval 'nodelet' if nodelets else 'flyaware')" type="$(eval 'nodelet' if nodelets else 'inertia_aggregator')"
-        args="$(eval 'load flyaware/inertia_aggregator onboard_manager' if nodelets else '')" output="screen" required="true"
+        args="$(eval 'load flyaware/inertia_aggregator onboard_manager' if nodelets else '')" output="screen"
+        required="$(eval 'false' if respawn else 'true')" respawn="$(arg respawn)"
         launch-prefix="$(arg aggregator_launch_prefix)">
     <param name="platform_file" value="$(arg platform_file)"/>
     <param name="prior_mass_kg" value="$(arg prior_mass)"/>
@@ -140,6 +145,10 @@
   <include if="$(arg presensing)" file="$(find flyaware)/launch/presensing.launch">
     <arg name="nodelets" value="$(arg nodelets)"/>
     <arg name="backend" value="$(arg backend)"/>
+    <arg name="base_url" value="$(arg vlm_base_url)"/>
+    <arg name="api_key_env" value="$(arg vlm_api_key_env)"/>
+    <arg name="prior_server" value="$(arg prior_server)"/>
+    <arg name="respawn" value="$(arg respawn)"/>
     <arg name="mask_server_url" value="$(arg mask_server_url)"/>
     <arg name="launch_prefix" value="$(arg presensing_launch_prefix)"/>
     <arg name="release_camera_when_idle" value="$(arg release_camera_when_idle)"/>

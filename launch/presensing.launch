@@ -16,9 +16,11 @@
   <arg name="knowledge_base_file" default="$(find flyaware)/config/knowledge_base.yaml"/>
   <arg name="nodelets" default="false"/>                    <!-- as nodelets in onboard_manager -->
   <arg name="launch_prefix" default=""/>                    <!-- the presensing node's (e.g. a start delay, for tests) -->
-  <arg name="release_camera_when_idle" default="false"/>   <!-- drop the image subscriptions between requests -->
+  <arg name="release_camera_when_idle" default="false"/>
+  <arg name="respawn" default="false"/>                      <!-- true: presensing respawns when it dies (not required) -->
+  <arg name="prior_server" default="true"/>                 <!-- false: no physical_prior_server (presensing uses its local knowledge base) -->   <!-- drop the image subscriptions between requests -->
 
-  <node name="physical_prior_server" pkg="$(eval 'nodelet' if nodelets else 'flyaware')" type="$(eval 'nodelet' if nodelets else 'physical_prior_server')"
+  <node if="$(arg prior_server)" name="physical_prior_server" pkg="$(eval 'nodelet' if nodelets else 'flyaware')" type="$(eval 'nodelet' if nodelets else 'physical_prior_server')"
         args="$(eval 'load flyaware/physical_prior_server onboard_manager' if nodelets else '')" output="screen" required="true">
     <param name="backend" value="$(arg backend)"/>
     <param name="knowledge_base_file" value="$(arg knowledge_base_file)"/>
@@ -30,7 +32,8 @@
     <param name="retries" value="$(arg retries)"/>
   </node>
   <node name="presensing" pkg="$(eval 'nodelet' if nodelets else 'flyaware')" type="$(eval 'nodelet' if nodelets else 'presensing')"
-        args="$(eval 'load flyaware/presensing onboard_manager' if nodelets else '')" output="screen" required="true"
+        args="$(eval 'load flyaware/presensing onboard_manager' if nodelets else '')" output="screen"
+        required="$(eval 'false' if respawn else 'true')" respawn="$(arg respawn)"
         launch-prefix="$(arg launch_prefix)">
     <param name="config_file" value="$(arg config_file)"/>
     <param name="knowledge_base_file" value="$(arg knowledge_base_file)"/>

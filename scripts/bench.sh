@@ -143,6 +143,11 @@ echo "== soak: ${FLYAWARE_SOAK_MISSIONS:-100} consecutive Task 1 missions (rando
 /usr/bin/python3 -c "import json; d=json.load(open('$results/soak.json')); print('%d missions, %d failed, %d stalls' % (d['missions'], d['failed'], d['stalls']))"
 
 echo
+echo "== faults injected in flight: Task 1, each fault at each phase =="
+"$here/scripts/experiment" faults --seed 1 --jobs "$jobs" > "$results/faults.json"
+/usr/bin/python3 -c "import json; d=json.load(open('$results/faults.json')); print('%d of %d fault cases survived' % (d['survived'], d['injected']))"
+
+echo
 echo "== experiment sweeps: Task 1 trials per hour, one at a time and through GNU parallel =="
 /usr/bin/python3 "$here/scripts/sweep_throughput.py" --jobs-list "1,$jobs" > "$results/sweep_throughput.json"
 /usr/bin/python3 -c "import json; d=json.load(open('$results/sweep_throughput.json')); print(', '.join('%d job(s): %.0f trials/h' % (r['jobs'], r['trials_per_hour']) for r in d['runs']) + ('; the same JSON' if d['same_json'] else '; DIFFERENT JSON'))"

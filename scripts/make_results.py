@@ -53,7 +53,7 @@ SECTIONS = (("## Pre-sensing", ("presense_eval.", "perception_bench.", "real_fra
             ("## Simulator", ("sim_bench.",)),
             ("## Inner-loop latency", ("loop_latency_",)),
             ("## Experiment sweeps", ("sweep_throughput.",)),
-            ("## Reliability", ("fuzz.", "soak.")),
+            ("## Reliability", ("fuzz.", "soak.", "faults.")),
             ("## Plots", ("tracking_controllers.", "track_", "demo", "bode.")),
             ("## Core", ("core_bench.",)))
 CARRIED = "(Carried over unchanged from the RESULTS.md generated at commit %s: none of this section's inputs was in results/.)\n"
@@ -258,9 +258,12 @@ def sweeps(out, results):
 def reliability(out, results):
     """Fuzzing: executions, coverage and findings per target (make fuzz)."""
     fz = load(results, "fuzz.json")
+    if not (fz or load(results, "soak.json") or load(results, "faults.json")):
+        return
+    out.append("## Reliability: fuzzed parsers, soak, faults in flight\n")
     if not fz:
         return
-    out.append("## Reliability: fuzzed parsers\n")
+    out.append("### Fuzzed parsers\n")
     out.append("`make fuzz` (libFuzzer, ASan + UBSan, Debian's clang; seeds in `fuzz/corpus/`), each target "
                "run from its seeds and working corpus:\n")
     rows = ["| %s | %s | %s | %s | %s | %s | %s |" % (t["target"], format(t["executions"], ","), t["exec_per_s"], t["edges"],
@@ -291,6 +294,33 @@ def soak_section(out, results):
         n["fd_growth_max"], n["threads_start"], n["threads_end"], n["thread_growth_max"])
         for node, n in sorted(sk["nodes"].items())]
     table(out, "| node | RSS first start [kB] | RSS last end [kB] | largest RSS growth in a mission | fds (largest growth) | threads (largest growth) |\n|---|---:|---:|---:|---|---|",
+          rows, "")
+
+
+def faults_section(out, results):
+    """Faults injected in flight: per fault and phase, survived, excursion, detection, reason."""
+    fj = load(results, "faults.json")
+    if not fj:
+        return
+    out.append("### Faults in flight\n")
+    out.append("`scripts/experiment faults` (commit %s): Task 1 with the %s, %s; each fault injected once per phase "
+               "(before the grasp: at the start of the descent onto the object; carrying: 0.5 s into the 4 m/s "
+               "transport; release: as the object is set down; presensing: 0.2 s before the request) into the flight of "
+               "the same seed, watched until %g s after the fault ends. Survived: no contact with the floor at 1 m/s "
+               "or more, none with a table at 0.5 m/s or more, tilt under 1 rad. Detected: the first report after the "
+               "fault (the rate controller's failsafe, the aggregator holding its estimate or unloading, pre-sensing's "
+               "fallback, a mission abort, a respawn). **%d of %d survived.**\n" % (
+                   fj["commit"], fj.get("controller", "iags"), fj.get("object", "coffee_can").replace("_", " "),
+                   4.0, fj["survived"], fj["injected"]))
+    fmt = lambda v, f: "-" if v is None or (isinstance(v, float) and v != v) else f % v
+    rows = ["| %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
+        c["fault"], c["phase"], "yes" if c["survived"] else "**no**",
+        fmt(c.get("max_excursion_m"), "%.3f"), fmt(c.get("impact_speed_m_s"), "%.2f"),
+        "yes" if c.get("object_lost") else "no", fmt(c.get("detect_s"), "%.3f"),
+        (c.get("reason") or "not reported").replace("|", "/"),
+        "%s%s" % (c.get("mission_phase", "-"), (": " + c["mission_reason"]) if c.get("mission_failed") else ""))
+        for c in fj["faults"]]
+    table(out, "| fault | phase | survived | max excursion [m] | contact speed [m/s] | object lost | detected after [s] | first report | mission |\n|---|---|---|---:|---:|---|---:|---|---|",
           rows, "")
 
 
@@ -626,6 +656,7 @@ def main(results, keep=False):
     sweeps(out, results)
     reliability(out, results)
     soak_section(out, results)
+    faults_section(out, results)
     plots_section(out, results)
     core_section(out, results)
     text = "\n".join(out) + "\n"

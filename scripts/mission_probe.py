@@ -11,7 +11,13 @@ pick-place). It waits for the mission to end (done or abort), then writes:
 - Task 1: `success` (mission done, the object released within 5 cm of the place target on the
   drop table), `pos_rmse_m` (vehicle against the reference, take-off to end), the place error;
 - with ~resources (the soak): every node's resident memory, file descriptors and threads when
-  the mission starts and when it ends.
+  the mission starts and when it ends;
+- with ~fault_start_s (scripts/experiment faults): from the fault on, the largest position
+  excursion from the reference, the vehicle's speed at each contact with the environment (the
+  scenario object excepted) and its largest tilt, whether the object was lost before the release,
+  and the first report of the fault (the rate controller's failsafe, the aggregator's held
+  estimate, an unload, a mission abort): `detect_s` after the fault and its `reason`.
+- `phase_times`: when the mission entered each phase (the first time).
 Every sample is paired with the others by its stamp (the setpoint, attitude target and mission
 phase in force at it), never by arrival, so the same seed gives the same numbers."""
 import bisect
@@ -21,7 +27,7 @@ import threading
 
 import numpy as np
 import rospy
-from flyaware.msg import AttitudeTarget, MassEstimate, MissionStatus, ObjectEstimate, SimStatus, SystemInertia, TrajectorySetpoint
+from flyaware.msg import AttitudeTarget, MassEstimate, MissionStatus, ObjectEstimate, RateControllerStatus, SimStatus, SystemInertia, TrajectorySetpoint
 from geometry_msgs.msg import PoseStamped, Vector3Stamped
 from nav_msgs.msg import Odometry
 from rosgraph_msgs.msg import Clock
@@ -77,6 +83,17 @@ class Probe:
         self.record = rospy.get_param("~record", "")  # a JSON path for the time series (plots)
         self.resources = rospy.get_param("~resources", False)  # every node's RSS, fds, threads
         self.resources_start = {}
+        self.fault_start = rospy.get_param("~fault_start_s", -1.0)
+        # The fault's effects are watched until this sim time even when the mission ended first.
+        self.observe_until = rospy.get_param("~observe_until_s", -1.0)
+        self.kill_node = rospy.get_param("~kill_node", "")  # killed (SIGKILL) at ~kill_at_s of sim time
+        self.kill_at = rospy.get_param("~kill_at_s", -1.0)
+        self.killed = None
+        self.back = None  # (sim, wall) time the killed node was answering again
+        self.object_name = rospy.get_param("~object", "")
+        self.reports = []  # (stamp, what reported the fault) from fault_start on
+        self.contacts = []  # (stamp, environment geoms the vehicle touched)
+        self.velocity = {}  # stamp -> ground-truth speed [m/s]
         self.track = []  # (t, position, reference, phase, attitude error)
         self.phase_errors = {}  # phase -> [samples, sum pos^2, sum att^2, att samples]
         self.odom = []  # (stamp, position, orientation) of the ground truth
@@ -104,7 +121,8 @@ class Probe:
         self.sub("object_estimate", ObjectEstimate, self.on_object, queue_size=10)
         self.c_T = None
         self.true_c_T = rospy.get_param("~true_thrust_coefficient", simulated_thrust_coefficient())
-        self.sub("mass_estimate", MassEstimate, lambda m: setattr(self, "c_T", m.thrust_coefficient), queue_size=1000)
+        self.sub("mass_estimate", MassEstimate, self.on_mass, queue_size=1000)
+        self.sub("rate_controller/status", RateControllerStatus, self.on_rate_status, queue_size=1000)
         self.sub("sim/status", SimStatus, self.on_sim, queue_size=1000)
         self.sub("flight/setpoint", TrajectorySetpoint,
                          lambda m: self.setpoints.__setitem__(m.header.stamp.to_sec(), m), queue_size=1000)
@@ -125,6 +143,29 @@ class Probe:
                     callback(m)
         self.subscribers.append(rospy.Subscriber(topic, msg_type, guarded, **kwargs))
 
+    def back_after(self, stamp):
+        """The killed node answers again (a message stamped after the kill from its respawn)."""
+        import time
+        if stamp > self.killed + 1e-9:
+            self.back = (stamp, time.monotonic() - self.killed_wall)
+            self.report(stamp, "%s respawned: answering again %.1f s (wall) after the kill" % (
+                self.kill_node, self.back[1]))
+
+    def kill(self):
+        """SIGKILL to ~kill_node (its pid from getPid), as a crash would end it."""
+        import rosgraph
+        import signal
+        import xmlrpc.client
+        import time
+        self.killed, self.killed_wall = self.now, time.monotonic()
+        try:
+            uri = rosgraph.Master(rospy.get_name()).lookupNode(self.kill_node)
+            _, _, pid = xmlrpc.client.ServerProxy(uri).getPid(rospy.get_name())
+            os.kill(pid, signal.SIGKILL)
+            rospy.logwarn("mission_probe: killed %s (pid %d) at t = %.3f s", self.kill_node, pid, self.now)
+        except (OSError, xmlrpc.client.Error, rosgraph.MasterError) as e:
+            rospy.logerr("mission_probe: could not kill %s: %s", self.kill_node, e)
+
     def start_mission(self):
         """Lets the mission start (~wait_for_start) once every subscription is connected, so that
         the probe sees every run from its first sample (the simulator holds its first tick)."""
@@ -140,8 +181,23 @@ class Probe:
             self.resources_start = node_resources()
         self.start_pub.publish(Bool(data=True))
 
+    def report(self, stamp, what):
+        if self.fault_start >= 0.0 and stamp >= self.fault_start - 1e-9:
+            self.reports.append((stamp, what))
+
+    def on_mass(self, m):
+        self.c_T = m.thrust_coefficient
+        if not m.inputs_valid:
+            self.report(m.header.stamp.to_sec(), "inertia_aggregator: missing or invalid input, estimate held")
+
+    def on_rate_status(self, m):
+        if m.failsafe:
+            self.report(m.header.stamp.to_sec(), "rate_controller: " + m.failsafe)
+
     def on_status(self, m):
         self.status = m
+        if m.failed:
+            self.report(m.header.stamp.to_sec(), "mission: " + m.reason)
         self.phases.append((m.header.stamp.to_sec(), m.phase))
         # Table III's window (grasp, lift, hover) ends where transport (or the release) begins:
         # a 4 m/s transport swings the held object on its compliant cup, which no rigid model sees.
@@ -153,6 +209,13 @@ class Probe:
 
     def on_est(self, m):
         s = m.header.stamp.to_sec()
+        held = (SystemInertia.GRASPED, SystemInertia.ADAPTED)
+        letting_go = self.status is not None and self.status.phase in ("release", "retreat", "land", "done")
+        if self.est and max(self.est) < s and self.est[max(self.est)].stage in held and m.stage not in held \
+                and not letting_go:
+            self.report(s, "inertia_aggregator: the load left the system estimate (stage %d)" % m.stage)
+        if self.killed is not None and self.back is None and self.kill_node == "/inertia_aggregator":
+            self.back_after(s)
         self.est[s] = m
         if self.first_grasped is None and m.stage in (SystemInertia.GRASPED, SystemInertia.ADAPTED):
             self.first_grasped = s
@@ -160,6 +223,10 @@ class Probe:
     def on_object(self, m):
         if m.found and self.estimate is None:
             self.estimate = m
+        for w in m.warnings:
+            self.report(m.header.stamp.to_sec(), "presensing: " + w)
+        if self.killed is not None and self.back is None and self.kill_node == "/presensing":
+            self.back_after(m.header.stamp.to_sec())
 
     @staticmethod
     def append_once(samples, stamp, *values):
@@ -169,6 +236,9 @@ class Probe:
             samples.append((stamp,) + values)
 
     def on_sim(self, m):
+        touched = [g for g in m.vehicle_contacts if not (self.object_name and self.object_name in g)]
+        if touched and self.fault_start >= 0.0:
+            self.contacts.append((m.header.stamp.to_sec(), touched))
         if m.attached_object and self.contact is None:
             self.contact = m.header.stamp.to_sec()
         self.attached = m.attached_object
@@ -214,6 +284,49 @@ class Probe:
 
     def on_odom(self, m):
         self.append_once(self.odom, m.header.stamp.to_sec(), m.pose.pose.position, m.pose.pose.orientation)
+        if self.fault_start >= 0.0:
+            v = m.twist.twist.linear  # base_link axes: its norm is the speed
+            self.velocity[m.header.stamp.to_sec()] = math.sqrt(v.x * v.x + v.y * v.y + v.z * v.z)
+
+    def fault_effects(self, end):
+        """What the fault did, from fault_start to the end of the mission."""
+        t0 = self.fault_start
+        sp_t = sorted(self.setpoints)
+        sp_v = [self.setpoints[s] for s in sp_t]
+        excursion, tilt = 0.0, 0.0
+        for t, p, q in self.odom:
+            if t < t0 or t > end:
+                continue
+            ref = self.at(sp_t, sp_v, t)
+            if ref is not None:
+                r = ref.position_m
+                excursion = max(excursion, math.sqrt((p.x - r.x) ** 2 + (p.y - r.y) ** 2 + (p.z - r.z) ** 2))
+            # The tilt: the angle of the body z axis from the vertical.
+            tilt = max(tilt, math.acos(max(-1.0, min(1.0, 1.0 - 2.0 * (q.x * q.x + q.y * q.y)))))
+        impacts = []
+        for t, geoms in self.contacts:
+            if t >= t0:
+                speed = self.velocity.get(t)
+                if speed is None and self.velocity:
+                    speed = self.velocity[min(self.velocity, key=lambda s: abs(s - t))]
+                impacts.append({"t_s": t, "geoms": geoms, "speed_m_s": speed or 0.0})
+        released = [t for t, ph in self.phases if ph == "release"]
+        release_t = min(released) if released else float("inf")
+        # Held just before the fault (the status at its tick already shows the fault's effect).
+        held_at_fault = self.at([x[0] for x in self.attached_at], [x[1] for x in self.attached_at], t0 - 0.005)
+        lost_t = next((t for t, a in self.attached_at if t >= t0 and held_at_fault and not a), None)
+        reports = sorted(self.reports)
+        first = reports[0] if reports else None
+        return {"fault_start_s": t0, "max_excursion_m": excursion, "max_tilt_rad": tilt,
+                "impact_speed_m_s": max((i["speed_m_s"] for i in impacts), default=0.0),
+                "table_impact_speed_m_s": max((i["speed_m_s"] for i in impacts
+                                               if any("table" in g for g in i["geoms"])), default=0.0),
+                "contacts": sorted({g for i in impacts for g in i["geoms"]}),
+                "impacts": impacts[:10],
+                "object_lost": bool(lost_t is not None and lost_t < release_t),
+                "detect_s": first[0] - t0 if first else float("nan"),
+                "reason": first[1] if first else "",
+                "reasons": sorted(set(r for _, r in reports))[:8]}
 
     @staticmethod
     def at(stamps, values, t):
@@ -346,9 +459,15 @@ class Probe:
         if self.estimate is not None:
             result["presensed"] = {"label": self.estimate.label, "mass_kg": self.estimate.mass_kg,
                                    "size_m": [self.estimate.size.x, self.estimate.size.y, self.estimate.size.z],
-                                   "prior_source": self.estimate.prior_source}
+                                   "prior_source": self.estimate.prior_source,
+                                   "warnings": list(self.estimate.warnings)}
         if self.c_T is not None:
             result["thrust_coefficient_error"] = self.c_T / self.true_c_T - 1.0
+        result["phase_times"] = {}
+        for t, ph in sorted(self.phases):
+            result["phase_times"].setdefault(ph, t)
+        if self.fault_start >= 0.0:
+            result["fault"] = self.fault_effects(max(end, min(self.now, self.observe_until)))
         delay = self.gain_delay()
         if delay is not None:
             result["px4_gain_delay"] = delay
@@ -397,7 +516,8 @@ class Probe:
         import time
         self.start_mission()
         while not rospy.is_shutdown():
-            done = self.status is not None and self.status.phase in ("done", "abort")
+            done = self.status is not None and self.status.phase in ("done", "abort") \
+                and self.now >= self.observe_until
             if done or self.now > self.timeout:
                 # The samples up to the end still in flight: wait until every stream the metrics
                 # read has passed it (they come on connections of their own).
@@ -411,6 +531,8 @@ class Probe:
                     self.write_record(result)
                 write_json(self.output, result)
                 return
+            if self.kill_node and self.killed is None and self.now >= self.kill_at:
+                self.kill()
             time.sleep(0.01)  # polling the callbacks' state
 
 

@@ -266,6 +266,20 @@ class MakeResults(InTempDir):
         self.assertIn("| roll | 28.7 | 71.9 | inf | 3.50 | 0.877 at 20.0 | 51.7 at 87.5 |", text)
         self.assertIn("52.4 deg at 41.5 rad/s", text)
 
+    def test_faults_are_tabled_with_the_unsurvived_marked(self):
+        case = {"fault": "imu_dropout_2s", "phase": "carrying", "survived": True, "object_lost": False,
+                "max_excursion_m": 0.0206, "impact_speed_m_s": 0.0, "detect_s": 0.004,
+                "reason": "rate_controller: IMU lost: flying on the motion capture's body rates",
+                "mission_phase": "done", "mission_failed": False, "mission_reason": "placed"}
+        lost = dict(case, fault="motor_70pct", survived=False, object_lost=True, detect_s=float("nan"),
+                    reason="", mission_phase="abort", mission_failed=True, mission_reason="lift timed out")
+        self.write("faults.json", {"experiment": "faults", "commit": "abc1234", "controller": "iags",
+                                   "object": "coffee_can", "injected": 2, "survived": 1, "faults": [case, lost]})
+        text = section(self.results(), "## Reliability")
+        self.assertIn("**1 of 2 survived.**", text)
+        self.assertIn("| imu_dropout_2s | carrying | yes | 0.021 | 0.00 | no | 0.004 | rate_controller: IMU lost", text)
+        self.assertIn("| motor_70pct | carrying | **no** | 0.021 | 0.00 | yes | - | not reported | abort: lift timed out |", text)
+
 
 class ProbeResultTest(unittest.TestCase):
     """A probe writes its result all at once: one that fails (or is stopped) while writing leaves
