@@ -303,14 +303,14 @@ def faults_section(out, results):
     if not fj:
         return
     out.append("### Faults in flight\n")
-    out.append("`scripts/experiment faults` (commit %s): Task 1 with the %s, %s; each fault injected once per phase "
+    out.append("`scripts/experiment faults` (commit %s): Task 1 (%s, the %s); each fault injected once per phase "
                "(before the grasp: at the start of the descent onto the object; carrying: 0.5 s into the 4 m/s "
                "transport; release: as the object is set down; presensing: 0.2 s before the request) into the flight of "
                "the same seed, watched until %g s after the fault ends. Survived: no contact with the floor at 1 m/s "
                "or more, none with a table at 0.5 m/s or more, tilt under 1 rad. Detected: the first report after the "
                "fault (the rate controller's failsafe, the aggregator holding its estimate or unloading, pre-sensing's "
                "fallback, a mission abort, a respawn). **%d of %d survived.**\n" % (
-                   fj["commit"], fj.get("controller", "iags"), fj.get("object", "coffee_can").replace("_", " "),
+                   fj["commit"], fj.get("controller", "iags").upper(), fj.get("object", "coffee_can").replace("_", " "),
                    4.0, fj["survived"], fj["injected"]))
     fmt = lambda v, f: "-" if v is None or (isinstance(v, float) and v != v) else f % v
     rows = ["| %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (

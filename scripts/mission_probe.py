@@ -223,8 +223,8 @@ class Probe:
     def on_object(self, m):
         if m.found and self.estimate is None:
             self.estimate = m
-        for w in m.warnings:
-            self.report(m.header.stamp.to_sec(), "presensing: " + w)
+        for w in m.warnings:  # (when it came: a stale frame's answer carries the frame's stamp)
+            self.report(max(self.now, m.header.stamp.to_sec()), "presensing: " + w)
         if self.killed is not None and self.back is None and self.kill_node == "/presensing":
             self.back_after(m.header.stamp.to_sec())
 
