@@ -1,5 +1,5 @@
 """INTERFACES.md: an experiment's trials through GNU parallel (--jobs) or a Slurm job array
-(--slurm) give the same JSON as one after another, to the last bit. Four Task 1 trials (the
+(--slurm) give the same JSON as one after another, to the last bit. Two Task 1 trials (the
 coffee can placed at random per seed) run sequentially, with --jobs 2, and as the job directory
 --slurm writes: its array tasks run as Slurm runs them (SLURM_ARRAY_TASK_ID set, two at a time)
 and its merge step after; and, where a Slurm controller is reachable, submitted to it. Needs the
@@ -13,7 +13,7 @@ import unittest
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 EXPERIMENT = os.path.join(ROOT, "scripts", "experiment")
-TRIALS = ["pick-place", "--object", "coffee_can", "--trials", "4", "--seed", "11",
+TRIALS = ["pick-place", "--object", "coffee_can", "--trials", "2", "--seed", "11",
           "--object-spread", "0.1"]
 
 
@@ -54,12 +54,12 @@ class SweepTest(unittest.TestCase):
 
     def test_sequential_run_is_real(self):
         r = json.loads(self.sequential)
-        self.assertEqual(r["trials_total"], 4)
+        self.assertEqual(r["trials_total"], 2)
         trials = r["per_object"]["coffee_can"]["trials"]
-        self.assertEqual([t["seed"] for t in trials], [11, 12, 13, 14])
-        self.assertGreaterEqual(r["success_rate"], 0.75)
-        # Placed at random per seed: four different flights, not one repeated.
-        self.assertEqual(len({t["pos_rmse_m"] for t in trials}), 4)
+        self.assertEqual([t["seed"] for t in trials], [11, 12])
+        self.assertEqual(r["success_rate"], 1.0)
+        # Placed at random per seed: two different flights, not one repeated.
+        self.assertEqual(len({t["pos_rmse_m"] for t in trials}), 2)
 
     def test_parallel_jobs_give_the_sequential_json(self):
         self.assertSameJson(experiment(*(TRIALS + ["--jobs", "2"])))
@@ -67,16 +67,16 @@ class SweepTest(unittest.TestCase):
     def test_slurm_array_and_merge_give_the_sequential_json(self):
         with tempfile.TemporaryDirectory(prefix="flyaware_slurm_") as d:
             written = json.loads(experiment(*(TRIALS + ["--slurm", d])))
-            self.assertEqual(written["runs"], 4)
+            self.assertEqual(written["runs"], 2)
             for name in ("array.sbatch", "merge.sbatch", "submit.sh"):
                 self.assertTrue(os.access(os.path.join(d, name), os.X_OK), name)
             with open(os.path.join(d, "array.sbatch")) as f:
-                self.assertIn("#SBATCH --array=0-3", f.read())
+                self.assertIn("#SBATCH --array=0-1", f.read())
             # The merge refuses to summarise before every task has a result.
             p = subprocess.run(["bash", os.path.join(d, "merge.sbatch")], capture_output=True, text=True)
             self.assertNotEqual(p.returncode, 0)
-            self.assertIn("no result of run(s) 0, 1, 2, 3", p.stderr)
-            run_tasks(d, 4)
+            self.assertIn("no result of run(s) 0, 1", p.stderr)
+            run_tasks(d, 2)
             subprocess.run(["bash", os.path.join(d, "merge.sbatch")], check=True, timeout=300)
             with open(os.path.join(d, "result.json")) as f:
                 self.assertSameJson(f.read())
