@@ -62,6 +62,7 @@ inertia_aggregator:
   release_threshold_n: 0.3        # below this the load is gone [N]
   grasp_hold_s: 0.5               # persistence of either [s]
   stale_after_s: 0.05             # older IMU or ESC samples are refused [s]
+  esc_fallback: true              # ESC telemetry lost: rotor speeds from the commands (tau_m model)
   # The accelerometer through a 2nd-order Butterworth low-pass at the IMU's rate before the
   # 100 Hz observers sample it (PX4's IMU_ACCEL_CUTOFF, 30 Hz): rotor vibration does not alias.
   accel_filter_cutoff_hz: 30.0    # <= 0: off

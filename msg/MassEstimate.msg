@@ -11,3 +11,4 @@ geometry_msgs/Vector3 com_offset_m       # estimated ^E p_O correction, end-effe
 float64 thrust_coefficient      # c_T in use [N/(rad/s)^2]
 bool converged                  # within the convergence criteria
 bool inputs_valid               # false: NaN or stale input, estimate held
+bool rotor_speeds_modelled      # ESC telemetry lost: rotor speeds from the commands sent

@@ -190,6 +190,8 @@ class Probe:
         self.c_T = m.thrust_coefficient
         if not m.inputs_valid:
             self.report(m.header.stamp.to_sec(), "inertia_aggregator: missing or invalid input, estimate held")
+        elif m.rotor_speeds_modelled:
+            self.report(m.header.stamp.to_sec(), "inertia_aggregator: ESC telemetry lost, rotor speeds from the commands")
 
     def on_rate_status(self, m):
         if m.failsafe:

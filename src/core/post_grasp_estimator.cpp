@@ -171,16 +171,23 @@ PostGraspOutput PostGraspEstimator::step(const OdometrySample& odom,
                                          const std::optional<JointSample>& joints) {
   const StampNs t = odom.stamp_ns;
   // Stale inputs (older than stale_after_s) are refused like invalid ones: the estimate holds.
-  bool inputs_valid = imu && esc && esc->speed_rad_s.size() == 4 &&
-                      stampSeconds(t - imu->stamp_ns) < p_.stale_after_s &&
-                      stampSeconds(t - esc->stamp_ns) < p_.stale_after_s;
+  // Without fresh ESC telemetry the rotor speeds may come from the commands (esc_fallback).
+  const bool esc_fresh = esc && esc->speed_rad_s.size() == 4 &&
+                         stampSeconds(t - esc->stamp_ns) < p_.stale_after_s;
+  std::optional<std::array<double, 4>> speeds;
+  if (esc_fresh)
+    speeds = std::array<double, 4>{esc->speed_rad_s[0], esc->speed_rad_s[1], esc->speed_rad_s[2],
+                                   esc->speed_rad_s[3]};
+  else if (p_.esc_fallback)
+    speeds = governor_.expectedSpeed(t, p_.stale_after_s);
+  bool inputs_valid = imu && speeds && stampSeconds(t - imu->stamp_ns) < p_.stale_after_s;
   if (inputs_valid) {
     ThrustSample s;
     s.time_s = stampSeconds(t);
     s.specific_force_b = imu->specific_force_b;
     s.R_wb = odom.q_wb.toRotationMatrix();
     for (int i = 0; i < 4; ++i)
-      s.rotor_speed_rad_s[i] = esc->speed_rad_s[i];
+      s.rotor_speed_rad_s[i] = (*speeds)[i];
     if (joints)  // (a non-finite speed stays non-finite: the fusion takes it as moving)
       for (std::size_t i = 0; i < std::min<std::size_t>(3, joints->velocity_rad_s.size()); ++i)
         if (!(std::fabs(joints->velocity_rad_s[i]) <= s.arm_speed_rad_s))
@@ -231,6 +238,7 @@ PostGraspOutput PostGraspEstimator::step(const OdometrySample& odom,
   if (out.system)
     out.system->rotor_speed_scale = governor_.scale();
   out.no_input_yet = !imu && !esc;
+  out.rotor_speeds_modelled = speeds && !esc_fresh;
   last_t_ns_ = t;
   return out;
 }

@@ -65,12 +65,26 @@ bool SpeedGovernor::telemetry(std::int64_t t_ns, const std::array<double, 4>& sp
   return true;
 }
 
+std::optional<std::array<double, 4>> SpeedGovernor::expectedSpeed(std::int64_t t_ns,
+                                                                  double max_age_s) const {
+  const double age = 1e-9 * static_cast<double>(t_ns - last_cmd_ns_);
+  if (!have_cmd_ || !(age >= 0.0 && age <= max_age_s))
+    return std::nullopt;
+  // The exact first-order step from the model's speed at the last command, which acts since.
+  const double a = 1.0 - std::exp(-age / p_.time_constant_s);
+  std::array<double, 4> w{};
+  for (int i = 0; i < 4; ++i)
+    w[i] = (speed_[i] + a * (last_cmd_[i] - speed_[i])) * scale_[i];
+  return w;
+}
+
 std::array<double, 4> SpeedGovernor::apply(const std::array<double, 4>& speed_rad_s,
                                            const std::array<double, 4>& scale,
-                                           double min_speed_rad_s, double max_speed_rad_s) {
+                                           double min_speed_rad_s, double max_speed_rad_s,
+                                           double max_correction) {
   std::array<double, 4> out = speed_rad_s;
   for (int i = 0; i < 4; ++i) {
-    if (scale[i] >= 0.75 && scale[i] <= 1.25)
+    if (std::fabs(scale[i] - 1.0) <= max_correction)
       out[i] = std::clamp(speed_rad_s[i] / scale[i], min_speed_rad_s, max_speed_rad_s);
   }
   return out;

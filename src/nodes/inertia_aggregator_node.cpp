@@ -65,8 +65,9 @@ class Aggregator {
     imu_.subscribe(nh, "imu/data_raw", 50, &input_queue_);
     esc_.subscribe(nh, "esc/rotor_speeds", 50, &input_queue_);
     joints_.subscribe(nh, "joint_states", 20, &input_queue_);
-    governor_ = estimator_.params().governor.enabled;
-    if (governor_)  // the commands sent, for the speed governor
+    // The commands sent, for the speed governor and the rotor speeds when the ESC is lost.
+    commands_ = estimator_.params().governor.enabled || estimator_.params().esc_fallback;
+    if (commands_)
       motors_.subscribe(nh, "motor_command", 50, &input_queue_);
     // The simulator's fault injection says which samples it withheld: not waited for.
     withheld_sub_ = subscribeOnQueue<SimWithheld>(nh, "sim/withheld", 20, &input_queue_,
@@ -136,7 +137,7 @@ class Aggregator {
     const auto complete = [&] {
       return imu_.watch.completeBefore(t) && esc_.watch.completeBefore(t) &&
              joints_.watch.completeBefore(t) && switches_known() &&
-             (!governor_ || motors_.watch.completeBefore(t));
+             (!commands_ || motors_.watch.completeBefore(t));
     };
     if (!serveUntil(input_queue_, input_timeout_s_, complete)) {
       FLYAWARE_WARN_THROTTLE(
@@ -175,7 +176,7 @@ class Aggregator {
       filtered_imu_ = estimator_.prefilterImu(ImuSample{
           toNs(m.header.stamp), toEigen(m.linear_acceleration), toEigen(m.angular_velocity)});
     });
-    if (governor_) {  // the commands sent, then the speeds they gave, in stamp order
+    if (commands_) {  // the commands sent, then the speeds they gave, in stamp order
       const auto four = [](const std::vector<double>& v) {
         return std::array<double, 4>{v[0], v[1], v[2], v[3]};
       };
@@ -209,6 +210,10 @@ class Aggregator {
           "inertia_aggregator: attached at t = %.3f s but no load within %.1f s; the "
           "pre-sensed payload is dropped until the grasp is confirmed",
           attach_.since().toSec(), estimator_.params().attach_timeout_s);
+    if (out.rotor_speeds_modelled)
+      FLYAWARE_WARN_THROTTLE(1.0,
+                             "inertia_aggregator: ESC telemetry lost; rotor speeds from the "
+                             "commands sent");
     if (!out.inputs_valid && out.no_input_yet)
       ROS_INFO_ONCE("inertia_aggregator: no IMU or ESC sample yet; holding the estimate");
     else if (!out.inputs_valid)
@@ -248,8 +253,8 @@ class Aggregator {
   ros::CallbackQueue input_queue_;
   StampedInput<sensor_msgs::Imu> imu_;
   std::optional<ImuSample> filtered_imu_;  // the latest IMU sample, accelerometer low-passed
-  StampedInput<MotorCommand> motors_;      // read only with the speed governor on
-  bool governor_ = false;
+  StampedInput<MotorCommand> motors_;  // read with the speed governor or the ESC fallback on
+  bool commands_ = false;
   StampedInput<MotorSpeeds> esc_;
   StampedInput<sensor_msgs::JointState> joints_;
   MassEstimate last_mass_;

@@ -20,6 +20,7 @@ MassEstimate toMassEstimateMsg(const PostGraspOutput& out, const ros::Time& t) {
   me.thrust_coefficient = out.thrust_coefficient;
   me.converged = out.converged;
   me.inputs_valid = out.inputs_valid;
+  me.rotor_speeds_modelled = out.rotor_speeds_modelled;
   return me;
 }
 

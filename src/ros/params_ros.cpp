@@ -85,6 +85,7 @@ Result<PostGraspEstimatorParams> loadPostGraspFromRos(const ros::NodeHandle& pnh
   pnh.param("com_offset_loaded_time_s", p.com_offset.loaded_time_s, p.com_offset.loaded_time_s);
   pnh.param("unload_on_release", p.unload_on_release, p.unload_on_release);
   pnh.param("stale_after_s", p.stale_after_s, p.stale_after_s);
+  pnh.param("esc_fallback", p.esc_fallback, p.esc_fallback);
   pnh.param("accel_filter_cutoff_hz", p.accel_filter.cutoff_hz, p.accel_filter.cutoff_hz);
   pnh.param("accel_filter_rate_hz", p.accel_filter.sample_rate_hz, p.accel_filter.sample_rate_hz);
   pnh.param("speed_governor", p.governor.enabled, p.governor.enabled);

@@ -58,6 +58,7 @@ TEST(OnboardYamlTest, TheEstimatorsDefaultsAreTheFiles) {
                         {"release_threshold_n", number(p.grasp.release_threshold_n)},
                         {"grasp_hold_s", number(p.grasp.hold_time_s)},
                         {"stale_after_s", number(p.stale_after_s)},
+                        {"esc_fallback", flag(p.esc_fallback)},
                         {"dobm_gain", number(p.dobm_gain)},
                         {"fuse_prior", flag(p.fuse_prior)},
                         {"fusion_process_noise_kg2_s", number(p.fusion.process_noise_kg2_s)},

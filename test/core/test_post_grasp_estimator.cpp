@@ -17,15 +17,22 @@ class Hover {
  public:
   explicit Hover(PostGraspEstimatorParams p = {}) : estimator_(platform_, p, MixerParams{}) {}
 
-  PostGraspOutput step(double m_o, double accel_z = kG) {
+  // The rate controller's commands go to the estimator as the aggregator sends them; the ESC
+  // telemetry only while `esc`.
+  PostGraspOutput step(double m_o, double accel_z = kG, bool esc = true) {
     t_ += kTick;
     OdometrySample odom;
     odom.stamp_ns = t_;
     ImuSample imu{t_ - 1000000, Eigen::Vector3d(0, 0, accel_z), Eigen::Vector3d::Zero()};
     const double w = std::sqrt((platform_.mass_kg + m_o) * kG / (4.0 * kCt));
-    EscSample esc{t_ - 2000000, {w, w, w, w}};
+    estimator_.governorCommand(t_ - 3000000, {w, w, w, w});
+    std::optional<EscSample> telemetry;
+    if (esc) {
+      estimator_.governorTelemetry(t_ - 3000000, {w, w, w, w});
+      telemetry = EscSample{t_ - 2000000, {w, w, w, w}};
+    }
     JointSample joints{{0.5, 0.5, 0.5}, {0.0, 0.0, 0.0}};
-    return estimator_.step(odom, imu, esc, joints);
+    return estimator_.step(odom, imu, telemetry, joints);
   }
   // Steps for the given seconds, returning the last output.
   PostGraspOutput run(double seconds, double m_o) {
@@ -119,6 +126,48 @@ TEST(PostGraspEstimatorTest, WithoutAPriorTheDobMassIsACube) {
   EXPECT_NEAR(out.object_mass_kg, 0.3, 0.003);
   EXPECT_EQ(out.system->stage, InertiaStage::kAdapted);
   EXPECT_NEAR(out.system->payload_mass_kg, out.object_mass_kg, 1e-12);
+}
+
+// The ESC telemetry lost while holding the can: the rotor speeds come from the commands sent
+// (the governor's model of them), the estimate keeps running and says so; with the fallback off
+// the same loss holds the estimate.
+TEST(PostGraspEstimatorTest, LostEscTelemetryRunsOnTheCommandedSpeeds) {
+  for (bool fallback : {true, false}) {
+    PostGraspEstimatorParams p;
+    p.esc_fallback = fallback;
+    Hover h(p);
+    h.estimator().setPrior(canPrior(0.24));
+    h.run(1.0, 0.0);
+    const PostGraspOutput held = h.run(3.0, 0.24);
+    ASSERT_EQ(held.grasp_state, GraspState::kGrasped);
+    ASSERT_FALSE(held.rotor_speeds_modelled);
+    PostGraspOutput out;
+    for (int k = 0; k < 200; ++k)  // 2 s without telemetry
+      out = h.step(0.24, kG, false);
+    EXPECT_EQ(out.inputs_valid, fallback) << fallback;
+    EXPECT_EQ(out.rotor_speeds_modelled, fallback) << fallback;
+    EXPECT_EQ(out.grasp_state, GraspState::kGrasped) << fallback;
+    EXPECT_NEAR(out.object_mass_kg, 0.24, 0.005) << fallback;
+    // The telemetry back: measured speeds again.
+    out = h.step(0.24);
+    EXPECT_TRUE(out.inputs_valid);
+    EXPECT_FALSE(out.rotor_speeds_modelled);
+  }
+}
+
+// The model behind the fallback: with the telemetry gone and the object let go, the commanded
+// speeds of the lighter vehicle show the load leaving (the release is detected).
+TEST(PostGraspEstimatorTest, ReleaseDetectedOnTheCommandedSpeeds) {
+  Hover h;
+  h.estimator().setPrior(canPrior(0.24));
+  h.run(1.0, 0.0);
+  ASSERT_EQ(h.run(3.0, 0.24).grasp_state, GraspState::kGrasped);
+  PostGraspOutput out;
+  for (int k = 0; k < 150; ++k)
+    out = h.step(0.0, kG, false);
+  EXPECT_TRUE(out.rotor_speeds_modelled);
+  EXPECT_EQ(out.grasp_state, GraspState::kFree);
+  EXPECT_EQ(out.object_mass_kg, 0.0);
 }
 
 TEST(PostGraspEstimatorTest, StaleOrNonFiniteInputHoldsTheEstimate) {

@@ -77,6 +77,32 @@ TEST(SpeedGovernor, ApplyDividesByTheScaleWithinTheMixersLimits) {
   EXPECT_DOUBLE_EQ(out[3], 1000.0);  // not finite: left
 }
 
+// What the telemetry would read, for when it is lost: the model's speed times the learned scale,
+// the rotors it flew in `flown` within a few tenths of a percent; nothing from a stale command.
+TEST(SpeedGovernor, ExpectsTheSpeedTheTelemetryWouldRead) {
+  SpeedGovernor g;
+  Rotors r;
+  flown(false, &g, &r);
+  const std::int64_t last = 2499 * kTick;
+  const std::optional<std::array<double, 4>> w = g.expectedSpeed(last + kTick, 0.05);
+  ASSERT_TRUE(w.has_value());
+  for (int i = 0; i < 4; ++i)
+    EXPECT_NEAR((*w)[i] / r.w[i], 1.0, 0.003) << i;
+  EXPECT_FALSE(g.expectedSpeed(last + 30 * kTick, 0.05).has_value());  // 60 ms after it
+  EXPECT_FALSE(g.expectedSpeed(last - kTick, 0.05).has_value());       // before it
+  EXPECT_FALSE(SpeedGovernor().expectedSpeed(0, 0.05).has_value());    // no command yet
+}
+
+TEST(SpeedGovernor, ApplyLeavesAScaleBeyondTheGivenBound) {
+  const std::array<double, 4> out =
+      SpeedGovernor::apply({1000.0, 1000.0, 1000.0, 1000.0}, {0.85, 1.15, 0.9, 1.0}, 100.0,
+                           2500.0, 0.1);
+  EXPECT_DOUBLE_EQ(out[0], 1000.0);
+  EXPECT_DOUBLE_EQ(out[1], 1000.0);
+  EXPECT_NEAR(out[2], 1111.111, 1e-3);
+  EXPECT_DOUBLE_EQ(out[3], 1000.0);
+}
+
 TEST(SpeedGovernor, IgnoresSlowRotorsBadInputAndUnknownStamps) {
   SpeedGovernor g;
   EXPECT_TRUE(g.command(0, {100.0, 100.0, 100.0, 100.0}));

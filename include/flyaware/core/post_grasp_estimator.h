@@ -60,6 +60,9 @@ struct PostGraspEstimatorParams {
   bool unload_on_release = true;
   /// IMU or ESC samples older than this are refused like invalid ones [s].
   double stale_after_s = 0.05;
+  /// With no fresh ESC sample, the rotor speeds from the commands sent (the speed governor's
+  /// tau_m model of them, times its learned scale; governorCommand), flagged in the output.
+  bool esc_fallback = true;
   /// The accelerometer's anti-aliasing low-pass, run on every IMU sample (prefilterImu) before
   /// the 100 Hz observers take one: the rotors' vibration does not alias into the DOB force.
   LowPass2pParams accel_filter;
@@ -144,6 +147,8 @@ struct PostGraspOutput {
   /// Attached with no load within attach_timeout_s: the pre-sensed payload was dropped now.
   bool attach_dropped = false;
   bool no_input_yet = false;  ///< neither an IMU nor an ESC sample has come
+  /// The ESC telemetry is lost and the rotor speeds come from the commands (esc_fallback).
+  bool rotor_speeds_modelled = false;
 };
 
 class PostGraspEstimator {

@@ -9,6 +9,7 @@
 #include <array>
 #include <cstdint>
 #include <deque>
+#include <optional>
 #include <string>
 
 namespace flyaware {
@@ -32,12 +33,17 @@ class SpeedGovernor {
   bool telemetry(std::int64_t t_ns, const std::array<double, 4>& speed_rad_s);
   /// Measured over modelled speed per rotor, averaged (1 until a ratio has been taken).
   const std::array<double, 4>& scale() const { return scale_; }
+  /// The speed each rotor turns at t_ns by the model, from the last command (sent at most
+  /// max_age_s before t_ns, at or before it) times the learned scale: what the ESC telemetry
+  /// would read, for when it is lost. Empty without such a command.
+  std::optional<std::array<double, 4>> expectedSpeed(std::int64_t t_ns, double max_age_s) const;
   /// The mixer's speeds divided by each rotor's scale, within [min, max]: what to command so each
-  /// rotor reaches the mixer's speed. A scale outside 1 +- 0.25 or not finite leaves its rotor as
-  /// the mixer set it.
+  /// rotor reaches the mixer's speed. A scale outside 1 +- max_correction (the governor's bound)
+  /// or not finite leaves its rotor as the mixer set it.
   static std::array<double, 4> apply(const std::array<double, 4>& speed_rad_s,
                                      const std::array<double, 4>& scale, double min_speed_rad_s,
-                                     double max_speed_rad_s);
+                                     double max_speed_rad_s,
+                                     double max_correction = SpeedGovernorParams{}.max_correction);
 
  private:
   struct Modelled {
