@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace flyaware {
 namespace {
@@ -191,9 +192,20 @@ bool MassFusion::update(const ThrustSample& s, double c_T, double dt) {
 }
 
 std::string ComOffsetParams::validate() const {
-  if (!(baseline_time_s > 0.0 && loaded_time_s > 0.0 && settle_s >= 0.0 && max_tilt_rad > 0.0 &&
-        max_offset_m > 0.0 && min_mass_kg > 0.0 && g > 0.0))
-    return "com_offset parameters must be positive";
+  // (Named as config/onboard.yaml names the two it sets.)
+  if (!(std::isfinite(settle_s) && settle_s >= 0.0))
+    return "com_offset_settle_s must be a non-negative number";
+  if (!(std::isfinite(loaded_time_s) && loaded_time_s > 0.0))
+    return "com_offset_loaded_time_s must be a positive number";
+  const std::pair<const char*, double> positive[] = {
+      {"baseline_time_s", baseline_time_s}, {"max_tilt_rad", max_tilt_rad},
+      {"max_rate_rad_s", max_rate_rad_s},   {"max_accel_m_s2", max_accel_m_s2},
+      {"freeze_after_s", freeze_after_s},   {"max_offset_m", max_offset_m},
+      {"min_mass_kg", min_mass_kg},         {"min_offset_m", min_offset_m},
+      {"g", g}};
+  for (const auto& [key, v] : positive)
+    if (!(std::isfinite(v) && v > 0.0))
+      return std::string("com_offset.") + key + " must be a positive number";
   return {};
 }
 

@@ -46,11 +46,7 @@ std::string PostGraspEstimatorParams::validate() const {
     return "accel_filter_" + e;
   if (std::string e = governor.validate(); !e.empty())
     return e;
-  if (!(std::isfinite(com_offset.settle_s) && com_offset.settle_s >= 0.0))
-    return "com_offset_settle_s must be a non-negative number";
-  if (!(std::isfinite(com_offset.loaded_time_s) && com_offset.loaded_time_s > 0.0))
-    return "com_offset_loaded_time_s must be a positive number";
-  return {};
+  return com_offset.validate();
 }
 
 namespace {

@@ -228,7 +228,10 @@ TEST(MassFusionTest, FollowsAChangeAndHoldsOnBadInput) {
 TEST(ComOffsetTest, LateralOffsetFromTheResidualTorque) {
   std::mt19937 rng(5);
   std::normal_distribution<double> n(0.0, 0.004);  // rate-loop torque ripple [N m]
-  ComOffsetEstimator est;
+  ComOffsetParams windows;  // a 0.3 s lift transient left out, 0.5 s of hover averaged
+  windows.settle_s = 0.3;
+  windows.loaded_time_s = 0.5;
+  ComOffsetEstimator est(windows);
   const Eigen::Matrix3d level = Eigen::Matrix3d::Identity();
   const Eigen::Vector3d still = Eigen::Vector3d::Zero();  // no rotation, no acceleration
   const Eigen::Vector3d bias(0.003, -0.002, 0.0);         // the unloaded vehicle's own imbalance
@@ -283,6 +286,20 @@ TEST(ComOffsetTest, LateralOffsetFromTheResidualTorque) {
   for (double u = 0.0; u < 2.0; u += dt)
     light.updateLoaded(bias, level, still, still, 0.01, dt);
   EXPECT_FALSE(light.ready());
+}
+
+// A bad window or bound is refused with its key named (onboard.yaml's name where it sets it).
+TEST(ComOffsetTest, ValidateNamesTheKey) {
+  EXPECT_EQ(ComOffsetParams().validate(), "");
+  ComOffsetParams p;
+  p.settle_s = -0.1;
+  EXPECT_NE(p.validate().find("com_offset_settle_s"), std::string::npos) << p.validate();
+  p = ComOffsetParams();
+  p.loaded_time_s = 0.0;
+  EXPECT_NE(p.validate().find("com_offset_loaded_time_s"), std::string::npos) << p.validate();
+  p = ComOffsetParams();
+  p.max_offset_m = std::nan("");
+  EXPECT_NE(p.validate().find("com_offset.max_offset_m"), std::string::npos) << p.validate();
 }
 
 }  // namespace

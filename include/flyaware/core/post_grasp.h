@@ -157,8 +157,8 @@ class MassFusion {
 /// and stays with the box geometry.
 struct ComOffsetParams {
   double baseline_time_s = 1.0;  ///< averaging of the unloaded hover's torque [s]
-  double loaded_time_s = 0.5;    ///< averaging after the grasp [s]
-  double settle_s = 0.3;         ///< ignored after the grasp (the lift transient) [s]
+  double loaded_time_s = 0.2;    ///< averaging after the grasp [s]
+  double settle_s = 0.1;         ///< ignored after the grasp (the lift transient) [s]
   double max_tilt_rad = 0.15;    ///< samples tilted more are not "level hover" [rad]
   double max_rate_rad_s = 0.2;   ///< ... nor those turning faster [rad/s]
   double max_accel_m_s2 = 0.6;   ///< ... nor those accelerating more [m/s^2]

@@ -26,14 +26,6 @@ using StampNs = std::int64_t;
 /// Seconds of a stamp or a difference of stamps, rounded as ros::Time::toSec() rounds them.
 double stampSeconds(StampNs ns);
 
-/// The CoM-offset windows the estimator uses by default (config/onboard.yaml).
-inline ComOffsetParams shortComWindows() {
-  ComOffsetParams p;
-  p.settle_s = 0.1;
-  p.loaded_time_s = 0.2;
-  return p;
-}
-
 struct PostGraspEstimatorParams {
   /// The DOB's starting c_T (replaced by the in-situ calibration); 0: the platform's
   /// [N/(rad/s)^2].
@@ -54,8 +46,8 @@ struct PostGraspEstimatorParams {
   bool estimate_com_offset = true;
   /// Its windows: samples from com_offset.settle_s after the grasp, averaged over loaded_time_s
   /// of quiet hover (a 2 cm off-centre grasp converges 0.91 s after contact with 0.1 / 0.2 s,
-  /// 1.40 s with ComOffsetParams' own 0.3 / 0.5 s; RESULTS.md Table III).
-  ComOffsetParams com_offset = shortComWindows();
+  /// 1.40 s with 0.3 / 0.5 s; RESULTS.md Table III).
+  ComOffsetParams com_offset;
   /// The payload leaves the system when the release is confirmed.
   bool unload_on_release = true;
   /// IMU or ESC samples older than this are refused like invalid ones [s].
