@@ -61,7 +61,8 @@ add_library(flyaware_core
   src/core/hover_thrust_estimator.cpp
   src/core/sensor_failsafe.cpp
   src/core/low_pass_2p.cpp
-  src/core/speed_governor.cpp)
+  src/core/speed_governor.cpp
+  src/core/thrust_loss.cpp)
 target_link_libraries(flyaware_core PUBLIC Eigen3::Eigen)
 
 # --- Config loaders: ROS-free, yaml-cpp kept out of public headers ---------------------------
@@ -208,7 +209,7 @@ if(CATKIN_ENABLE_TESTING)
       attitude_controller position_controller mixer rate_augmentation robustness
       external_force_observer grasp_detector mass_observer thrust_calibrator control_yaml
       hover_thrust_estimator post_grasp_estimator
-      grasp_mission onboard_yaml rate_loop sensor_failsafe low_pass_2p speed_governor)
+      grasp_mission onboard_yaml rate_loop sensor_failsafe low_pass_2p speed_governor thrust_loss)
     catkin_add_gtest(test_${name} test/core/test_${name}.cpp)
     target_link_libraries(test_${name} flyaware_config gtest_main)
     target_compile_definitions(test_${name} PRIVATE

@@ -63,6 +63,14 @@ inertia_aggregator:
   grasp_hold_s: 0.5               # persistence of either [s]
   stale_after_s: 0.05             # older IMU or ESC samples are refused [s]
   esc_fallback: true              # ESC telemetry lost: rotor speeds from the commands (tau_m model)
+  # A rotor short of thrust: the rotor torque (from the measured speeds) shifted along one
+  # rotor's lever in quiet hover by more than a held object's CoM explains (the mission aborts
+  # to a hover with it).
+  thrust_loss: true
+  thrust_loss_margin_nm: 0.06           # beyond the held object's weight x max_offset [N m]
+  thrust_loss_max_offset_m: 0.05        # a held object's CoM this far off the centre line [m]
+  thrust_loss_hold_s: 0.3               # quiet hover the shift must persist [s]
+  thrust_loss_baseline_time_s: 2.0      # unloaded quiet hover averaged for the baseline [s]
   # The accelerometer through a 2nd-order Butterworth low-pass at the IMU's rate before the
   # 100 Hz observers sample it (PX4's IMU_ACCEL_CUTOFF, 30 Hz): rotor vibration does not alias.
   accel_filter_cutoff_hz: 30.0    # <= 0: off

@@ -12,3 +12,5 @@ float64 thrust_coefficient      # c_T in use [N/(rad/s)^2]
 bool converged                  # within the convergence criteria
 bool inputs_valid               # false: NaN or stale input, estimate held
 bool rotor_speeds_modelled      # ESC telemetry lost: rotor speeds from the commands sent
+float64 thrust_loss_shift_nm    # the rotor torque's shift from the unloaded hover [N m]
+string actuator_fault           # "" or a rotor short of thrust (ThrustLossMonitor)

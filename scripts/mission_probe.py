@@ -190,7 +190,9 @@ class Probe:
         self.c_T = m.thrust_coefficient
         if not m.inputs_valid:
             self.report(m.header.stamp.to_sec(), "inertia_aggregator: missing or invalid input, estimate held")
-        elif m.rotor_speeds_modelled:
+        if m.actuator_fault:
+            self.report(m.header.stamp.to_sec(), "inertia_aggregator: " + m.actuator_fault)
+        if m.inputs_valid and m.rotor_speeds_modelled:
             self.report(m.header.stamp.to_sec(), "inertia_aggregator: ESC telemetry lost, rotor speeds from the commands")
 
     def on_rate_status(self, m):

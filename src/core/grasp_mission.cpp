@@ -164,9 +164,13 @@ void GraspMission::transition(double gap) {
     seg_start_ = now_;
     enter(MissionPhase::kTakeoff);
   }
+  const bool flying = phase_ != MissionPhase::kDone && phase_ != MissionPhase::kAbort;
+  if (flying && !in_.actuator_fault.empty()) {
+    abort(in_.actuator_fault + ": hovering where it is");
+    return;
+  }
   const double T = inPhase();
-  if (phase_ != MissionPhase::kDone && phase_ != MissionPhase::kAbort &&
-      T > p_.phase_timeout_s + seg_.duration()) {
+  if (flying && T > p_.phase_timeout_s + seg_.duration()) {
     abort(std::string(phaseName(phase_)) + " timed out after " + std::to_string(T).substr(0, 5) +
           " s");
     return;

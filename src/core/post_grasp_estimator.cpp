@@ -46,10 +46,17 @@ std::string PostGraspEstimatorParams::validate() const {
     return "accel_filter_" + e;
   if (std::string e = governor.validate(); !e.empty())
     return e;
+  if (std::string e = thrust_loss.validate(); !e.empty())
+    return e;
   return com_offset.validate();
 }
 
 namespace {
+
+ThrustLossParams withLevers(ThrustLossParams p, const MixerParams& mixer) {
+  p.arm_xy_m = mixer.arm_xy_m;
+  return p;
+}
 
 MassObserverParams dobmParams(const PlatformParams& platform, double gain) {
   MassObserverParams p;
@@ -115,7 +122,8 @@ PostGraspEstimator::PostGraspEstimator(const PlatformParams& platform,
       calibrator_(calibrationParams(platform), startingThrustCoefficient(platform, params)),
       mixer_(mixer),
       accel_lp_(params.accel_filter),
-      governor_(params.governor) {}
+      governor_(params.governor),
+      thrust_loss_(withLevers(params.thrust_loss, mixer)) {}
 
 void PostGraspEstimator::setPrior(const PayloadPrior& prior) {
   prior_mass_ = prior.mass_kg;
@@ -205,6 +213,15 @@ PostGraspOutput PostGraspEstimator::step(const OdometrySample& odom,
     const Eigen::Vector3d tau = mixer_.wrench(s.rotor_speed_rad_s).tail<3>();
     if (now == GraspState::kFree && dt > 0.0)
       com_.updateUnloaded(tau, s.R_wb, omega, a_w, dt);
+    // Not while pressing onto the object (attached, or a contact not yet a grasp): the contact's
+    // torque is no rotor's.
+    const bool held = now == GraspState::kGrasped || now == GraspState::kReleasing;
+    if (now != GraspState::kContact && (held || !attached_) && dt > 0.0) {
+      std::array<double, 4> thrust{};
+      for (int i = 0; i < 4; ++i)
+        thrust[i] = dob_.thrustCoefficient() * s.rotor_speed_rad_s[i] * s.rotor_speed_rad_s[i];
+      thrust_loss_.update(tau, thrust, s.R_wb, omega, a_w, held ? objectMass() : 0.0, !held, dt);
+    }
     // A new grasp (from contact; a release that did not persist goes back to kGrasped from
     // kReleasing and keeps what the observers learned).
     if (before == GraspState::kContact && now == GraspState::kGrasped) {
@@ -235,6 +252,7 @@ PostGraspOutput PostGraspEstimator::step(const OdometrySample& odom,
     out.system->rotor_speed_scale = governor_.scale();
   out.no_input_yet = !imu && !esc;
   out.rotor_speeds_modelled = speeds && !esc_fresh;
+  out.thrust_loss = thrust_loss_.state();
   last_t_ns_ = t;
   return out;
 }

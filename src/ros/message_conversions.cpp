@@ -21,6 +21,8 @@ MassEstimate toMassEstimateMsg(const PostGraspOutput& out, const ros::Time& t) {
   me.converged = out.converged;
   me.inputs_valid = out.inputs_valid;
   me.rotor_speeds_modelled = out.rotor_speeds_modelled;
+  me.thrust_loss_shift_nm = out.thrust_loss.shift_nm.norm();
+  me.actuator_fault = out.thrust_loss.describe();
   return me;
 }
 

@@ -86,6 +86,12 @@ Result<PostGraspEstimatorParams> loadPostGraspFromRos(const ros::NodeHandle& pnh
   pnh.param("unload_on_release", p.unload_on_release, p.unload_on_release);
   pnh.param("stale_after_s", p.stale_after_s, p.stale_after_s);
   pnh.param("esc_fallback", p.esc_fallback, p.esc_fallback);
+  pnh.param("thrust_loss", p.thrust_loss.enabled, p.thrust_loss.enabled);
+  pnh.param("thrust_loss_margin_nm", p.thrust_loss.margin_nm, p.thrust_loss.margin_nm);
+  pnh.param("thrust_loss_max_offset_m", p.thrust_loss.max_offset_m, p.thrust_loss.max_offset_m);
+  pnh.param("thrust_loss_hold_s", p.thrust_loss.hold_s, p.thrust_loss.hold_s);
+  pnh.param("thrust_loss_baseline_time_s", p.thrust_loss.baseline_time_s,
+            p.thrust_loss.baseline_time_s);
   pnh.param("accel_filter_cutoff_hz", p.accel_filter.cutoff_hz, p.accel_filter.cutoff_hz);
   pnh.param("accel_filter_rate_hz", p.accel_filter.sample_rate_hz, p.accel_filter.sample_rate_hz);
   pnh.param("speed_governor", p.governor.enabled, p.governor.enabled);

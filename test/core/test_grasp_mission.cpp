@@ -32,6 +32,7 @@ class Flight {
     in.theta_rad = Eigen::Vector3d::Constant(0.5);
     in.grasp_state = grasp_;
     in.external_force_z_n = touching_ ? 2.0 : 0.0;
+    in.actuator_fault = actuator_fault_;
     const MissionOutput out = mission_.step(in, [this](double wait_s) {
       polls_.push_back({t_, wait_s});
       PresensePoll r;
@@ -74,6 +75,7 @@ class Flight {
   GraspState grasp_ = GraspState::kFree;
   bool touching_ = false;
   bool dropped_ = false;  // the object fell off the cup: the estimator's grasp state is free
+  std::string actuator_fault_;
   std::vector<MissionPhase> phases_;
   std::map<MissionSwitch, std::vector<bool>> switched_;
   std::vector<std::pair<double, double>> polls_;
@@ -218,6 +220,24 @@ TEST(GraspMissionTest, AnObjectLostInTransportAbortsToAHover) {
   f.run(0.15);
   EXPECT_EQ(f.mission_.phase(), MissionPhase::kAbort);
   EXPECT_NE(f.mission_.status().reason.find("the object was lost in transport"), std::string::npos);
+}
+
+TEST(GraspMissionTest, AnActuatorFaultAbortsToAHoverWithItsReason) {
+  Flight f;
+  f.ee_z_ = eeOffsetZ(f.platform_);
+  for (int i = 0; i < 6000 && f.mission_.phase() != MissionPhase::kTransport; ++i)
+    f.step();
+  ASSERT_EQ(f.mission_.phase(), MissionPhase::kTransport);
+  f.run(0.3);
+  const Eigen::Vector3d at = f.p_;
+  f.actuator_fault_ = "rotor 1 short of thrust: about 70 % of its modelled thrust";
+  f.step();
+  EXPECT_EQ(f.mission_.phase(), MissionPhase::kAbort);
+  EXPECT_TRUE(f.mission_.status().failed);
+  EXPECT_NE(f.mission_.status().reason.find("rotor 1 short of thrust"), std::string::npos);
+  f.run(1.0);  // hovers where it is
+  EXPECT_LT((f.p_ - at).norm(), 0.1);
+  EXPECT_EQ(f.mission_.phase(), MissionPhase::kAbort);
 }
 
 TEST(GraspMissionTest, ValidateNamesTheKey) {

@@ -103,6 +103,9 @@ struct MissionInputs {
   Eigen::Quaterniond q_wb = Eigen::Quaterniond::Identity();
   GraspState grasp_state = GraspState::kFree;  ///< the estimator's (kGrasped while releasing)
   double external_force_z_n = 0.0;             ///< the DOB's, world z [N]
+  /// "" or the estimator's actuator fault (a rotor short of thrust): the mission aborts to a
+  /// hover with it as the reason.
+  std::string actuator_fault;
   /// The arm's joint angles of the previous sample (empty: none yet) [rad].
   std::optional<Eigen::Vector3d> theta_rad;
 };

@@ -17,6 +17,7 @@
 #include "flyaware/core/mixer.h"
 #include "flyaware/core/post_grasp.h"
 #include "flyaware/core/speed_governor.h"
+#include "flyaware/core/thrust_loss.h"
 
 namespace flyaware {
 
@@ -66,6 +67,9 @@ struct PostGraspEstimatorParams {
   bool prior_at_attach = true;
   /// Attached with no load showing for this long: the pre-sensed payload is dropped [s].
   double attach_timeout_s = 1.0;
+  /// A rotor short of thrust from the rotor torque's shift (thrust_loss.h); arm_xy_m is the
+  /// mixer's.
+  ThrustLossParams thrust_loss;
   /// Once the mission has let go, a load below the release threshold leaves the system at once
   /// (not after the detector's persistence). The detector's state is unchanged.
   bool unload_at_let_go = true;
@@ -141,6 +145,8 @@ struct PostGraspOutput {
   bool no_input_yet = false;  ///< neither an IMU nor an ESC sample has come
   /// The ESC telemetry is lost and the rotor speeds come from the commands (esc_fallback).
   bool rotor_speeds_modelled = false;
+  /// The thrust-loss monitor after this sample.
+  ThrustLoss thrust_loss;
 };
 
 class PostGraspEstimator {
@@ -204,6 +210,7 @@ class PostGraspEstimator {
   std::optional<PostGraspOutput::System> last_system_;
   LowPass2p accel_lp_;
   SpeedGovernor governor_;
+  ThrustLossMonitor thrust_loss_;
   Eigen::Vector3d last_specific_force_w_ =
       Eigen::Vector3d::Zero();  ///< R f of the last valid sample
   StampNs last_imu_ns_ = 0;
