@@ -53,15 +53,20 @@ struct Hover {
 const Eigen::Matrix3d kLevel = Eigen::Matrix3d::Identity();
 const Eigen::Vector3d kStill = Eigen::Vector3d::Zero();
 
+// 3 s of the unloaded hover: the monitor's baseline (nothing detected meanwhile).
+void learnBaseline(Hover* h, ThrustLossMonitor* mon, std::array<double, 4>* T) {
+  for (double t = 0.0; t < 3.0; t += kDt)
+    EXPECT_FALSE(
+        mon->update(h->sample(0.0, 0, 1.0, {0, 0}, T), *T, kLevel, kStill, kStill, 0.0, true, kDt)
+            .detected);
+}
+
 TEST(ThrustLossTest, AWeakRotorIsNamedWithItsShare) {
   for (int weak = 1; weak <= 4; ++weak) {
     Hover h;
     ThrustLossMonitor mon;
     std::array<double, 4> T{};
-    for (double t = 0.0; t < 3.0; t += kDt)  // the unloaded hover: the baseline
-      EXPECT_FALSE(mon.update(h.sample(0.0, 0, 1.0, {0, 0}, &T), T, kLevel, kStill, kStill, 0.0,
-                              true, kDt)
-                       .detected);
+    learnBaseline(&h, &mon, &T);
     ThrustLoss out;
     double detected_after = -1.0;
     for (double t = 0.0; t < 1.0; t += kDt) {
@@ -84,8 +89,7 @@ TEST(ThrustLossTest, AHeldObjectOffTheCentreIsNoFault) {
   Hover h;
   ThrustLossMonitor mon;
   std::array<double, 4> T{};
-  for (double t = 0.0; t < 3.0; t += kDt)
-    mon.update(h.sample(0.0, 0, 1.0, {0, 0}, &T), T, kLevel, kStill, kStill, 0.0, true, kDt);
+  learnBaseline(&h, &mon, &T);
   // A 0.5 kg object 4 cm off the centre line: 0.2 N m of shift, within its weight x 5 cm.
   for (double t = 0.0; t < 3.0; t += kDt)
     EXPECT_FALSE(mon.update(h.sample(0.5, 0, 1.0, {0.03, -0.025}, &T), T, kLevel, kStill,
@@ -110,8 +114,7 @@ TEST(ThrustLossTest, ManoeuvresAndBadSamplesAreLeftOut) {
   Hover h;
   ThrustLossMonitor mon;
   std::array<double, 4> T{};
-  for (double t = 0.0; t < 3.0; t += kDt)
-    mon.update(h.sample(0.0, 0, 1.0, {0, 0}, &T), T, kLevel, kStill, kStill, 0.0, true, kDt);
+  learnBaseline(&h, &mon, &T);
   const Eigen::Vector3d big(0.4, -0.3, 0.0);  // inertial torque of a manoeuvre
   const Eigen::Matrix3d tilted = Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitX()).matrix();
   for (double t = 0.0; t < 2.0; t += kDt) {

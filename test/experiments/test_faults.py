@@ -4,7 +4,8 @@ impact_speed_m_s and reason. The three most dangerous faults, injected while the
 carried at 4 m/s over the tables (Task 1, IAGS): the IMU gone for 2 s, the motion capture gone for
 3 s, and one rotor down to 70 % of its thrust. Each must be survived with the object held, and
 the two sensor losses detected within 0.1 s with the failsafe that took over named; a lost
-odometry also aborts the mission to a hover. Needs the build the test runs in (FLYAWARE_BUILD_DIR
+odometry also aborts the mission to a hover. The weak rotor is named, with its thrust share, at
+the first quiet hover after the transport, and the mission aborts to a hover with it. Needs the build the test runs in (FLYAWARE_BUILD_DIR
 is passed on)."""
 import json
 import os
@@ -54,11 +55,19 @@ class FaultsTest(unittest.TestCase):
         self.assertIn("odometry lost", c["mission_reason"])
         self.assertLess(c["impact_speed_m_s"], 0.5, c)
 
-    def test_a_rotor_at_70_percent_is_survived(self):
+    def test_a_rotor_at_70_percent_is_survived_named_and_aborts(self):
         c = self.cases["motor_70pct"]
         self.assertTrue(c["survived"], c)
         self.assertFalse(c["object_lost"], c)
         self.assertLess(c["max_excursion_m"], 0.5, c)
+        # The simulator weakens rotor 1 to 70 %; the transport (4 m/s over 3 m) is not quiet
+        # hover, so it is named once the vehicle stops above the place.
+        self.assertIn("rotor 1 short of thrust", c["reason"])
+        share = int(c["reason"].split("about ")[1].split(" %")[0])
+        self.assertTrue(60 <= share <= 80, c["reason"])
+        self.assertLess(c["detect_s"], 8.0, c)
+        self.assertEqual(c["mission_phase"], "abort")
+        self.assertIn("rotor 1 short of thrust", c["mission_reason"])
 
     def test_an_unknown_fault_is_refused(self):
         p = subprocess.run([EXPERIMENT, "faults", "--fault", "warp_drive"], capture_output=True, text=True, timeout=60)

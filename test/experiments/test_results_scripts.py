@@ -285,6 +285,33 @@ class MakeResults(InTempDir):
         # Without --keep the missing experiment is not run again.
         self.assertIn("not run", section(self.results(), "## Table II:"))
 
+    def test_keep_carries_a_subsection_without_inputs_beside_a_regenerated_one(self):
+        node = {"rss_start_kb": 1000, "rss_end_kb": 1010, "rss_growth_pct_max": 1.0, "fds_start": 10, "fds_end": 10,
+                "fd_growth_max": 0, "threads_start": 4, "threads_end": 4, "thread_growth_max": 0}
+        self.write("soak.json", {"commit": "abc1234", "missions": 20, "seed": 1, "failed": 0, "stalls": 0,
+                                 "nodes": {"/mission": node}})
+        case = {"fault": "esc_lost", "phase": "carrying", "survived": True, "max_excursion_m": 0.3,
+                "impact_speed_m_s": 0.0, "object_lost": False, "detect_s": 0.05, "reason": "held",
+                "mission_phase": "done"}
+        self.write("faults.json", {"commit": "abc1234", "injected": 1, "survived": 1, "faults": [case]})
+        self.results()
+        os.remove(os.path.join(self.dir, "soak.json"))
+        self.write("faults.json", {"commit": "def5678", "injected": 1, "survived": 1,
+                                   "faults": [dict(case, max_excursion_m=0.07, reason="fallback")]})
+        for _ in range(2):  # a second --keep neither drops nor doubles what it carried
+            text = self.results("--keep")
+            rel = section(text, "## Reliability")
+            soak = rel.split("### Soak")[1].split("###")[0]
+            self.assertIn("--missions 20 --seed 1` (commit abc1234)", soak)
+            self.assertEqual(soak.count("Carried over unchanged"), 1, soak)
+            faults = rel.split("### Faults in flight")[1]
+            self.assertNotIn("Carried over", faults)
+            self.assertIn("| esc_lost | carrying | yes | 0.070 |", faults)
+            self.assertLess(rel.index("### Soak"), rel.index("### Faults in flight"))
+            lines = {x.split(":")[0]: x for x in text.splitlines() if x.startswith("- commit ")}
+            self.assertEqual(lines["- commit abc1234"].split(" (")[0], "- commit abc1234: soak")
+            self.assertEqual(lines["- commit def5678"].split(" (")[0], "- commit def5678: faults")
+
     def test_a_commit_lines_marks_are_not_part_of_its_names(self):
         head = ("- commit abc1234: faults (**flown in the ideal simulator**)\n"
                 "- commit def5678: hover_px4, soak (**without the tracking options; flown in the ideal simulator**)\n"
