@@ -197,12 +197,15 @@ std::string ComOffsetParams::validate() const {
     return "com_offset_settle_s must be a non-negative number";
   if (!(std::isfinite(loaded_time_s) && loaded_time_s > 0.0))
     return "com_offset_loaded_time_s must be a positive number";
-  const std::pair<const char*, double> positive[] = {
-      {"baseline_time_s", baseline_time_s}, {"max_tilt_rad", max_tilt_rad},
-      {"max_rate_rad_s", max_rate_rad_s},   {"max_accel_m_s2", max_accel_m_s2},
-      {"freeze_after_s", freeze_after_s},   {"max_offset_m", max_offset_m},
-      {"min_mass_kg", min_mass_kg},         {"min_offset_m", min_offset_m},
-      {"g", g}};
+  const std::pair<const char*, double> positive[] = {{"baseline_time_s", baseline_time_s},
+                                                     {"max_tilt_rad", max_tilt_rad},
+                                                     {"max_rate_rad_s", max_rate_rad_s},
+                                                     {"max_accel_m_s2", max_accel_m_s2},
+                                                     {"freeze_after_s", freeze_after_s},
+                                                     {"max_offset_m", max_offset_m},
+                                                     {"min_mass_kg", min_mass_kg},
+                                                     {"min_offset_m", min_offset_m},
+                                                     {"g", g}};
   for (const auto& [key, v] : positive)
     if (!(std::isfinite(v) && v > 0.0))
       return std::string("com_offset.") + key + " must be a positive number";

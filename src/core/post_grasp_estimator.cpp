@@ -176,8 +176,8 @@ PostGraspOutput PostGraspEstimator::step(const OdometrySample& odom,
   const StampNs t = odom.stamp_ns;
   // Stale inputs (older than stale_after_s) are refused like invalid ones: the estimate holds.
   // Without fresh ESC telemetry the rotor speeds may come from the commands (esc_fallback).
-  const bool esc_fresh = esc && esc->speed_rad_s.size() == 4 &&
-                         stampSeconds(t - esc->stamp_ns) < p_.stale_after_s;
+  const bool esc_fresh =
+      esc && esc->speed_rad_s.size() == 4 && stampSeconds(t - esc->stamp_ns) < p_.stale_after_s;
   std::optional<std::array<double, 4>> speeds;
   if (esc_fresh)
     speeds = std::array<double, 4>{esc->speed_rad_s[0], esc->speed_rad_s[1], esc->speed_rad_s[2],

@@ -8,11 +8,16 @@ namespace flyaware {
 
 std::string ThrustLossParams::validate() const {
   const std::pair<const char*, double> positive[] = {
-      {"thrust_loss_arm_xy_m", arm_xy_m},         {"thrust_loss_baseline_time_s", baseline_time_s},
-      {"thrust_loss_averaging_s", averaging_s},   {"thrust_loss_margin_nm", margin_nm},
-      {"thrust_loss_max_offset_m", max_offset_m}, {"thrust_loss_hold_s", hold_s},
-      {"thrust_loss_max_tilt_rad", max_tilt_rad}, {"thrust_loss_max_rate_rad_s", max_rate_rad_s},
-      {"thrust_loss_max_accel_m_s2", max_accel_m_s2}, {"thrust_loss_g", g}};
+      {"thrust_loss_arm_xy_m", arm_xy_m},
+      {"thrust_loss_baseline_time_s", baseline_time_s},
+      {"thrust_loss_averaging_s", averaging_s},
+      {"thrust_loss_margin_nm", margin_nm},
+      {"thrust_loss_max_offset_m", max_offset_m},
+      {"thrust_loss_hold_s", hold_s},
+      {"thrust_loss_max_tilt_rad", max_tilt_rad},
+      {"thrust_loss_max_rate_rad_s", max_rate_rad_s},
+      {"thrust_loss_max_accel_m_s2", max_accel_m_s2},
+      {"thrust_loss_g", g}};
   for (const auto& [key, v] : positive)
     if (!(std::isfinite(v) && v > 0.0))
       return std::string(key) + " must be a positive number";
@@ -24,8 +29,8 @@ std::string ThrustLoss::describe() const {
     return {};
   return "rotor " + std::to_string(rotor) + " short of thrust: about " +
          std::to_string(static_cast<int>(std::lround(100.0 * thrust_share))) +
-         " % of its modelled thrust (torque shift " +
-         std::to_string(shift_nm.norm()).substr(0, 5) + " N m)";
+         " % of its modelled thrust (torque shift " + std::to_string(shift_nm.norm()).substr(0, 5) +
+         " N m)";
 }
 
 const ThrustLoss& ThrustLossMonitor::update(const Eigen::Vector3d& tau,
@@ -33,10 +38,10 @@ const ThrustLoss& ThrustLossMonitor::update(const Eigen::Vector3d& tau,
                                             const Eigen::Matrix3d& R, const Eigen::Vector3d& w,
                                             const Eigen::Vector3d& acc, double held_mass_kg,
                                             bool unloaded, double dt) {
-  const bool finite = tau.allFinite() && R.allFinite() && w.allFinite() && acc.allFinite() &&
-                      std::isfinite(held_mass_kg) && std::isfinite(dt) &&
-                      std::all_of(thrust_n.begin(), thrust_n.end(),
-                                  [](double t) { return std::isfinite(t); });
+  const bool finite =
+      tau.allFinite() && R.allFinite() && w.allFinite() && acc.allFinite() &&
+      std::isfinite(held_mass_kg) && std::isfinite(dt) &&
+      std::all_of(thrust_n.begin(), thrust_n.end(), [](double t) { return std::isfinite(t); });
   if (!p_.enabled || !finite || !(dt > 0.0))
     return out_;
   const bool quiet = std::acos(std::clamp(R(2, 2), -1.0, 1.0)) < p_.max_tilt_rad &&

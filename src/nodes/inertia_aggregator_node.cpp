@@ -253,7 +253,7 @@ class Aggregator {
   ros::CallbackQueue input_queue_;
   StampedInput<sensor_msgs::Imu> imu_;
   std::optional<ImuSample> filtered_imu_;  // the latest IMU sample, accelerometer low-passed
-  StampedInput<MotorCommand> motors_;  // read with the speed governor or the ESC fallback on
+  StampedInput<MotorCommand> motors_;      // read with the speed governor or the ESC fallback on
   bool commands_ = false;
   StampedInput<MotorSpeeds> esc_;
   StampedInput<sensor_msgs::JointState> joints_;

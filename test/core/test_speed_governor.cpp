@@ -94,9 +94,8 @@ TEST(SpeedGovernor, ExpectsTheSpeedTheTelemetryWouldRead) {
 }
 
 TEST(SpeedGovernor, ApplyLeavesAScaleBeyondTheGivenBound) {
-  const std::array<double, 4> out =
-      SpeedGovernor::apply({1000.0, 1000.0, 1000.0, 1000.0}, {0.85, 1.15, 0.9, 1.0}, 100.0,
-                           2500.0, 0.1);
+  const std::array<double, 4> out = SpeedGovernor::apply(
+      {1000.0, 1000.0, 1000.0, 1000.0}, {0.85, 1.15, 0.9, 1.0}, 100.0, 2500.0, 0.1);
   EXPECT_DOUBLE_EQ(out[0], 1000.0);
   EXPECT_DOUBLE_EQ(out[1], 1000.0);
   EXPECT_NEAR(out[2], 1111.111, 1e-3);

@@ -70,8 +70,8 @@ TEST(ThrustLossTest, AWeakRotorIsNamedWithItsShare) {
     ThrustLoss out;
     double detected_after = -1.0;
     for (double t = 0.0; t < 1.0; t += kDt) {
-      out = mon.update(h.sample(0.0, weak, 0.7, {0, 0}, &T), T, kLevel, kStill, kStill, 0.0,
-                       true, kDt);
+      out = mon.update(h.sample(0.0, weak, 0.7, {0, 0}, &T), T, kLevel, kStill, kStill, 0.0, true,
+                       kDt);
       if (out.detected && detected_after < 0.0)
         detected_after = t;
     }
@@ -92,8 +92,8 @@ TEST(ThrustLossTest, AHeldObjectOffTheCentreIsNoFault) {
   learnBaseline(&h, &mon, &T);
   // A 0.5 kg object 4 cm off the centre line: 0.2 N m of shift, within its weight x 5 cm.
   for (double t = 0.0; t < 3.0; t += kDt)
-    EXPECT_FALSE(mon.update(h.sample(0.5, 0, 1.0, {0.03, -0.025}, &T), T, kLevel, kStill,
-                            kStill, 0.5, false, kDt)
+    EXPECT_FALSE(mon.update(h.sample(0.5, 0, 1.0, {0.03, -0.025}, &T), T, kLevel, kStill, kStill,
+                            0.5, false, kDt)
                      .detected);
   // The same rotor loss while holding a light object: still found.
   ThrustLoss out;
@@ -118,13 +118,13 @@ TEST(ThrustLossTest, ManoeuvresAndBadSamplesAreLeftOut) {
   const Eigen::Vector3d big(0.4, -0.3, 0.0);  // inertial torque of a manoeuvre
   const Eigen::Matrix3d tilted = Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitX()).matrix();
   for (double t = 0.0; t < 2.0; t += kDt) {
-    EXPECT_FALSE(mon.update(big, T, kLevel, Eigen::Vector3d(0, 1.0, 0), kStill, 0.0, true, kDt)
-                     .detected);
+    EXPECT_FALSE(
+        mon.update(big, T, kLevel, Eigen::Vector3d(0, 1.0, 0), kStill, 0.0, true, kDt).detected);
     EXPECT_FALSE(mon.update(big, T, tilted, kStill, kStill, 0.0, true, kDt).detected);
     EXPECT_FALSE(
         mon.update(big, T, kLevel, kStill, Eigen::Vector3d(2.0, 0, 0), 0.0, true, kDt).detected);
-    EXPECT_FALSE(mon.update(Eigen::Vector3d::Constant(std::nan("")), T, kLevel, kStill, kStill,
-                            0.0, true, kDt)
+    EXPECT_FALSE(mon.update(Eigen::Vector3d::Constant(std::nan("")), T, kLevel, kStill, kStill, 0.0,
+                            true, kDt)
                      .detected);
   }
   // Without a baseline yet nothing is judged.

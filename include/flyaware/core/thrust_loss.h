@@ -18,15 +18,15 @@ namespace flyaware {
 
 struct ThrustLossParams {
   bool enabled = true;
-  double arm_xy_m = 0.0849;         ///< |x| = |y| of each rotor (the mixer's) [m]
-  double baseline_time_s = 2.0;     ///< quiet unloaded hover averaged, then frozen [s]
-  double averaging_s = 0.2;         ///< time constant of the torque's average [s]
-  double margin_nm = 0.06;          ///< shift beyond what a held object explains [N m]
-  double max_offset_m = 0.05;       ///< a held object's CoM up to this off the centre line [m]
-  double hold_s = 0.3;              ///< quiet samples the shift must persist [s]
-  double max_tilt_rad = 0.15;       ///< samples tilted more are not "level hover" [rad]
-  double max_rate_rad_s = 0.2;      ///< ... nor those turning faster [rad/s]
-  double max_accel_m_s2 = 0.6;      ///< ... nor those accelerating more [m/s^2]
+  double arm_xy_m = 0.0849;      ///< |x| = |y| of each rotor (the mixer's) [m]
+  double baseline_time_s = 2.0;  ///< quiet unloaded hover averaged, then frozen [s]
+  double averaging_s = 0.2;      ///< time constant of the torque's average [s]
+  double margin_nm = 0.06;       ///< shift beyond what a held object explains [N m]
+  double max_offset_m = 0.05;    ///< a held object's CoM up to this off the centre line [m]
+  double hold_s = 0.3;           ///< quiet samples the shift must persist [s]
+  double max_tilt_rad = 0.15;    ///< samples tilted more are not "level hover" [rad]
+  double max_rate_rad_s = 0.2;   ///< ... nor those turning faster [rad/s]
+  double max_accel_m_s2 = 0.6;   ///< ... nor those accelerating more [m/s^2]
   double g = 9.81;
   /// Empty when valid, else a message naming the offending key.
   std::string validate() const;
@@ -35,10 +35,10 @@ struct ThrustLossParams {
 /// What the monitor says after a sample.
 struct ThrustLoss {
   bool detected = false;
-  int rotor = 0;               ///< 1-4 (the mixer's order) when detected
-  double thrust_share = 1.0;   ///< that rotor's thrust over what the model gives it [-]
+  int rotor = 0;              ///< 1-4 (the mixer's order) when detected
+  double thrust_share = 1.0;  ///< that rotor's thrust over what the model gives it [-]
   Eigen::Vector2d shift_nm = Eigen::Vector2d::Zero();  ///< the averaged torque shift [N m]
-  double bound_nm = 0.0;       ///< what a held object could explain [N m]
+  double bound_nm = 0.0;                               ///< what a held object could explain [N m]
   /// "" or e.g. "rotor 1 short of thrust: about 70 % of its modelled thrust".
   std::string describe() const;
 };
