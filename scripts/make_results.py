@@ -437,7 +437,8 @@ def presensing_section(out, results):
     pc = load(results, "presense_clutter.json")
     if pc:
         out.append("Cluttered tabletop renders (`flyaware_presense_eval --scenes clutter`, %d views of 4-10 "
-                   "objects, %d targets named by attribute prompts; grounded: the box centre within the "
+                   "objects, %d targets named by attribute prompts, each seen with at least 150 unoccluded pixels "
+                   "(ray-cast); grounded: the box centre within the "
                    "target's footprint + 2 cm; size and shape on the grounded targets):\n" % (pc["views"], pc["targets"]))
         out.append("| scene type | targets | grounding | size accuracy | shape |\n|---|---:|---:|---:|---:|")
         for k, t in sorted(pc["per_scene_type"].items()) + [("**all**", pc)]:

@@ -92,6 +92,7 @@ Result<ClutterView> renderClutterView(std::uint64_t seed) {
   Builder b;
   const int count = 4 + static_cast<int>(rng() % 7);  // 4-10 objects
   std::vector<ClutterObject> objs;
+  std::vector<std::pair<int, int>> geoms;  // per object, its geoms g<first> .. g<last - 1>
   // Free places on the table (rejection sampling); `touch` places next to the previous object.
   auto place = [&](ClutterObject& o, bool touch) {
     for (int tries = 0; tries < 200; ++tries) {
@@ -161,6 +162,7 @@ Result<ClutterView> renderClutterView(std::uint64_t seed) {
       continue;
     o.center_world_m.z() = kTableTopZ + 0.5 * o.size_m.z();
     const Eigen::Vector3d& c = o.center_world_m;
+    const int first_geom = b.n;
     if (o.noun == "box") {
       b.box(c, o.size_m, o.yaw_rad, pal[c0]);
     } else if (o.lying) {
@@ -184,6 +186,7 @@ Result<ClutterView> renderClutterView(std::uint64_t seed) {
       }
     }
     objs.push_back(o);
+    geoms.push_back({first_geom, b.n});
     // Stacked scenes: a smaller box on the first two objects that are boxes.
     if (type == "stacked" && o.noun == "box" && k < 4 && o.size_m.x() > 0.1) {
       ClutterObject top;
@@ -201,9 +204,9 @@ Result<ClutterView> renderClutterView(std::uint64_t seed) {
           Eigen::Vector3d(c.x(), c.y(), c.z() + 0.5 * (o.size_m.z() + top.size_m.z()));
       b.box(top.center_world_m, top.size_m, top.yaw_rad, pal[ct]);
       objs.push_back(top);
+      geoms.push_back({b.n - 1, b.n});
     }
   }
-  view.objects = objs;
   // The camera: 0.6-2 m from a point of the table, 20-60 deg down, from the table's near side.
   const Eigen::Vector3d target(uniform(rng, -0.1, 0.1), uniform(rng, -0.08, 0.08), kTableTopZ);
   const double dist = uniform(rng, 0.6, 2.0), pitch = uniform(rng, 20.0, 60.0) * M_PI / 180.0;
@@ -257,6 +260,28 @@ Result<ClutterView> renderClutterView(std::uint64_t seed) {
     return makeError(ErrorCode::kInvalidArgument, std::string("clutter scene: ") + err);
   mjData* d = mj_makeData(m);
   mj_forward(m, d);
+  // Each object's pixels in view, not hidden behind another: rays through every kRayStride-th
+  // pixel of each kRayStride-th row, each hit counting for kRayStride^2 pixels.
+  {
+    constexpr int kRayStride = 4;
+    const double fpx = 0.5 * kHeight / std::tan(0.5 * kFovyDeg * M_PI / 180.0);
+    std::vector<int> owner(m->ngeom, -1);
+    for (std::size_t k = 0; k < geoms.size(); ++k)
+      for (int g = geoms[k].first; g < geoms[k].second; ++g) {
+        const int id = mj_name2id(m, mjOBJ_GEOM, ("g" + std::to_string(g)).c_str());
+        if (id >= 0)
+          owner[id] = static_cast<int>(k);
+      }
+    for (int row = kRayStride / 2; row < kHeight; row += kRayStride)
+      for (int col = kRayStride / 2; col < kWidth; col += kRayStride) {
+        const Eigen::Vector3d ray =
+            f + (col - 0.5 * (kWidth - 1)) / fpx * x - (row - 0.5 * (kHeight - 1)) / fpx * y;
+        const mjtNum pnt[3] = {cam.x(), cam.y(), cam.z()}, vec[3] = {ray.x(), ray.y(), ray.z()};
+        int hit = -1;
+        if (mj_ray(m, d, pnt, vec, nullptr, 1, -1, &hit) >= 0.0 && hit >= 0 && owner[hit] >= 0)
+          objs[owner[hit]].visible_px += kRayStride * kRayStride;
+      }
+  }
   Result<std::unique_ptr<OffscreenRenderer>> r = OffscreenRenderer::create(m, kWidth, kHeight);
   if (!r) {
     mj_deleteData(d);
@@ -272,6 +297,7 @@ Result<ClutterView> renderClutterView(std::uint64_t seed) {
   r.value().reset();
   mj_deleteData(d);
   mj_deleteModel(m);
+  view.objects = objs;
   // Top row first, metric depth, then the sensor's artefacts.
   std::vector<std::uint8_t> img(rgb.size());
   std::vector<float> z(depth.size());
@@ -320,6 +346,8 @@ Result<ClutterView> renderClutterView(std::uint64_t seed) {
 
 std::string clutterPrompt(const ClutterView& view, int target) {
   const ClutterObject& t = view.objects.at(target);
+  if (t.visible_px < kMinVisiblePx)
+    return "";  // out of view or hidden: nothing in the frame to ground
   std::string colours = t.colors[0];
   if (t.colors.size() > 1)
     colours += " and " + t.colors[1];

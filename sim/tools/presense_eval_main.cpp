@@ -5,10 +5,13 @@
 // With --scenes clutter, cluttered tabletops instead (sim/include/flyaware/sim/clutter_views.h):
 // per view, each object an unambiguous attribute prompt names (at most two per view) is a target;
 // it is grounded when the estimated box's centre lies within the target's footprint (grown by
-// 2 cm); size and shape accuracy are taken on the grounded ones. Prints one JSON object. Usage:
+// 2 cm); size and shape accuracy are taken on the grounded ones. A target missed carries the
+// object the estimate landed on (`picked`) and the ranked candidates. Prints one JSON object.
+// Usage:
 //   flyaware_presense_eval [--objects a,b] [--distances 0.5,1] [--yaws 0,30] [--seed N]
 //                          [--save-dir DIR] [--config FILE]
-//   flyaware_presense_eval --scenes clutter [--views 300] [--seed N] [--config FILE]
+//   flyaware_presense_eval --scenes clutter [--views 300] [--seed N] [--save-dir DIR]
+//                          [--config FILE]
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -65,6 +68,12 @@ double sizeAccuracy(const Eigen::Vector3d& est, Eigen::Vector3d truth) {
   return acc;
 }
 
+// "red and white can", "blue can lying": an object's colours, noun and pose.
+std::string describe(const sim::ClutterObject& o) {
+  return (o.colors.size() > 1 ? o.colors[0] + " and " + o.colors[1] : o.colors[0]) + " " + o.noun +
+         (o.lying ? " lying" : "");
+}
+
 // Whether a world point lies within an object's footprint grown by `margin` [m].
 bool inFootprint(const sim::ClutterObject& o, const Eigen::Vector3d& p, double margin) {
   const Eigen::Vector2d d = p.head<2>() - o.center_world_m.head<2>();
@@ -76,8 +85,19 @@ bool inFootprint(const sim::ClutterObject& o, const Eigen::Vector3d& p, double m
          std::fabs(b.dot(d)) <= 0.5 * o.size_m.y() + margin;
 }
 
+// The object whose box holds a world point (its footprint, its height + 2 cm), or -1.
+int objectAt(const sim::ClutterView& view, const Eigen::Vector3d& p) {
+  for (int j = 0; j < static_cast<int>(view.objects.size()); ++j) {
+    const sim::ClutterObject& q = view.objects[j];
+    if (inFootprint(q, p, 0.0) &&
+        std::fabs(p.z() - q.center_world_m.z()) <= 0.5 * q.size_m.z() + 0.02)
+      return j;
+  }
+  return -1;
+}
+
 int clutterEval(std::uint64_t seed, int views, const perception::PresenseParams& params,
-                const perception::PhysicalPriorEstimator& estimator) {
+                const perception::PhysicalPriorEstimator& estimator, const std::string& save_dir) {
   struct Tally {
     int targets = 0, grounded = 0, shape_ok = 0;
     std::vector<double> size;
@@ -91,6 +111,10 @@ int clutterEval(std::uint64_t seed, int views, const perception::PresenseParams&
     if (!view) {
       std::fprintf(stderr, "error: %s\n", view.error().message.c_str());
       return 1;
+    }
+    if (!save_dir.empty()) {
+      const std::string base = save_dir + "/clutter_" + std::to_string(v);
+      perception::saveRgbdPng(view->cloud, base + "_color.png", base + "_depth.png");
     }
     int asked = 0;
     for (int t = 0; t < static_cast<int>(view->objects.size()) && asked < 2; ++t) {
@@ -106,7 +130,10 @@ int clutterEval(std::uint64_t seed, int views, const perception::PresenseParams&
                   {"scene_type", view->scene_type},
                   {"prompt", prompt},
                   {"objects", view->objects.size()},
-                  {"found", r.detection.found}};
+                  {"found", r.detection.found},
+                  {"target", describe(o) + (o.on_other ? " on another" : "")},
+                  {"target_size", {o.size_m.x(), o.size_m.y(), o.size_m.z()}},
+                  {"target_visible_px", o.visible_px}};
       bool hit = false;
       Tally& tt = per_type[view->scene_type];
       ++tt.targets;
@@ -114,6 +141,9 @@ int clutterEval(std::uint64_t seed, int views, const perception::PresenseParams&
       if (r.detection.found) {
         const Eigen::Vector3d c = view->T_world_optical * r.detection.fit.box.center_m;
         hit = inFootprint(o, c, 0.02);
+        // The object the estimate landed on, when it is not the target: the failure's kind.
+        if (const int j = objectAt(*view, c); !hit && j >= 0)
+          rec["picked"] = describe(view->objects[j]);
         rec["label"] = r.detection.label;
         rec["size"] = {r.detection.fit.box.size_m.x(), r.detection.fit.box.size_m.y(),
                        r.detection.fit.box.size_m.z()};
@@ -131,6 +161,24 @@ int clutterEval(std::uint64_t seed, int views, const perception::PresenseParams&
         rec["reason"] = r.detection.reason;
       }
       rec["grounded"] = hit;
+      if (!hit) {
+        // The candidates as the grounding ranked them, and the object each lies on.
+        json cands = json::array();
+        for (const perception::CandidateSummary& cs : r.detection.all) {
+          const int j = objectAt(*view, view->T_world_optical * cs.center_m);
+          const std::string on = j >= 0 ? describe(view->objects[j]) : "";
+          json shares = json::object();
+          for (const auto& [name, f] : cs.color_shares)
+            if (f >= 0.05)
+              shares[name] = std::round(100 * f) / 100;
+          cands.push_back({{"label", cs.label},
+                           {"p", std::round(1000 * cs.probability) / 1000},
+                           {"size", {cs.size_m.x(), cs.size_m.y(), cs.size_m.z()}},
+                           {"colors", shares},
+                           {"on", on}});
+        }
+        rec["candidates"] = cands;
+      }
       detail.push_back(rec);
     }
   }
@@ -207,7 +255,7 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "error: --scenes takes clutter, --views a positive count\n");
       return 2;
     }
-    return clutterEval(seed, clutter_views, *params, estimator);
+    return clutterEval(seed, clutter_views, *params, estimator, save_dir);
   }
   json views = json::array();
   std::vector<double> acc_all, mass_err, latency;

@@ -10,6 +10,7 @@
 #include <pcl/segmentation/sac_segmentation.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
@@ -43,6 +44,63 @@ double percentile(std::vector<double> v, double pct) {
                static_cast<std::size_t>(pct / 100.0 * static_cast<double>(v.size() - 1) + 0.5));
   std::nth_element(v.begin(), v.begin() + k, v.end());
   return v[k];
+}
+
+// Residuals of a section across a footprint, points (across, height): the mean distance, each
+// capped at `cap`, to a box's section (its top at `height`, its sides at the robust across
+// extents) and to the circle (centre across, centre height, radius) of `arc`.
+std::pair<double, double> sectionResiduals(const pcl::PointCloud<pcl::PointXYZ>& section,
+                                           double height, const std::vector<float>& arc,
+                                           double cap) {
+  std::vector<double> across;
+  across.reserve(section.size());
+  for (const pcl::PointXYZ& q : section)
+    across.push_back(q.x);
+  const double lo = percentile(across, 2.0), hi = percentile(across, 98.0);
+  double box = 0.0, circle = 0.0;
+  for (const pcl::PointXYZ& q : section) {
+    box += std::min({cap, std::fabs(double(q.y) - height), std::fabs(double(q.x) - lo),
+                     std::fabs(double(q.x) - hi)});
+    circle +=
+        std::min(cap, std::fabs(std::hypot(double(q.x) - arc[0], double(q.y) - arc[1]) - arc[2]));
+  }
+  const double n = std::max<double>(1.0, section.size());
+  return {box / n, circle / n};
+}
+
+// A handle on a standing cylinder (a mug's): the share of the object's points that stand off its
+// side, radially between r + kGap and r + kReach from the axis at mid heights, within the
+// densest sector of kSector. Depth noise and flying pixels spread around the circle; a handle is
+// one narrow sector.
+double handleShare(const std::vector<Eigen::Vector3d>& pts, const std::vector<double>& h,
+                   const Eigen::Vector3d& origin, const Eigen::Vector3d& e1,
+                   const Eigen::Vector3d& e2, const Eigen::Vector2d& axis, double r, double height,
+                   double thr) {
+  constexpr int kBins = 36;
+  constexpr int kSector = 4;  // bins of 10 deg
+  const double gap = std::max(0.006, 1.5 * thr), reach = 0.04;
+  if (pts.empty() || !(r > 0.0))
+    return 0.0;
+  std::array<int, kBins> bins{};
+  for (std::size_t k = 0; k < pts.size(); ++k) {
+    if (h[k] < 0.1 * height || h[k] > 0.9 * height)
+      continue;
+    const Eigen::Vector3d d = pts[k] - origin;
+    const Eigen::Vector2d q = Eigen::Vector2d(e1.dot(d), e2.dot(d)) - axis;
+    const double rho = q.norm();
+    if (rho < r + gap || rho > r + reach)
+      continue;
+    const double a = std::atan2(q.y(), q.x()) + M_PI;
+    ++bins[std::min(kBins - 1, static_cast<int>(a / (2.0 * M_PI) * kBins))];
+  }
+  int best = 0;
+  for (int b = 0; b < kBins; ++b) {
+    int n = 0;
+    for (int j = 0; j < kSector; ++j)
+      n += bins[(b + j) % kBins];
+    best = std::max(best, n);
+  }
+  return static_cast<double>(best) / static_cast<double>(pts.size());
 }
 
 struct Rect2 {
@@ -306,7 +364,9 @@ Result<BoxFit> fitBox(const ColorCloud& cloud, const Segmentation& seg, int inde
     angle += M_PI / 2.0;
   }
   // A cylinder lying along the footprint's long side: across it, the points (across, height) lie
-  // on a circle of the height's diameter resting on the support. Its box keeps x along the axis.
+  // on a circle of the height's diameter resting on the support, nearer to it (mean capped
+  // distance below 0.8 times) than to a box's section, its top and sides: a box's edges stand off
+  // the circle, a cylinder's flank off the box's faces. Its box keeps x along the axis.
   if (fit.shape != ShapeClass::kSphere && ext.x() > 1.05 * height) {
     const Eigen::Vector2d along(std::cos(angle), std::sin(angle)), across(-along.y(), along.x());
     pcl::PointCloud<pcl::PointXYZ>::Ptr section(new pcl::PointCloud<pcl::PointXYZ>);
@@ -324,10 +384,12 @@ Result<BoxFit> fitBox(const ColorCloud& cloud, const Segmentation& seg, int inde
     const double lying = consensusFraction(section, pcl::SACMODEL_CIRCLE2D, thr, 0.3 * height,
                                            0.7 * height, &arc, &inl);
     fit.scores.lying_cylinder = lying;
-    if (arc.values.size() == 3 && lying > 0.6 && lying > fit.scores.box &&
+    std::pair<double, double> res{0.0, 0.0};
+    if (arc.values.size() == 3)
+      res = sectionResiduals(*section, height, arc.values, 3.0 * thr);
+    if (arc.values.size() == 3 && lying > 0.4 &&
         std::fabs(arc.values[1] - arc.values[2]) < 0.25 * arc.values[2] &&
-        std::fabs(2.0 * arc.values[2] - height) < 0.25 * height &&
-        (!fit.top_face || fit.scores.rectangularity < 0.97)) {
+        std::fabs(2.0 * arc.values[2] - height) < 0.25 * height && res.second < 0.8 * res.first) {
       fit.shape = ShapeClass::kCylinder;
       fit.lying = true;
       fit.cylinder_radius_m = arc.values[2];
@@ -353,6 +415,8 @@ Result<BoxFit> fitBox(const ColorCloud& cloud, const Segmentation& seg, int inde
     ext = Eigen::Vector2d(d, d);
     height = d;
   }
+  if (fit.shape == ShapeClass::kCylinder && !fit.lying)
+    fit.scores.handle = handleShare(pts, h, origin, e1, e2, c2, 0.5 * ext.x(), height, thr);
   Eigen::Vector3d x_axis = std::cos(angle) * e1 + std::sin(angle) * e2;
   // Point the box x axis away from the camera's left-right ambiguity: positive towards +x cam.
   if (x_axis.x() < 0.0)

@@ -98,17 +98,18 @@ std::optional<CategoryExpectation> categoryOf(const std::string& word) {
     std::optional<ShapeClass> shape;
     double lo, hi;            // largest dimension [m]
     double elo = 0, ehi = 0;  // elongation: largest over middle dimension
+    int handle = 0;           // +1 has a handle, -1 has none, 0 either
   };
   using S = ShapeClass;
-  static const Entry table[] = {{"can", S::kCylinder, 0.06, 0.20, 1.0, 2.6},
-                                {"tin", S::kCylinder, 0.05, 0.22, 1.0, 2.6},
-                                {"bottle", S::kCylinder, 0.12, 0.40, 2.4, 6.0},
+  static const Entry table[] = {{"can", S::kCylinder, 0.06, 0.20, 1.0, 2.6, -1},
+                                {"tin", S::kCylinder, 0.05, 0.22, 1.0, 2.6, -1},
+                                {"bottle", S::kCylinder, 0.12, 0.40, 2.4, 6.0, -1},
                                 {"flask", S::kCylinder, 0.12, 0.35, 2.2, 5.0},
-                                {"canister", S::kCylinder, 0.10, 0.35, 1.0, 3.0},
+                                {"canister", S::kCylinder, 0.10, 0.35, 1.0, 3.0, -1},
                                 {"jar", S::kCylinder, 0.06, 0.25, 1.0, 2.5},
                                 {"cup", S::kCylinder, 0.05, 0.14, 1.0, 1.8},
-                                {"mug", S::kCylinder, 0.07, 0.15, 1.0, 1.8},
-                                {"glass", S::kCylinder, 0.06, 0.18, 1.0, 2.5},
+                                {"mug", S::kCylinder, 0.07, 0.15, 1.0, 1.8, +1},
+                                {"glass", S::kCylinder, 0.06, 0.18, 1.0, 2.5, -1},
                                 {"bowl", S::kCylinder, 0.08, 0.35, 1.0, 1.5},
                                 {"plate", S::kCylinder, 0.12, 0.35, 1.0, 1.4},
                                 {"marker", S::kCylinder, 0.09, 0.16, 4.0, 15},
@@ -143,7 +144,7 @@ std::optional<CategoryExpectation> categoryOf(const std::string& word) {
   const std::string w = singularWord(word);
   for (const Entry& e : table)
     if (w == e.noun || word == e.noun)
-      return CategoryExpectation{e.noun, e.shape, e.lo, e.hi, e.elo, e.ehi};
+      return CategoryExpectation{e.noun, e.shape, e.lo, e.hi, e.elo, e.ehi, e.handle};
   return std::nullopt;
 }
 
@@ -324,6 +325,10 @@ double sizeLikelihood(const CategoryExpectation& cat, const Eigen::Vector3d& siz
   return std::max(0.02, l);
 }
 
+// Share of a candidate's points off its side that make a handle (BoxFit's ShapeScores::handle:
+// a mug's handle in view carries 5-15 % of its points, depth noise on a plain cylinder < 1 %).
+constexpr double kHandleShare = 0.02;
+
 // Scores of the candidates against what the query says of the object itself (colours, part
 // colours, shape, category size), before relative words.
 // `possible` (when given): false for a candidate missing a colour the prompt names.
@@ -347,8 +352,15 @@ std::vector<double> attributeScores(const PromptQuery& q, const std::vector<Grou
       // With a category, its size and elongation speak for the shape too, and a shape class from
       // a partial view is the weaker evidence.
       score[i] *= c[i].shape == *q.shape ? 1.0 : (q.category ? 0.6 : 0.4);
-    if (q.category)
+    if (q.category) {
       score[i] *= sizeLikelihood(*q.category, c[i].size_m);
+      // A handle seen on the side; an unseen one may be behind the object.
+      const bool handle = c[i].handle_share >= kHandleShare;
+      if (q.category->handle > 0 && !handle)
+        score[i] *= 0.6;
+      else if (q.category->handle < 0 && handle)
+        score[i] *= 0.4;
+    }
   }
   return score;
 }

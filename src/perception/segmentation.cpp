@@ -808,38 +808,39 @@ std::vector<std::vector<int>> mergeStacked(std::vector<std::vector<int>> parts,
   return out;
 }
 
-// White balance of a frame: the brightest near-neutral pixels (the top kBrightShare by
-// brightness among those of chroma below kNeutral: labels, lids, walls) are taken as white, or,
-// with too few of them, the frame's mean as grey. Each gain is bounded by [1 / max_gain, max_gain],
-// so a frame that is mostly one colour keeps most of it. A camera's colour cast (a white label read
-// as blue) goes.
+}  // namespace
+
+// White balance of a frame (white patch): the brightest near-neutral pixels, chroma
+// (max - min) / max below kNeutral, are taken as white. The top kBrightShare of the frame by
+// brightness among them, or the brightest third of them when fewer, and at least kMinShare of
+// the frame. A camera's colour cast on a white label or a wall (a few percent of chroma) goes;
+// a tinted surface (a blue-grey carpet, a wooden table: chroma 0.25-0.5) is not white, and a
+// frame without white keeps its colours rather than taking its mean as grey. Each gain is
+// bounded by [1 / max_gain, max_gain].
 ColorCloud whiteBalanced(const ColorCloud& c, double max_gain) {
-  constexpr double kNeutral = 0.45, kBrightShare = 0.03;
+  constexpr double kNeutral = 0.15, kBrightShare = 0.03, kMinShare = 0.005;
   ColorCloud out = c;
   if (c.rgb.empty())
     return out;
   std::vector<std::pair<int, int>> neutral;  // brightness, index
-  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
   for (std::size_t i = 0; i < c.rgb.size(); ++i) {
     const auto& q = c.rgb[i];
-    mean += Eigen::Vector3d(q[0], q[1], q[2]);
     const int mx = std::max({q[0], q[1], q[2]}), mn = std::min({q[0], q[1], q[2]});
     if (mx > 40 && mx < 250 && (mx - mn) < kNeutral * mx)
       neutral.emplace_back(q[0] + q[1] + q[2], static_cast<int>(i));
   }
-  mean /= static_cast<double>(c.rgb.size());
-  Eigen::Vector3d ref = mean;
-  const std::size_t take = static_cast<std::size_t>(kBrightShare * c.rgb.size());
-  if (neutral.size() >= take && take >= 50) {
-    std::nth_element(neutral.begin(), neutral.begin() + take, neutral.end(),
-                     [](const auto& a, const auto& b) { return a.first > b.first; });
-    ref.setZero();
-    for (std::size_t k = 0; k < take; ++k) {
-      const auto& q = c.rgb[neutral[k].second];
-      ref += Eigen::Vector3d(q[0], q[1], q[2]);
-    }
-    ref /= static_cast<double>(take);
+  const std::size_t take = std::min(static_cast<std::size_t>(kBrightShare * c.rgb.size()),
+                                    std::max<std::size_t>(neutral.size() / 3, 1));
+  if (take < std::max(50.0, kMinShare * c.rgb.size()))
+    return out;
+  std::nth_element(neutral.begin(), neutral.begin() + take, neutral.end(),
+                   [](const auto& a, const auto& b) { return a.first > b.first; });
+  Eigen::Vector3d ref = Eigen::Vector3d::Zero();
+  for (std::size_t k = 0; k < take; ++k) {
+    const auto& q = c.rgb[neutral[k].second];
+    ref += Eigen::Vector3d(q[0], q[1], q[2]);
   }
+  ref /= static_cast<double>(take);
   if (ref.minCoeff() <= 0.0)
     return out;
   const double grey = ref.mean();
@@ -851,6 +852,8 @@ ColorCloud whiteBalanced(const ColorCloud& c, double max_gain) {
       q[k] = static_cast<std::uint8_t>(std::min(255.0f, q[k] * gain[k] + 0.5f));
   return out;
 }
+
+namespace {
 
 // Chromaticity-and-brightness bin of a colour for the support's colour model.
 int colorBin(const std::array<std::uint8_t, 3>& c) {

@@ -234,6 +234,8 @@ class CliContractTest(unittest.TestCase):
         self.assertEqual(set(out["per_scene_type"]), {"touching", "stacked", "lying", "mugs", "labels"})
         # A grounded target counts; the views' prompts name attributes of their targets.
         self.assertTrue(all(r["prompt"].startswith("the ") for r in out["detail"]))
+        # Only an object the camera sees is named: its unoccluded pixels, counted by ray casts.
+        self.assertTrue(all(r["target_visible_px"] >= 150 for r in out["detail"]), out["detail"])
         bad = subprocess.run([tool, "--scenes", "rubble"], capture_output=True, text=True, timeout=60)
         self.assertEqual(bad.returncode, 2)
         self.assertIn("error:", bad.stderr)

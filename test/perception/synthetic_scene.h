@@ -1,6 +1,6 @@
 // A ray-cast RGB-D scene for the perception tests: a horizontal table (world z = 0) with boxes
-// and vertical cylinders on it, seen by a pinhole camera looking down at a target. The depth is
-// exact (optionally with sigma(z) = s z^2 Gaussian noise), so box sizes can be asserted.
+// and cylinders (standing or lying) on it, seen by a pinhole camera looking down at a target. The
+// depth is exact (optionally with sigma(z) = s z^2 Gaussian noise), so box sizes can be asserted.
 #pragma once
 
 #include <Eigen/Geometry>
@@ -25,8 +25,10 @@ struct SceneBox {
 struct SceneCylinder {
   Eigen::Vector2d center_xy;
   double radius = 0.04;
-  double height = 0.12;
+  double height = 0.12;  ///< standing: its height; lying: its length along yaw
   std::array<std::uint8_t, 3> rgb{30, 30, 200};
+  bool lying = false;  ///< on its side, its axis horizontal along `yaw`, resting on the table
+  double yaw = 0.0;    ///< [rad]
 };
 
 struct Scene {
@@ -111,6 +113,35 @@ inline ColorCloud render(const Scene& scene, const SceneCamera& cam, double dept
         }
       }
       for (const SceneCylinder& c : scene.cylinders) {
+        if (c.lying) {
+          // In the cylinder's frame: axis along x through (0, 0), side y^2 + z^2 = r^2.
+          const Eigen::Matrix3d Rc = Eigen::AngleAxisd(c.yaw, Eigen::Vector3d::UnitZ()).matrix();
+          const Eigen::Vector3d ol =
+              Rc.transpose() * (o - Eigen::Vector3d(c.center_xy.x(), c.center_xy.y(), c.radius));
+          const Eigen::Vector3d dl = Rc.transpose() * d;
+          const double A = dl.y() * dl.y() + dl.z() * dl.z(),
+                       B = 2.0 * (ol.y() * dl.y() + ol.z() * dl.z()),
+                       C = ol.y() * ol.y() + ol.z() * ol.z() - c.radius * c.radius;
+          const double disc = B * B - 4 * A * C;
+          if (disc >= 0.0 && A > 1e-12) {
+            const double t = (-B - std::sqrt(disc)) / (2 * A);
+            if (t > 0.0 && std::fabs(ol.x() + t * dl.x()) <= 0.5 * c.height && t < best) {
+              best = t;
+              col = c.rgb;
+            }
+          }
+          for (const double end : {-0.5 * c.height, 0.5 * c.height}) {  // the two end discs
+            if (std::fabs(dl.x()) < 1e-12)
+              continue;
+            const double t = (end - ol.x()) / dl.x();
+            const Eigen::Vector3d q = ol + t * dl;
+            if (t > 0.0 && q.y() * q.y() + q.z() * q.z() <= c.radius * c.radius && t < best) {
+              best = t;
+              col = c.rgb;
+            }
+          }
+          continue;
+        }
         const Eigen::Vector2d oc(o.x() - c.center_xy.x(), o.y() - c.center_xy.y());
         const Eigen::Vector2d dc(d.x(), d.y());
         const double A = dc.squaredNorm(), B = 2.0 * oc.dot(dc),

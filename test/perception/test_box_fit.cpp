@@ -1,4 +1,5 @@
-// fitBox: gravity-aligned boxes of exact size and yaw, cylinders with their radius, bad input.
+// fitBox: gravity-aligned boxes of exact size and yaw, cylinders with their radius, lying
+// cylinders told from low boxes, a mug's handle, bad input.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -57,6 +58,70 @@ TEST(BoxFitTest, CylinderIsClassifiedWithItsRadius) {
   EXPECT_NEAR(fit->box.size_m.x(), 0.10, 0.006);
   EXPECT_NEAR(fit->box.size_m.y(), 0.10, 0.006);
   EXPECT_NEAR(fit->box.size_m.z(), 0.16, 0.008);
+}
+
+// The single segment of a scene seen from `distance` at `pitch_deg`, fitted.
+Result<BoxFit> fitOnly(const Scene& s, const Eigen::Vector3d& target, double distance,
+                       double pitch_deg, unsigned seed) {
+  const test::SceneCamera cam = test::lookAt(target, distance, pitch_deg);
+  const ColorCloud cloud = test::render(s, cam, 0.0025, seed);
+  const PresenseParams p = defaults();
+  const Segmentation seg = segmentTabletop(cloud, p.segmentation, cam.up());
+  if (seg.segments.size() != 1u)
+    return makeError(ErrorCode::kInvalidArgument,
+                     std::to_string(seg.segments.size()) + " segments: " + seg.reason);
+  return fitBox(cloud, seg, 0, p.box, p.segmentation);
+}
+
+TEST(BoxFitTest, ALyingCylinderIsALyingCylinderOfItsSize) {
+  // Half of it is hidden under its crest: the visible footprint is half its diameter wide.
+  for (const double pitch : {25.0, 40.0, 55.0}) {
+    Scene s;
+    test::SceneCylinder can{Eigen::Vector2d(0.0, 0.0), 0.04, 0.12, {200, 160, 30}};
+    can.lying = true;
+    can.yaw = 0.4;
+    s.cylinders.push_back(can);
+    Result<BoxFit> fit = fitOnly(s, Eigen::Vector3d(0, 0, 0.04), 1.0, pitch, 31);
+    ASSERT_TRUE(fit.ok()) << fit.error().message;
+    EXPECT_EQ(fit->shape, ShapeClass::kCylinder) << "pitch " << pitch;
+    EXPECT_TRUE(fit->lying) << "pitch " << pitch;
+    EXPECT_LT(sizeError(fit->box.size_m, Eigen::Vector3d(0.12, 0.08, 0.08)), 0.1)
+        << "pitch " << pitch << ": " << fit->box.size_m.transpose();
+  }
+}
+
+TEST(BoxFitTest, ALowFlatBoxIsNoLyingCylinder) {
+  // Longer than high and about as wide as high: the section a lying can would show.
+  for (const Eigen::Vector3d size :
+       {Eigen::Vector3d(0.18, 0.065, 0.048), Eigen::Vector3d(0.17, 0.065, 0.08)}) {
+    Scene s;
+    s.boxes.push_back({Eigen::Vector3d(0.0, 0.0, 0.5 * size.z()), size, 0.3, {40, 160, 60}});
+    Result<BoxFit> fit = fitOnly(s, Eigen::Vector3d(0, 0, 0.03), 1.0, 40.0, 32);
+    ASSERT_TRUE(fit.ok()) << fit.error().message;
+    EXPECT_EQ(fit->shape, ShapeClass::kBox) << size.transpose();
+    EXPECT_FALSE(fit->lying) << size.transpose();
+    EXPECT_LT(sizeError(fit->box.size_m, size), 0.1) << fit->box.size_m.transpose();
+  }
+}
+
+TEST(BoxFitTest, AMugsHandleIsSeenOffItsSideAndAPlainCylinderHasNone) {
+  Scene mug;
+  mug.cylinders.push_back({Eigen::Vector2d(0.0, 0.0), 0.04, 0.10, {40, 160, 60}});
+  // The handle, turned to the camera's side (the camera looks along world +y).
+  mug.boxes.push_back(
+      {Eigen::Vector3d(0.052, 0.0, 0.05), Eigen::Vector3d(0.025, 0.012, 0.06), 0.0, {40, 160, 60}});
+  Result<BoxFit> with = fitOnly(mug, Eigen::Vector3d(0, 0, 0.05), 0.8, 40.0, 33);
+  ASSERT_TRUE(with.ok()) << with.error().message;
+  EXPECT_EQ(with->shape, ShapeClass::kCylinder);
+  EXPECT_GT(with->scores.handle, 0.03);
+  // The handle does not widen the mug.
+  EXPECT_NEAR(with->box.size_m.x(), 0.08, 0.008) << with->box.size_m.transpose();
+
+  Scene can;
+  can.cylinders.push_back({Eigen::Vector2d(0.0, 0.0), 0.04, 0.10, {40, 160, 60}});
+  Result<BoxFit> without = fitOnly(can, Eigen::Vector3d(0, 0, 0.05), 0.8, 40.0, 33);
+  ASSERT_TRUE(without.ok()) << without.error().message;
+  EXPECT_LT(without->scores.handle, 0.01);
 }
 
 TEST(BoxFitTest, RejectsABadIndex) {

@@ -119,5 +119,25 @@ TEST(GroundingTest, NothingMatchesOrNothingSeen) {
   EXPECT_FALSE(none.reason.empty());
 }
 
+TEST(GroundingTest, AHandleTellsTheMugFromTheCanAndTheCup) {
+  // Two green cylinders of one size; the second shows a handle off its side.
+  std::vector<GroundingCandidate> c(2);
+  for (int i = 0; i < 2; ++i) {
+    c[i].color_name = "green";
+    c[i].shape = ShapeClass::kCylinder;
+    c[i].size_m = Eigen::Vector3d(0.08, 0.08, 0.09);
+    c[i].center_m = Eigen::Vector3d(-0.1 + 0.2 * i, 0.0, 1.0);
+    c[i].points = 900;
+  }
+  c[1].handle_share = 0.08;
+  EXPECT_EQ(groundPrompt(parsePrompt("the green mug"), c).best, 1);
+  EXPECT_EQ(groundPrompt(parsePrompt("the green can"), c).best, 0);
+  // Without a handle in view, the mug may have it behind: still a mug, at lower odds.
+  c[1].handle_share = 0.0;
+  const Grounding g = groundPrompt(parsePrompt("the green mug"), c);
+  ASSERT_GE(g.best, 0);
+  EXPECT_NEAR(g.probability[0], g.probability[1], 1e-9);
+}
+
 }  // namespace
 }  // namespace flyaware::perception

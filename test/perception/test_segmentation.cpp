@@ -1,5 +1,5 @@
 // segmentTabletop on ray-cast scenes with exact geometry: the support plane with and without
-// gravity, and touching objects split by colour.
+// gravity, and touching objects split by colour; the white balance of a frame.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -58,6 +58,36 @@ TEST(SegmentationTest, TouchingObjectsOfDifferentColoursAreSplit) {
   ASSERT_TRUE(d.found) << d.reason;
   EXPECT_EQ(d.color_name, "green");
   EXPECT_LT(sizeError(d.fit.box.size_m, Eigen::Vector3d(0.12, 0.10, 0.12)), 0.12);
+}
+
+// A 100 x 100 frame, the first `share` of its pixels of colour a, the rest of colour b.
+ColorCloud twoColourFrame(std::array<std::uint8_t, 3> a, std::array<std::uint8_t, 3> b,
+                          double share) {
+  ColorCloud c;
+  c.width = c.height = 100;
+  c.xyz.assign(100 * 100, Eigen::Vector3f(0.0f, 0.0f, 1.0f));
+  c.rgb.assign(100 * 100, b);
+  for (int i = 0; i < static_cast<int>(share * 100 * 100); ++i)
+    c.rgb[i] = a;
+  return c;
+}
+
+TEST(WhiteBalanceTest, ACastOnAWhiteLabelGoes) {
+  // A white label read bluish (chroma 0.11) beside a red can.
+  const ColorCloud c = twoColourFrame({200, 205, 225}, {200, 40, 40}, 0.2);
+  const ColorCloud w = whiteBalanced(c, 1.5);
+  const auto& white = w.rgb.front();
+  EXPECT_LE(std::max({white[0], white[1], white[2]}) - std::min({white[0], white[1], white[2]}), 3);
+  EXPECT_EQ(colorName(rgbToHsv(w.rgb.back())), "red");
+}
+
+TEST(WhiteBalanceTest, ATintedSurfaceIsNoWhite) {
+  // A blue-grey carpet (chroma 0.23) and a pink box, no white: the frame keeps its colours, and
+  // pink stays pink rather than turning red.
+  const ColorCloud c = twoColourFrame({115, 128, 150}, {240, 115, 165}, 0.7);
+  const ColorCloud w = whiteBalanced(c, 1.5);
+  EXPECT_EQ(w.rgb, c.rgb);
+  EXPECT_EQ(colorName(rgbToHsv(w.rgb.back())), "pink");
 }
 
 }  // namespace

@@ -39,6 +39,7 @@ struct ShapeScores {
   double sphere = 0.0;          ///< a sphere [-]
   double rectangularity = 1.0;  ///< top face: convex-hull area / rectangle area [-]
   double lying_cylinder = 0.0;  ///< a circle across the footprint's long side [-]
+  double handle = 0.0;          ///< standing cylinder: share of points on a handle off its side [-]
 };
 
 /// The fitted box, its shape and how it was found.

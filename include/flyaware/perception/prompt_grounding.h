@@ -20,6 +20,9 @@ struct CategoryExpectation {
   double max_extent_m = 0.0;        ///< ... upper end [m]
   /// Typical elongation, largest over middle dimension (a bottle 2.4-6, a cup 1-1.8; 0: any)
   double min_elongation = 0.0, max_elongation = 0.0;
+  /// How a handle on its side speaks for the noun: +1 it has one (a mug), -1 it has none (a can,
+  /// a bottle), 0 either.
+  int handle = 0;
 };
 
 /// The category a noun names (singular or plural), if the table knows it.
@@ -60,6 +63,7 @@ struct GroundingCandidate {
   int points = 1;                                      ///< how many points support it
   ColorShares color_shares;                            ///< all its points (empty: color_name alone)
   ColorShares top_color_shares;  ///< the points of its top part (empty: color_shares)
+  double handle_share = 0.0;     ///< share of its points on a handle off its side (BoxFit)
 };
 
 /// "red cylinder", "brown box", ...

@@ -113,6 +113,10 @@ Segmentation segmentWithMasks(const ColorCloud& cloud, const SegmentationParams&
                               const std::optional<Eigen::Vector3d>& up_camera,
                               const std::vector<std::vector<std::uint8_t>>& masks);
 
+/// The frame white-balanced on its brightest near-neutral pixels (a white label, a wall), each
+/// channel's gain within [1 / max_gain, max_gain]; unchanged when it shows too little white.
+ColorCloud whiteBalanced(const ColorCloud& cloud, double max_gain);
+
 /// The robust colour of a set of points: circular-mean hue of the saturated points, median
 /// saturation and value.
 HsvColor robustColor(const ColorCloud& cloud, const std::vector<int>& indices);

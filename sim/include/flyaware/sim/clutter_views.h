@@ -26,7 +26,11 @@ struct ClutterObject {
   double yaw_rad = 0.0;
   bool lying = false;     ///< a cylinder on its side
   bool on_other = false;  ///< stands on another object
+  int visible_px = 0;     ///< its pixels in the frame, not hidden by another object
 };
+
+/// Pixels of an object in view below which no prompt names it (a tenth of a can at 2 m).
+constexpr int kMinVisiblePx = 150;
 
 /// A rendered clutter view.
 struct ClutterView {
@@ -44,7 +48,8 @@ const std::vector<std::string>& clutterSceneTypes();
 Result<ClutterView> renderClutterView(std::uint64_t seed);
 
 /// A prompt naming object `target` by its attributes (colours, noun, and a size or position word
-/// when another object shares them), or empty when no such prompt is unambiguous.
+/// when another object shares them), or empty when no such prompt is unambiguous or the object
+/// shows fewer than kMinVisiblePx pixels.
 std::string clutterPrompt(const ClutterView& view, int target);
 
 }  // namespace flyaware::sim
