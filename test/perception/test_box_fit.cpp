@@ -92,10 +92,13 @@ TEST(BoxFitTest, ALyingCylinderIsALyingCylinderOfItsSize) {
 
 TEST(BoxFitTest, ALowFlatBoxIsNoLyingCylinder) {
   // Longer than high and about as wide as high: the section a lying can would show.
-  for (const Eigen::Vector3d size :
-       {Eigen::Vector3d(0.18, 0.065, 0.048), Eigen::Vector3d(0.17, 0.065, 0.08)}) {
+  // A box lying flat (a cereal box on its face), and one seen corner-on.
+  for (const auto& [size, yaw] : {std::pair{Eigen::Vector3d(0.18, 0.065, 0.048), 0.3},
+                                  std::pair{Eigen::Vector3d(0.17, 0.065, 0.08), 0.3},
+                                  std::pair{Eigen::Vector3d(0.30, 0.20, 0.06), 0.3},
+                                  std::pair{Eigen::Vector3d(0.16, 0.07, 0.06), M_PI / 4.0}}) {
     Scene s;
-    s.boxes.push_back({Eigen::Vector3d(0.0, 0.0, 0.5 * size.z()), size, 0.3, {40, 160, 60}});
+    s.boxes.push_back({Eigen::Vector3d(0.0, 0.0, 0.5 * size.z()), size, yaw, {40, 160, 60}});
     Result<BoxFit> fit = fitOnly(s, Eigen::Vector3d(0, 0, 0.03), 1.0, 40.0, 32);
     ASSERT_TRUE(fit.ok()) << fit.error().message;
     EXPECT_EQ(fit->shape, ShapeClass::kBox) << size.transpose();
