@@ -21,7 +21,7 @@ find_package(mujoco REQUIRED)
 # resolve in a CXX-only project); we need a few PCL libraries and no VTK, so find them directly.
 find_path(PCL_INCLUDE_DIR pcl/point_types.h PATH_SUFFIXES pcl-1.13 pcl-1.12 pcl-1.11 REQUIRED)
 set(PCL_LIBRARIES)
-foreach(c common io search kdtree sample_consensus segmentation)
+foreach(c common io search kdtree octree sample_consensus segmentation)
   find_library(PCL_${c}_LIBRARY pcl_${c} REQUIRED)
   list(APPEND PCL_LIBRARIES ${PCL_${c}_LIBRARY})
 endforeach()

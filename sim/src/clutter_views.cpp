@@ -207,9 +207,9 @@ Result<ClutterView> renderClutterView(std::uint64_t seed) {
       geoms.push_back({b.n - 1, b.n});
     }
   }
-  // The camera: 0.6-2 m from a point of the table, 20-60 deg down, from the table's near side.
+  // The camera: 0.5-3 m from a point of the table, 20-60 deg down, from the table's near side.
   const Eigen::Vector3d target(uniform(rng, -0.1, 0.1), uniform(rng, -0.08, 0.08), kTableTopZ);
-  const double dist = uniform(rng, 0.6, 2.0), pitch = uniform(rng, 20.0, 60.0) * M_PI / 180.0;
+  const double dist = uniform(rng, 0.5, 3.0), pitch = uniform(rng, 20.0, 60.0) * M_PI / 180.0;
   const double yaw = uniform(rng, -0.35, 0.35);
   const Eigen::Vector3d f(std::cos(pitch) * std::cos(yaw), std::cos(pitch) * std::sin(yaw),
                           -std::sin(pitch));  // forward
@@ -371,6 +371,28 @@ std::string clutterPrompt(const ClutterView& view, int target) {
   const double xt = (T_oc * t.center_world_m).x(), xo = (T_oc * o.center_world_m).x();
   if (std::fabs(xt - xo) > 0.1)
     return base + (xt < xo ? " on the left" : " on the right");
+  // In front or behind: the distance from the camera.
+  const double dt = (T_oc * t.center_world_m).norm(), d_o = (T_oc * o.center_world_m).norm();
+  if (std::fabs(dt - d_o) > 0.15)
+    return base + (dt < d_o ? " in front" : " behind");
+  // Next to another object, one that its colour and noun name alone, touching the target
+  // (within 3 cm) and far from the other one (20 cm).
+  auto gap = [](const ClutterObject& a, const ClutterObject& b) {
+    return (a.center_world_m.head<2>() - b.center_world_m.head<2>()).norm() - footRadius(a) -
+           footRadius(b);
+  };
+  for (int j = 0; j < static_cast<int>(view.objects.size()); ++j) {
+    const ClutterObject& r = view.objects[j];
+    if (j == target || j == alike[0] || r.visible_px < kMinVisiblePx || gap(t, r) > 0.03 ||
+        gap(o, r) < 0.2)
+      continue;
+    bool unique = true;
+    for (int k = 0; k < static_cast<int>(view.objects.size()); ++k)
+      unique = unique && (k == j || view.objects[k].noun != r.noun ||
+                          view.objects[k].colors[0] != r.colors[0]);
+    if (unique)
+      return base + " next to the " + r.colors[0] + " " + r.noun;
+  }
   return "";
 }
 

@@ -65,6 +65,12 @@ Result<PresenseParams> loadPresenseParams(const std::string& path) {
   f.number("segmentation.cluster_tolerance_m", false, &s.cluster_tolerance_m);
   integer("segmentation.min_cluster_points", &s.min_cluster_points);
   f.number("segmentation.max_object_extent_m", false, &s.max_object_extent_m);
+  bool lccp = s.lccp;
+  f.boolean("segmentation.lccp", false, &lccp);
+  s.lccp = lccp;
+  f.number("segmentation.lccp_voxel_m", false, &s.lccp_voxel_m);
+  f.number("segmentation.lccp_seed_m", false, &s.lccp_seed_m);
+  f.number("segmentation.lccp_concavity_deg", false, &s.lccp_concavity_deg);
   f.boolean("segmentation.split_by_color", false, &split);
   s.split_by_color = split;
   f.number("segmentation.color_split_min_share", false, &s.color_split_min_share);

@@ -7,7 +7,9 @@
 #include <pcl/point_types.h>
 #include <pcl/sample_consensus/method_types.h>
 #include <pcl/sample_consensus/model_types.h>
+#include <pcl/segmentation/lccp_segmentation.h>
 #include <pcl/segmentation/sac_segmentation.h>
+#include <pcl/segmentation/supervoxel_clustering.h>
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
@@ -47,6 +49,13 @@ std::string SegmentationParams::validate() const {
     return "min_cluster_points must be >= 3";
   if (!positive(max_object_extent_m))
     return "max_object_extent_m must be positive";
+  if (!(std::isfinite(lccp_voxel_m) && lccp_voxel_m >= 0.002 && lccp_voxel_m <= 0.05))
+    return "lccp_voxel_m must be in [0.002, 0.05]";
+  if (!(std::isfinite(lccp_seed_m) && lccp_seed_m > lccp_voxel_m && lccp_seed_m <= 0.2))
+    return "lccp_seed_m must be in (lccp_voxel_m, 0.2]";
+  if (!(std::isfinite(lccp_concavity_deg) && lccp_concavity_deg >= 0.0 &&
+        lccp_concavity_deg <= 90.0))
+    return "lccp_concavity_deg must be in [0, 90]";
   if (!(color_split_min_share > 0.0 && color_split_min_share < 0.5))
     return "color_split_min_share must be in (0, 0.5)";
   if (!(support_cell_m >= 0.005 && support_cell_m <= 0.1))
@@ -940,6 +949,65 @@ void standOnOthers(const std::vector<Eigen::Vector3f>& pts, const SupportPlane& 
 
 namespace {
 
+// Supervoxels over the candidate points (label >= 0), joined by LCCP across convex edges (Stein
+// et al., "Object partitioning using local convexity", CVPR 2014): one part per object.
+std::vector<std::vector<int>> lccpComponents(const ColorCloud& cloud,
+                                             const std::vector<Eigen::Vector3f>& pts,
+                                             const std::vector<int>& label,
+                                             const SegmentationParams& p) {
+  using Point = pcl::PointXYZRGBA;
+  pcl::PointCloud<Point>::Ptr in(new pcl::PointCloud<Point>);
+  std::vector<int> index;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    if (label[i] < 0 || !pts[i].allFinite())
+      continue;
+    Point q;
+    q.x = pts[i].x();
+    q.y = pts[i].y();
+    q.z = pts[i].z();
+    q.r = cloud.rgb[i][0];
+    q.g = cloud.rgb[i][1];
+    q.b = cloud.rgb[i][2];
+    q.a = 255;
+    in->push_back(q);
+    index.push_back(static_cast<int>(i));
+  }
+  if (static_cast<int>(in->size()) < p.min_cluster_points)
+    return {};
+  pcl::SupervoxelClustering<Point> super(static_cast<float>(p.lccp_voxel_m),
+                                         static_cast<float>(p.lccp_seed_m));
+  super.setUseSingleCameraTransform(false);
+  super.setInputCloud(in);
+  super.setColorImportance(0.5f);
+  super.setSpatialImportance(1.0f);
+  super.setNormalImportance(4.0f);
+  std::map<std::uint32_t, pcl::Supervoxel<Point>::Ptr> voxels;
+  super.extract(voxels);
+  if (voxels.empty())
+    return {};
+  std::multimap<std::uint32_t, std::uint32_t> adjacency;
+  super.getSupervoxelAdjacency(adjacency);
+  pcl::LCCPSegmentation<Point> lccp;
+  lccp.setConcavityToleranceThreshold(static_cast<float>(p.lccp_concavity_deg));
+  lccp.setSanityCheck(true);
+  lccp.setSmoothnessCheck(true, static_cast<float>(p.lccp_voxel_m),
+                          static_cast<float>(p.lccp_seed_m), 0.1f);
+  lccp.setKFactor(0);
+  lccp.setInputSupervoxels(voxels, adjacency);
+  lccp.setMinSegmentSize(3);
+  lccp.segment();
+  pcl::PointCloud<pcl::PointXYZL>::Ptr labeled = super.getLabeledCloud();
+  lccp.relabelCloud(*labeled);
+  std::map<std::uint32_t, std::vector<int>> parts;
+  for (std::size_t k = 0; k < labeled->size() && k < index.size(); ++k)
+    if ((*labeled)[k].label != 0)
+      parts[(*labeled)[k].label].push_back(index[k]);
+  std::vector<std::vector<int>> out;
+  for (auto& [l, v] : parts)
+    out.push_back(std::move(v));
+  return out;
+}
+
 Segmentation segmentImpl(const ColorCloud& raw, const SegmentationParams& p,
                          const std::optional<Eigen::Vector3d>& up,
                          const std::vector<std::vector<std::uint8_t>>* masks) {
@@ -1088,7 +1156,9 @@ Segmentation segmentImpl(const ColorCloud& raw, const SegmentationParams& p,
         z[i] = cloud.xyz[i].z();
       edge = occlusionEdges(z, cloud.width, cloud.height, p);
     }
-    if (edge.empty()) {
+    if (p.lccp) {
+      comps = lccpComponents(cloud, pts, label, p);
+    } else if (edge.empty()) {
       comps = euclideanComponents(pts, label, p);
     } else {
       std::vector<int> inner(label);

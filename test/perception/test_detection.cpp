@@ -124,6 +124,9 @@ TEST(BadInputTest, MalformedCloudAndParameters) {
   SegmentationParams bad;
   bad.cluster_tolerance_m = std::nan("");
   EXPECT_FALSE(bad.validate().empty());
+  SegmentationParams seeds;
+  seeds.lccp_seed_m = seeds.lccp_voxel_m;  // seeds no larger than the voxels
+  EXPECT_NE(seeds.validate().find("lccp_seed_m"), std::string::npos) << seeds.validate();
   std::vector<std::uint8_t> rgb(12, 0);
   std::vector<std::uint16_t> depth(3, 1000);  // too few
   EXPECT_FALSE(cloudFromRgbd(2, 2, rgb, depth, 0.001, PinholeIntrinsics{500, 500, 1, 1}).ok());

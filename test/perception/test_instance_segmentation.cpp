@@ -88,6 +88,25 @@ TEST(InstanceSegmentationTest, TouchingObjectsOfThreeColoursComeApart) {
   EXPECT_EQ(can.fit.shape, ShapeClass::kCylinder);
 }
 
+TEST(InstanceSegmentationTest, SupervoxelsAndLccpAlsoSplitTouchingObjects) {
+  // The alternative backend (segmentation.lccp): convex patches joined across convex edges.
+  Scene s;
+  s.boxes.push_back(
+      {Eigen::Vector3d(-0.06, 0.0, 0.05), Eigen::Vector3d(0.10, 0.10, 0.10), 0.0, {210, 30, 30}});
+  s.cylinders.push_back({Eigen::Vector2d(0.045, 0.0), 0.045, 0.13, {40, 60, 200}});
+  const test::SceneCamera cam = test::lookAt(Eigen::Vector3d(0, 0, 0.05), 0.9, 40.0);
+  const ColorCloud cloud = test::render(s, cam, 0.0025, 25);
+  PresenseParams p = defaults();
+  p.segmentation.lccp = true;
+  p.segmentation.split_by_color = false;  // the split by convexity alone
+  const Segmentation seg = segmentTabletop(cloud, p.segmentation, cam.up());
+  ASSERT_EQ(seg.segments.size(), 2u) << seg.reason;
+  const Detection can = detectObject(cloud, "the blue can", p, cam.up());
+  ASSERT_TRUE(can.found) << can.reason;
+  EXPECT_EQ(can.fit.shape, ShapeClass::kCylinder);
+  EXPECT_NEAR(can.fit.box.size_m.z(), 0.13, 0.01);
+}
+
 TEST(InstanceSegmentationTest, AMugsHandleStaysWithTheMug) {
   Scene s;
   s.cylinders.push_back({Eigen::Vector2d(0.0, 0.0), 0.04, 0.10, {40, 160, 60}});

@@ -22,19 +22,25 @@ struct SegmentationParams {
                                         ///< both this fraction of z away, is a flying pixel [-]
   /// A depth slope steeper than this share of z per pixel is an occlusion edge (0: off) [-]
   double edge_slope_per_px = 0.02;
-  int smoothing_radius_px = 2;         ///< edge-aware mean filter of the depth (0 = off) [px]
-  double plane_distance_m = 0.012;     ///< RANSAC inlier distance, at least [m]
-  double plane_noise_sigmas = 3.0;     ///< ... and this many sigma(z) in the refinement [-]
-  int plane_max_iterations = 300;      ///< RANSAC iterations per plane
-  int max_planes = 3;                  ///< horizontal planes extracted (table, floor, shelf)
-  double min_plane_fraction = 0.05;    ///< a plane holds at least this share of valid points [-]
-  double gravity_eps_deg = 15.0;       ///< plane normal within this of gravity, when known [deg]
-  int plane_subsample_px = 3;          ///< RANSAC on every n-th row and column [px]
-  double min_height_m = 0.008;         ///< objects start this far above their plane, at least [m]
-  double height_noise_sigmas = 2.5;    ///< ... and this many (smoothed) height sigmas [-]
-  double cluster_tolerance_m = 0.02;   ///< neighbour distance within one object [m]
-  int min_cluster_points = 40;         ///< smaller clusters are noise [points]
-  double max_object_extent_m = 0.6;    ///< larger clusters are furniture, not objects [m]
+  int smoothing_radius_px = 2;        ///< edge-aware mean filter of the depth (0 = off) [px]
+  double plane_distance_m = 0.012;    ///< RANSAC inlier distance, at least [m]
+  double plane_noise_sigmas = 3.0;    ///< ... and this many sigma(z) in the refinement [-]
+  int plane_max_iterations = 300;     ///< RANSAC iterations per plane
+  int max_planes = 3;                 ///< horizontal planes extracted (table, floor, shelf)
+  double min_plane_fraction = 0.05;   ///< a plane holds at least this share of valid points [-]
+  double gravity_eps_deg = 15.0;      ///< plane normal within this of gravity, when known [deg]
+  int plane_subsample_px = 3;         ///< RANSAC on every n-th row and column [px]
+  double min_height_m = 0.008;        ///< objects start this far above their plane, at least [m]
+  double height_noise_sigmas = 2.5;   ///< ... and this many (smoothed) height sigmas [-]
+  double cluster_tolerance_m = 0.02;  ///< neighbour distance within one object [m]
+  int min_cluster_points = 40;        ///< smaller clusters are noise [points]
+  double max_object_extent_m = 0.6;   ///< larger clusters are furniture, not objects [m]
+  /// Supervoxels + LCCP (locally convex connected patches, pcl::LCCPSegmentation) instead of
+  /// Euclidean clusters [-]
+  bool lccp = false;
+  double lccp_voxel_m = 0.008;         ///< supervoxel voxel resolution [m]
+  double lccp_seed_m = 0.03;           ///< supervoxel seed resolution [m]
+  double lccp_concavity_deg = 10.0;    ///< a concave edge up to this joins patches [deg]
   bool split_by_color = true;          ///< split a cluster of two distinct colours [-]
   double color_split_min_share = 0.2;  ///< each colour holds at least this share [-]
   double support_cell_m = 0.02;        ///< grid cell of a plane's connected inlier region [m]

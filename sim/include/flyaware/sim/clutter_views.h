@@ -1,7 +1,7 @@
 // Rendered views of cluttered tabletops for the pre-sensing benchmark (flyaware_presense_eval
 // --scenes clutter): 4-10 objects on a speckled table over a carpet, touching, stacked, lying,
 // mugs with handles, two- and three-colour labels, distractors of the target's colour, under
-// varied light, seen from the mission's pre-sensing poses (0.6-2 m, 20-60 deg down) with D435i
+// varied light, seen from the mission's pre-sensing poses (0.5-3 m, 20-60 deg down) with D435i
 // artefacts (depth noise growing with z^2, holes on dark surfaces, flying pixels at edges).
 #pragma once
 
@@ -47,8 +47,9 @@ const std::vector<std::string>& clutterSceneTypes();
 /// Renders the clutter view of `seed` (its scene type is clutterSceneTypes()[seed % 5]).
 Result<ClutterView> renderClutterView(std::uint64_t seed);
 
-/// A prompt naming object `target` by its attributes (colours, noun, and a size or position word
-/// when another object shares them), or empty when no such prompt is unambiguous or the object
+/// A prompt naming object `target` by its attributes (colours, noun, and when another object
+/// shares them a size word, a position in the image, "in front" or "behind", or "next to" a third
+/// object), or empty when no such prompt is unambiguous or the object
 /// shows fewer than kMinVisiblePx pixels.
 std::string clutterPrompt(const ClutterView& view, int target);
 
