@@ -94,6 +94,14 @@ echo "== pre-sensing on the real RealSense frames of ../shared/data/real_rgbd ==
 /usr/bin/python3 -c "import json; d=json.load(open('$results/real_frames.json')); print('%d of %d prompts grounded, latency median %.0f ms' % (d['grounded'], d['cases'], d['latency_ms_median']))"
 
 echo
+echo "== the same with supervoxels + LCCP instead of Euclidean clusters (segmentation.lccp) =="
+sed 's/^  lccp: false/  lccp: true /' "$here/config/presensing.yaml" > "$results/presensing_lccp.yaml"
+"$build/devel/lib/flyaware/flyaware_presense_eval" --scenes clutter --views 300 --seed 1 \
+  --config "$results/presensing_lccp.yaml" > "$results/presense_clutter_lccp.json"
+/usr/bin/python3 "$here/scripts/real_frames_eval.py" --config "$results/presensing_lccp.yaml" > "$results/real_frames_lccp.json"
+/usr/bin/python3 -c "import json; c=json.load(open('$results/presense_clutter_lccp.json')); r=json.load(open('$results/real_frames_lccp.json')); print('renders: grounding %.1f %%, size %.1f %%; real: %d of %d grounded' % (100*c['grounding_accuracy'], 100*c['size_accuracy'], r['grounded'], r['cases']))"
+
+echo
 echo "== pre-sensing accuracy on simulator renders (8 objects x 0.5-3 m x 3 yaws, noise on) =="
 "$build/devel/lib/flyaware/flyaware_presense_eval" --seed 1 > "$results/presense_eval.json"
 /usr/bin/python3 -c "import json; d=json.load(open('$results/presense_eval.json')); print('size accuracy %.1f %% (paper 90.6 %%), shape %.1f %%, found %.1f %%, mass |error| median %.1f %%, latency median %.0f ms' % (100*d['size_accuracy'], 100*d['shape_accuracy'], 100*d['found_rate'], 100*d['mass_error_median'], d['latency_ms_median']))"

@@ -51,7 +51,8 @@ MARKS = ((OPTIONS_ON_SINCE, FLIGHT_RESULTS, "without the tracking options"),
 
 
 # The sections of RESULTS.md in order, and the names (prefixes) of the files each is made from.
-SECTIONS = (("## Pre-sensing", ("presense_eval.", "perception_bench.", "real_frames.", "presense_clutter.")),
+SECTIONS = (("## Pre-sensing", ("presense_eval.", "perception_bench.", "real_frames.", "presense_clutter.",
+                                "presense_clutter_lccp.", "real_frames_lccp.")),
             ("## Physical prior", ("prior_products.",)),
             ("## Table III:", ("inertia.", "inertia_", "adaptation.")),
             ("## Rate-loop", ("margins.", "sysid.")),
@@ -445,6 +446,18 @@ def presensing_section(out, results):
             out.append("| %s | %d | %.1f %% | %.1f %% | %.1f %% |" % (k, t["targets"], 100 * t["grounding_accuracy"],
                                                                   100 * t["size_accuracy"], 100 * t["shape_accuracy"]))
         out.append("\nLatency median %.0f ms per target (issue targets: grounding 95 %%, size 93 %%).\n" % pc["latency_ms_median"])
+        pl, rl = load(results, "presense_clutter_lccp.json"), load(results, "real_frames_lccp.json")
+        if pl and rl:
+            out.append("Instance segmentation, picked by measurement (`segmentation.lccp`):\n")
+            out.append("| backend | renders: grounding | renders: size | renders: latency median | real frames grounded |")
+            out.append("|---|---:|---:|---:|---:|")
+            rf0 = load(results, "real_frames.json")
+            for name, c, r in (("Euclidean clusters + colour split (default)", pc, rf0),
+                               ("supervoxels + LCCP", pl, rl)):
+                out.append("| %s | %.1f %% | %.1f %% | %.0f ms | %s |" % (
+                    name, 100 * c["grounding_accuracy"], 100 * c["size_accuracy"], c["latency_ms_median"],
+                    "%d of %d" % (r["grounded"], r["cases"]) if r else "-"))
+            out.append("")
     rf = load(results, "real_frames.json")
     if rf:
         out.append("Real RealSense frames (`../shared/data/real_rgbd`, 5 cluttered tabletops, no gravity "

@@ -1,9 +1,10 @@
 #!/usr/bin/python3
-"""real_frames_eval.py [SHARED_DATA_DIR]: pre-sensing on the real RealSense frames of
+"""real_frames_eval.py [SHARED_DATA_DIR] [--config FILE]: pre-sensing on the real RealSense frames of
 SHARED_DATA_DIR/real_rgbd (default ../shared/data) through `scripts/flyaware presense`, one JSON
 object on stdout: per prompt whether the estimated box's centre projects into the annotated pixel
 box, its size, shape, mass and latency; `grounded` of `cases`, the share of grounded boxes with an
-everyday object's size (1.5-45 cm in every dimension) and the median latency."""
+everyday object's size (1.5-45 cm in every dimension) and the median latency. --config: a
+presensing.yaml other than config/presensing.yaml."""
 import json
 import os
 import statistics
@@ -15,7 +16,13 @@ ROOT = os.path.dirname(HERE)
 
 
 def main():
-    data = sys.argv[1] if len(sys.argv) > 1 else os.path.join(ROOT, "..", "shared", "data")
+    args = sys.argv[1:]
+    config = []
+    if "--config" in args:
+        k = args.index("--config")
+        config = ["--config", args[k + 1]]
+        del args[k:k + 2]
+    data = args[0] if args else os.path.join(ROOT, "..", "shared", "data")
     d = os.path.join(data, "real_rgbd")
     spec = json.load(open(os.path.join(d, "prompts.json")))
     k = spec["intrinsics"]
@@ -25,7 +32,7 @@ def main():
         f = os.path.join(d, c["frame"])
         p = subprocess.run([os.path.join(HERE, "flyaware"), "presense", "--color", f + "-color.png",
                             "--depth", f + "-depth.png", "--intrinsics", intr,
-                            "--depth-scale", str(spec["depth_unit_m"]), "--prompt", c["prompt"]],
+                            "--depth-scale", str(spec["depth_unit_m"]), "--prompt", c["prompt"]] + config,
                            capture_output=True, text=True, timeout=120)
         rec = {"frame": c["frame"], "prompt": c["prompt"], "found": False, "grounded": False}
         try:
