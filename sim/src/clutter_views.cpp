@@ -344,6 +344,20 @@ Result<ClutterView> renderClutterView(std::uint64_t seed) {
   return view;
 }
 
+namespace {
+
+// The other objects of object i's noun and main colour.
+std::vector<int> alikeOf(const ClutterView& view, int i) {
+  std::vector<int> out;
+  for (int j = 0; j < static_cast<int>(view.objects.size()); ++j)
+    if (j != i && view.objects[j].noun == view.objects[i].noun &&
+        view.objects[j].colors[0] == view.objects[i].colors[0])
+      out.push_back(j);
+  return out;
+}
+
+}  // namespace
+
 std::string clutterPrompt(const ClutterView& view, int target) {
   const ClutterObject& t = view.objects.at(target);
   if (t.visible_px < kMinVisiblePx)
@@ -351,10 +365,7 @@ std::string clutterPrompt(const ClutterView& view, int target) {
   std::string colours = t.colors[0];
   if (t.colors.size() > 1)
     colours += " and " + t.colors[1];
-  std::vector<int> alike;  // others of its noun and main colour
-  for (int j = 0; j < static_cast<int>(view.objects.size()); ++j)
-    if (j != target && view.objects[j].noun == t.noun && view.objects[j].colors[0] == t.colors[0])
-      alike.push_back(j);
+  const std::vector<int> alike = alikeOf(view, target);
   const std::string base = "the " + colours + " " + t.noun;
   if (alike.empty())
     return base;
@@ -386,11 +397,7 @@ std::string clutterPrompt(const ClutterView& view, int target) {
     if (j == target || j == alike[0] || r.visible_px < kMinVisiblePx || gap(t, r) > 0.03 ||
         gap(o, r) < 0.2)
       continue;
-    bool unique = true;
-    for (int k = 0; k < static_cast<int>(view.objects.size()); ++k)
-      unique = unique && (k == j || view.objects[k].noun != r.noun ||
-                          view.objects[k].colors[0] != r.colors[0]);
-    if (unique)
+    if (alikeOf(view, j).empty())
       return base + " next to the " + r.colors[0] + " " + r.noun;
   }
   return "";

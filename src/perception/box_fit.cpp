@@ -384,12 +384,14 @@ Result<BoxFit> fitBox(const ColorCloud& cloud, const Segmentation& seg, int inde
     const double lying = consensusFraction(section, pcl::SACMODEL_CIRCLE2D, thr, 0.3 * height,
                                            0.7 * height, &arc, &inl);
     fit.scores.lying_cylinder = lying;
-    std::pair<double, double> res{0.0, 0.0};
-    if (arc.values.size() == 3)
-      res = sectionResiduals(*section, height, arc.values, 3.0 * thr);
-    if (arc.values.size() == 3 && lying > 0.4 &&
-        std::fabs(arc.values[1] - arc.values[2]) < 0.25 * arc.values[2] &&
-        std::fabs(2.0 * arc.values[2] - height) < 0.25 * height && res.second < 0.8 * res.first) {
+    bool lies = arc.values.size() == 3 && lying > 0.4 &&
+                std::fabs(arc.values[1] - arc.values[2]) < 0.25 * arc.values[2] &&
+                std::fabs(2.0 * arc.values[2] - height) < 0.25 * height;
+    if (lies) {  // the arc rests on the support: is it nearer the section than a box is?
+      const auto [box, circle] = sectionResiduals(*section, height, arc.values, 3.0 * thr);
+      lies = circle < 0.8 * box;
+    }
+    if (lies) {
       fit.shape = ShapeClass::kCylinder;
       fit.lying = true;
       fit.cylinder_radius_m = arc.values[2];
