@@ -209,7 +209,8 @@ if(CATKIN_ENABLE_TESTING)
       attitude_controller position_controller mixer rate_augmentation robustness
       external_force_observer grasp_detector mass_observer thrust_calibrator control_yaml
       hover_thrust_estimator post_grasp_estimator
-      grasp_mission onboard_yaml rate_loop sensor_failsafe low_pass_2p speed_governor thrust_loss)
+      grasp_mission onboard_yaml rate_loop sensor_failsafe low_pass_2p speed_governor thrust_loss
+      deadline_call)
     catkin_add_gtest(test_${name} test/core/test_${name}.cpp)
     target_link_libraries(test_${name} flyaware_config gtest_main)
     target_compile_definitions(test_${name} PRIVATE

@@ -17,14 +17,13 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <future>
-#include <list>
 #include <mutex>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "flyaware/Presense.h"
+#include "flyaware/core/deadline_call.h"
 #include "flyaware/perception/mask_client.h"
 #include "flyaware/ros/log_throttle.h"
 #include "flyaware/ros/node_nodelet.h"
@@ -156,37 +155,30 @@ class PresensingNode {
   PhysicalPrior prior(const PriorQuery& q, std::string* note) {
     std::optional<Result<PhysicalPrior>> remote;
     if (ros::service::exists(prior_service_, false)) {
-      std::lock_guard<std::mutex> lock(prior_mutex_);
-      prior_calls_.remove_if([](const std::future<std::optional<EstimatePhysicalPrior>>& f) {
-        return f.wait_for(std::chrono::seconds(0)) == std::future_status::ready;
-      });
       EstimatePhysicalPrior srv;
       srv.request = toPriorRequest(q);
       const std::string name = prior_service_;
-      std::future<std::optional<EstimatePhysicalPrior>> call =
-          std::async(std::launch::async, [name, srv]() mutable {
+      const std::optional<std::optional<EstimatePhysicalPrior>> r = prior_calls_.call(
+          [name, srv]() mutable {
             return ros::service::call(name, srv) ? std::optional(srv) : std::nullopt;
-          });
-      if (call.wait_for(std::chrono::duration<double>(prior_timeout_s_)) !=
-          std::future_status::ready) {
+          },
+          prior_timeout_s_);
+      if (!r)
         remote = makeError(ErrorCode::kInvalidArgument,
                            "did not answer within " + std::to_string(prior_timeout_s_) + " s");
-        prior_calls_.push_back(std::move(call));
-      } else if (const std::optional<EstimatePhysicalPrior> r = call.get();
-                 r && r->response.success) {
-        remote = fromPriorResponse(r->response);
-      } else {
+      else if (*r && (*r)->response.success)
+        remote = fromPriorResponse((*r)->response);
+      else
         remote = makeError(ErrorCode::kInvalidArgument,
-                           r ? r->response.message : std::string("the call failed"));
-      }
+                           *r ? (*r)->response.message : std::string("the call failed"));
     }
     std::string why;
     PhysicalPrior p = perception::choosePrior(remote, local_, q, &why);
-    if (!why.empty())
+    if (!why.empty()) {
       *note = prior_service_ + " " + why;
-    if (!why.empty())
       ROS_WARN("presensing: %s %s; using the local knowledge base", prior_service_.c_str(),
                why.c_str());
+    }
     return p;
   }
 
@@ -264,8 +256,7 @@ class PresensingNode {
   std::optional<Eigen::Isometry3d> last_T_wc_;  // world <- camera of the last found estimate
   std::string prior_service_ = "estimate_physical_prior";
   double prior_timeout_s_ = 5.0;
-  std::mutex prior_mutex_;
-  std::list<std::future<std::optional<EstimatePhysicalPrior>>> prior_calls_;
+  DeadlineCalls<std::optional<EstimatePhysicalPrior>> prior_calls_;
   std::string auto_prompt_;
   std::atomic<bool> auto_done_{false};
   double depth_scale_ = 0.001;
