@@ -28,6 +28,7 @@ endforeach()
 find_path(FLANN_INCLUDE_DIR flann/flann.hpp REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(CURL REQUIRED)
+find_package(Threads REQUIRED)
 
 add_message_files(DIRECTORY msg)
 add_service_files(DIRECTORY srv)
@@ -88,7 +89,8 @@ target_include_directories(flyaware_perception PRIVATE src/config)
 target_include_directories(flyaware_perception SYSTEM PRIVATE ${PCL_INCLUDE_DIR} ${FLANN_INCLUDE_DIR}
   ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(flyaware_perception PUBLIC flyaware_config
-  PRIVATE ${PCL_LIBRARIES} ${OpenCV_LIBS} CURL::libcurl nlohmann_json::nlohmann_json yaml-cpp)
+  PRIVATE ${PCL_LIBRARIES} ${OpenCV_LIBS} CURL::libcurl nlohmann_json::nlohmann_json yaml-cpp
+  Threads::Threads)
 
 # --- Simulator core: ROS-free MuJoCo 2.2 (headless EGL rendering, OSMesa fallback) --------------
 add_library(flyaware_sim
@@ -210,7 +212,7 @@ if(CATKIN_ENABLE_TESTING)
       external_force_observer grasp_detector mass_observer thrust_calibrator control_yaml
       hover_thrust_estimator post_grasp_estimator
       grasp_mission onboard_yaml rate_loop sensor_failsafe low_pass_2p speed_governor thrust_loss
-      deadline_call)
+      deadline_call parallel_for)
     catkin_add_gtest(test_${name} test/core/test_${name}.cpp)
     target_link_libraries(test_${name} flyaware_config gtest_main)
     target_compile_definitions(test_${name} PRIVATE
@@ -224,7 +226,6 @@ if(CATKIN_ENABLE_TESTING)
     target_compile_definitions(test_${name} PRIVATE FLYAWARE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
       FLYAWARE_SHARED_DATA_DIR="${FLYAWARE_SHARED_DATA_DIR}")
   endforeach()
-  find_package(Threads REQUIRED)
   target_link_libraries(test_physical_prior Threads::Threads)
   target_link_libraries(test_knowledge_base yaml-cpp)
   target_link_libraries(test_mask_client Threads::Threads)

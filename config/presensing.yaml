@@ -29,6 +29,7 @@ segmentation:
   lccp_seed_m: 0.03             # 10 deg join
   lccp_concavity_deg: 10.0
   split_by_color: true
+  threads: 2                    # the colour split and box fits per cluster on 2 threads
 box:
   extent_percentile: 0.5        # robust extents: 0.5th to 99.5th percentile
   cylinder_max_rectangularity: 0.89

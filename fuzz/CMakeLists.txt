@@ -12,6 +12,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(CURL REQUIRED)
+find_package(Threads REQUIRED)
 find_path(PCL_INCLUDE_DIR pcl/point_types.h PATH_SUFFIXES pcl-1.13 pcl-1.12 pcl-1.11 REQUIRED)
 find_path(FLANN_INCLUDE_DIR flann/flann.hpp REQUIRED)
 set(PCL_LIBRARIES)
@@ -34,7 +35,7 @@ target_include_directories(fuzz_parsers SYSTEM PRIVATE ${PCL_INCLUDE_DIR} ${FLAN
 target_compile_definitions(fuzz_parsers PRIVATE FLYAWARE_SOURCE_DIR="${ROOT}")
 target_compile_options(fuzz_parsers PRIVATE -fsanitize=fuzzer-no-link ${SANITIZE} -g -O1)
 target_link_libraries(fuzz_parsers PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json
-  ${PCL_LIBRARIES} ${OpenCV_LIBS} CURL::libcurl)
+  ${PCL_LIBRARIES} ${OpenCV_LIBS} CURL::libcurl Threads::Threads)
 
 foreach(t platform_yaml control_yaml sim_yaml presensing_yaml knowledge_base description prompt
     vlm_reply mask_reply pcd png cli_args mavlink faults)

@@ -1,5 +1,7 @@
 #include "flyaware/perception/presense.h"
 
+#include "flyaware/core/parallel_for.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -57,6 +59,7 @@ Result<PresenseParams> loadPresenseParams(const std::string& path) {
   f.number("segmentation.plane_noise_sigmas", false, &s.plane_noise_sigmas);
   integer("segmentation.plane_max_iterations", &s.plane_max_iterations);
   integer("segmentation.max_planes", &s.max_planes);
+  integer("segmentation.threads", &s.threads);
   f.number("segmentation.min_plane_fraction", false, &s.min_plane_fraction);
   f.number("segmentation.gravity_eps_deg", false, &s.gravity_eps_deg);
   integer("segmentation.plane_subsample_px", &s.plane_subsample_px);
@@ -210,8 +213,13 @@ Detection detectFull(const ColorCloud& cloud, const std::string& prompt,
   std::vector<BoxFit> fits;
   std::vector<GroundingCandidate> cands;
   std::vector<int> seg_index;
-  for (int k = 0; k < static_cast<int>(seg.segments.size()); ++k) {
-    Result<BoxFit> fit = fitBox(cloud, seg, k, params.box, params.segmentation);
+  const int n_seg = static_cast<int>(seg.segments.size());
+  std::vector<std::optional<Result<BoxFit>>> fitted(n_seg);
+  parallelFor(n_seg, params.segmentation.threads, [&](int k) {
+    fitted[k].emplace(fitBox(cloud, seg, k, params.box, params.segmentation));
+  });
+  for (int k = 0; k < n_seg; ++k) {
+    const Result<BoxFit>& fit = *fitted[k];
     if (!fit)
       continue;
     GroundingCandidate c;

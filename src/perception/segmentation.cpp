@@ -1,6 +1,8 @@
 // Tabletop segmentation (paper Sec. III-A-1, classical default backend).
 #include "flyaware/perception/segmentation.h"
 
+#include "flyaware/core/parallel_for.h"
+
 #include <pcl/ModelCoefficients.h>
 #include <pcl/PointIndices.h>
 #include <pcl/point_cloud.h>
@@ -56,6 +58,8 @@ std::string SegmentationParams::validate() const {
   if (!(std::isfinite(lccp_concavity_deg) && lccp_concavity_deg >= 0.0 &&
         lccp_concavity_deg <= 90.0))
     return "lccp_concavity_deg must be in [0, 90]";
+  if (threads < 1 || threads > 64)
+    return "threads must be in [1, 64]";
   if (!(color_split_min_share > 0.0 && color_split_min_share < 0.5))
     return "color_split_min_share must be in (0, 0.5)";
   if (!(support_cell_m >= 0.005 && support_cell_m <= 0.1))
@@ -375,12 +379,22 @@ std::vector<int> planeRegion(const std::vector<Eigen::Vector3f>& pts, const std:
       best = l;
     }
   std::vector<int> region;
+  // The region's first and last cell of each grid row: their convex hull (and so its minimum-area
+  // rectangle) is the hull of all its cells, from at most two points per row.
   std::vector<cv::Point2f> cells;
-  for (int y = 0; y < gh; ++y)
-    for (int x = 0; x < gw; ++x)
-      if (labels.at<int>(y, x) == best)
-        cells.emplace_back(static_cast<float>(lo.x() + (x - 0.5) * cell),
-                           static_cast<float>(lo.y() + (y - 0.5) * cell));
+  for (int y = 0; y < gh; ++y) {
+    const int* row = labels.ptr<int>(y);
+    int x0 = 0, x1 = gw - 1;
+    while (x0 < gw && row[x0] != best)
+      ++x0;
+    if (x0 == gw)
+      continue;
+    while (row[x1] != best)
+      --x1;
+    for (const int x : {x0, x1})
+      cells.emplace_back(static_cast<float>(lo.x() + (x - 0.5) * cell),
+                         static_cast<float>(lo.y() + (y - 0.5) * cell));
+  }
   for (std::size_t k = 0; k < in.size(); ++k)
     if (labels.at<int>(at[k]) == best)
       region.push_back(in[k]);
@@ -751,12 +765,24 @@ std::vector<std::vector<int>> mergeStacked(std::vector<std::vector<int>> parts,
       a = group[a] = group[group[a]];
     return a;
   };
+  // Each hull's bounding box grown by the margin: a point outside it is farther from the hull.
+  std::vector<cv::Rect2f> grown(m);
+  for (int b = 0; b < m; ++b) {
+    cv::Point2f lo(std::numeric_limits<float>::max(), std::numeric_limits<float>::max());
+    cv::Point2f hi = -lo;
+    for (const cv::Point2f& q : hull[b]) {
+      lo = cv::Point2f(std::min(lo.x, q.x), std::min(lo.y, q.y));
+      hi = cv::Point2f(std::max(hi.x, q.x), std::max(hi.y, q.y));
+    }
+    const float g = static_cast<float>(kStackMargin);
+    grown[b] = cv::Rect2f(cv::Point2f(lo.x - g, lo.y - g), cv::Point2f(hi.x + g, hi.y + g));
+  }
   auto inside = [&](int a, int b) {  // share of a's footprint within b's grown hull
-    if (hull[b].size() < 3)
+    if (hull[b].size() < 3 || (grown[a] & grown[b]).empty())
       return 0.0;
     int in = 0;
     for (const cv::Point2f& q : foot[a])
-      in += cv::pointPolygonTest(hull[b], q, true) > -kStackMargin ? 1 : 0;
+      in += grown[b].contains(q) && cv::pointPolygonTest(hull[b], q, true) > -kStackMargin ? 1 : 0;
     return static_cast<double>(in) / static_cast<double>(foot[a].size());
   };
   // In an organized cloud, one part hidden behind another also lies within its footprint and
@@ -1174,15 +1200,18 @@ Segmentation segmentImpl(const ColorCloud& raw, const SegmentationParams& p,
   }
   // Split clusters of touching objects by colour.
   if (p.split_by_color && !masks) {
+    // Each cluster's parts in its own slot: the order does not depend on the threads.
+    std::vector<std::vector<std::vector<int>>> parts(comps.size());
+    parallelFor(static_cast<int>(comps.size()), p.threads, [&](int k) {
+      if (static_cast<int>(comps[k].size()) < 2 * p.min_cluster_points)
+        parts[k].push_back(std::move(comps[k]));
+      else
+        parts[k] = splitByColor(cloud, pts, comps[k], p);
+    });
     std::vector<std::vector<int>> split;
-    for (std::vector<int>& c : comps) {
-      if (static_cast<int>(c.size()) < 2 * p.min_cluster_points) {
-        split.push_back(std::move(c));
-        continue;
-      }
-      for (std::vector<int>& part : splitByColor(cloud, pts, c, p))
+    for (std::vector<std::vector<int>>& c : parts)
+      for (std::vector<int>& part : c)
         split.push_back(std::move(part));
-    }
     comps = std::move(split);
   }
   {

@@ -88,6 +88,43 @@ TEST(InstanceSegmentationTest, TouchingObjectsOfThreeColoursComeApart) {
   EXPECT_EQ(can.fit.shape, ShapeClass::kCylinder);
 }
 
+TEST(InstanceSegmentationTest, TheThreadCountDoesNotChangeTheResult) {
+  // The colour split and the box fits run per cluster on segmentation.threads threads; each
+  // cluster's result has its own slot, so one thread and four give the same segments and fits.
+  Scene s;
+  s.boxes.push_back(
+      {Eigen::Vector3d(-0.10, 0.0, 0.05), Eigen::Vector3d(0.10, 0.10, 0.10), 0.0, {210, 30, 30}});
+  s.boxes.push_back(
+      {Eigen::Vector3d(0.0, 0.0, 0.04), Eigen::Vector3d(0.10, 0.10, 0.08), 0.0, {230, 200, 30}});
+  s.cylinders.push_back({Eigen::Vector2d(0.095, 0.0), 0.045, 0.13, {40, 60, 200}});
+  s.cylinders.push_back({Eigen::Vector2d(-0.05, 0.20), 0.04, 0.10, {40, 160, 60}});
+  s.boxes.push_back(
+      {Eigen::Vector3d(0.15, 0.2, 0.03), Eigen::Vector3d(0.12, 0.08, 0.06), 0.4, {200, 200, 200}});
+  const test::SceneCamera cam = test::lookAt(Eigen::Vector3d(0, 0.1, 0.05), 1.0, 40.0);
+  const ColorCloud cloud = test::render(s, cam, 0.0025, 29);
+  PresenseParams one = defaults(), four = defaults();
+  one.segmentation.threads = 1;
+  four.segmentation.threads = 4;
+  const Segmentation a = segmentTabletop(cloud, one.segmentation, cam.up());
+  const Segmentation b = segmentTabletop(cloud, four.segmentation, cam.up());
+  ASSERT_GE(a.segments.size(), 4u) << a.reason;
+  ASSERT_EQ(a.segments.size(), b.segments.size());
+  for (std::size_t k = 0; k < a.segments.size(); ++k) {
+    EXPECT_EQ(a.segments[k].indices, b.segments[k].indices) << "segment " << k;
+    EXPECT_EQ(a.segments[k].color_name, b.segments[k].color_name) << "segment " << k;
+  }
+  for (const char* prompt : {"the yellow box", "the blue can", "the green can", "the white box"}) {
+    const Detection x = detectObject(cloud, prompt, one, cam.up());
+    const Detection y = detectObject(cloud, prompt, four, cam.up());
+    ASSERT_TRUE(x.found) << prompt << ": " << x.reason;
+    ASSERT_EQ(x.found, y.found) << prompt;
+    EXPECT_EQ(x.label, y.label) << prompt;
+    EXPECT_EQ(x.fit.box.size_m, y.fit.box.size_m) << prompt;
+    EXPECT_EQ(x.fit.box.center_m, y.fit.box.center_m) << prompt;
+    EXPECT_EQ(x.candidates, y.candidates) << prompt;
+  }
+}
+
 TEST(InstanceSegmentationTest, SupervoxelsAndLccpAlsoSplitTouchingObjects) {
   // The alternative backend (segmentation.lccp): convex patches joined across convex edges.
   Scene s;

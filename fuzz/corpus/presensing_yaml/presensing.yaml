@@ -24,7 +24,12 @@ segmentation:
   min_height_m: 0.008
   cluster_tolerance_m: 0.02
   min_cluster_points: 40
+  lccp: false                   # supervoxels + LCCP instead of Euclidean clusters (RESULTS.md
+  lccp_voxel_m: 0.008           # compares them): 8 mm voxels, 3 cm seeds, concave edges up to
+  lccp_seed_m: 0.03             # 10 deg join
+  lccp_concavity_deg: 10.0
   split_by_color: true
+  threads: 2                    # the colour split and box fits per cluster on 2 threads
 box:
   extent_percentile: 0.5        # robust extents: 0.5th to 99.5th percentile
   cylinder_max_rectangularity: 0.89

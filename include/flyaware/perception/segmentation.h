@@ -38,10 +38,11 @@ struct SegmentationParams {
   /// Supervoxels + LCCP (locally convex connected patches, pcl::LCCPSegmentation) instead of
   /// Euclidean clusters [-]
   bool lccp = false;
-  double lccp_voxel_m = 0.008;         ///< supervoxel voxel resolution [m]
-  double lccp_seed_m = 0.03;           ///< supervoxel seed resolution [m]
-  double lccp_concavity_deg = 10.0;    ///< a concave edge up to this joins patches [deg]
-  bool split_by_color = true;          ///< split a cluster of two distinct colours [-]
+  double lccp_voxel_m = 0.008;       ///< supervoxel voxel resolution [m]
+  double lccp_seed_m = 0.03;         ///< supervoxel seed resolution [m]
+  double lccp_concavity_deg = 10.0;  ///< a concave edge up to this joins patches [deg]
+  bool split_by_color = true;        ///< split a cluster of two distinct colours [-]
+  int threads = 2;  ///< threads for the per-cluster work: colour split, box fits [-]
   double color_split_min_share = 0.2;  ///< each colour holds at least this share [-]
   double support_cell_m = 0.02;        ///< grid cell of a plane's connected inlier region [m]
   double support_margin_m = 0.03;    ///< objects stand within the support's hull grown by this [m]
