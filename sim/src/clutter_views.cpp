@@ -178,8 +178,18 @@ Result<ClutterView> renderClutterView(std::uint64_t seed) {
       b.cylinder(Eigen::Vector3d(c.x(), c.y(), kTableTopZ + rim + band + 0.5 * rim), r, rim, 0,
                  false, pal[c0]);
       o.colors = {pal[c1].name, pal[c0].name};
-    } else {
-      b.cylinder(c, r, h, 0, false, pal[c0]);
+    } else if (o.noun == "cup" || o.noun == "mug") {
+      // Open: a 4 mm wall of kWall boxes round a 5 mm bottom, the inside seen from above.
+      constexpr int kWall = 24;
+      constexpr double kThick = 0.004, kBottom = 0.005;
+      for (int k = 0; k < kWall; ++k) {
+        const double a = 2.0 * M_PI * k / kWall;
+        const Eigen::Vector3d at(c.x() + (r - 0.5 * kThick) * std::cos(a),
+                                 c.y() + (r - 0.5 * kThick) * std::sin(a), c.z());
+        b.box(at, Eigen::Vector3d(kThick, 2.1 * r * std::tan(M_PI / kWall), h), a, pal[c0]);
+      }
+      b.cylinder(Eigen::Vector3d(c.x(), c.y(), kTableTopZ + 0.5 * kBottom), r - kThick, kBottom, 0,
+                 false, pal[c0]);
       if (o.noun == "mug") {  // a handle of the mug's colour
         const Eigen::Vector3d dir(std::cos(o.yaw_rad), std::sin(o.yaw_rad), 0.0);
         b.box(c + (r + 0.008) * dir, Eigen::Vector3d(0.018, 0.01, 0.6 * h), o.yaw_rad, pal[c0]);

@@ -147,6 +147,8 @@ int clutterEval(std::uint64_t seed, int views, const perception::PresenseParams&
         rec["label"] = r.detection.label;
         rec["size"] = {r.detection.fit.box.size_m.x(), r.detection.fit.box.size_m.y(),
                        r.detection.fit.box.size_m.z()};
+        rec["top_face"] = r.detection.fit.top_face;
+        rec["open_share"] = std::round(100 * r.detection.fit.scores.open) / 100;
         if (hit) {
           const double acc = sizeAccuracy(r.detection.fit.box.size_m, o.size_m);
           const bool shape = r.detection.fit.shape == o.shape;

@@ -103,6 +103,44 @@ double handleShare(const std::vector<Eigen::Vector3d>& pts, const std::vector<do
   return static_cast<double>(best) / static_cast<double>(pts.size());
 }
 
+// An open top (a cup's, a mug's): seen from above, a closed cylinder shows its cap on the far
+// half of its footprint, an open one the inside of its far wall, below the rim. Returns the share
+// of the far half's ring points (0.5-1.1 r from the axis, away from the camera's foot) lying more
+// than `drop` below the top; 0 when the inside (within 0.5 r) rises to the top (a bottle's neck, a
+// cap) or too few points show the far half.
+constexpr double kOpenDrop = 0.015;  // the inside lies at least this far below the rim [m]
+
+double openShare(const std::vector<Eigen::Vector3d>& pts, const std::vector<double>& h,
+                 const Eigen::Vector3d& origin, const Eigen::Vector3d& e1,
+                 const Eigen::Vector3d& e2, const Eigen::Vector2d& axis, double r, double height,
+                 double drop) {
+  constexpr int kMinRing = 12;
+  if (pts.empty() || !(r > 0.0) || axis.norm() < 1e-6)
+    return 0.0;
+  const Eigen::Vector2d away = axis.normalized();  // from the camera's foot (the origin)
+  int ring = 0, low = 0;
+  std::vector<double> inner;
+  for (std::size_t k = 0; k < pts.size(); ++k) {
+    const Eigen::Vector3d d = pts[k] - origin;
+    const Eigen::Vector2d q = Eigen::Vector2d(e1.dot(d), e2.dot(d)) - axis;
+    const double rho = q.norm();
+    if (rho < 0.5 * r) {
+      inner.push_back(h[k]);
+    } else if (rho <= 1.1 * r && q.dot(away) > 0.0 && h[k] > 0.2 * height) {
+      ++ring;
+      low += h[k] < height - drop ? 1 : 0;
+    }
+  }
+  if (ring < kMinRing)
+    return 0.0;
+  if (inner.size() >= 0.05 * pts.size()) {
+    std::nth_element(inner.begin(), inner.begin() + inner.size() / 2, inner.end());
+    if (inner[inner.size() / 2] > height - drop)
+      return 0.0;
+  }
+  return static_cast<double>(low) / ring;
+}
+
 struct Rect2 {
   double angle = 0.0;  // of the first axis [rad]
   Eigen::Vector2d center = Eigen::Vector2d::Zero();
@@ -417,8 +455,27 @@ Result<BoxFit> fitBox(const ColorCloud& cloud, const Segmentation& seg, int inde
     ext = Eigen::Vector2d(d, d);
     height = d;
   }
-  if (fit.shape == ShapeClass::kCylinder && !fit.lying)
+  if (fit.shape == ShapeClass::kCylinder && !fit.lying) {
+    fit.scores.open = openShare(pts, h, origin, e1, e2, c2, 0.5 * ext.x(), height_hi,
+                                std::max(kOpenDrop, 2.0 * thr));
+    if (fit.scores.open >= kOpenTopShare) {
+      // Open: no cap to take the top from. The rim is the height; the near wall's outside and the
+      // far wall's inside span the footprint, whose narrower extent is the diameter (a handle
+      // widens the other).
+      height = height_hi;
+      std::vector<Eigen::Vector2d> all_foot(N);
+      for (int k = 0; k < N; ++k)
+        all_foot[k] = Eigen::Vector2d(e1.dot(pts[k] - origin), e2.dot(pts[k] - origin));
+      const std::vector<Eigen::Vector2d> all_s = subsample(all_foot, 4 * p.max_shape_points);
+      const Rect2 r = robustRect(
+          all_s, minAreaRobustRect(subsample(all_s, kAngleSearchPoints), p.extent_percentile).angle,
+          p.extent_percentile);
+      const double d = std::min(r.extent.x(), r.extent.y());
+      ext = Eigen::Vector2d(d, d);
+      c2 = r.center;
+    }
     fit.scores.handle = handleShare(pts, h, origin, e1, e2, c2, 0.5 * ext.x(), height, thr);
+  }
   Eigen::Vector3d x_axis = std::cos(angle) * e1 + std::sin(angle) * e2;
   // Point the box x axis away from the camera's left-right ambiguity: positive towards +x cam.
   if (x_axis.x() < 0.0)

@@ -231,6 +231,7 @@ Detection detectFull(const ColorCloud& cloud, const std::string& prompt,
     c.color_shares = seg.segments[k].color_shares;
     c.top_color_shares = seg.segments[k].top_color_shares;
     c.handle_share = fit->scores.handle;
+    c.open_share = fit->scores.open;
     cands.push_back(c);
     fits.push_back(*fit);
     seg_index.push_back(k);

@@ -1,5 +1,7 @@
 #include "flyaware/perception/prompt_grounding.h"
 
+#include "flyaware/perception/box_fit.h"
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -99,13 +101,14 @@ std::optional<CategoryExpectation> categoryOf(const std::string& word) {
     double lo, hi;            // largest dimension [m]
     double elo = 0, ehi = 0;  // elongation: largest over middle dimension
     int handle = 0;           // +1 has a handle, -1 has none, 0 either
+    int open = 0;             // -1 closed (an open top speaks against it), 0 either
   };
   using S = ShapeClass;
-  static const Entry table[] = {{"can", S::kCylinder, 0.06, 0.20, 1.0, 2.6, -1},
-                                {"tin", S::kCylinder, 0.05, 0.22, 1.0, 2.6, -1},
-                                {"bottle", S::kCylinder, 0.12, 0.40, 2.4, 6.0, -1},
+  static const Entry table[] = {{"can", S::kCylinder, 0.06, 0.20, 1.0, 2.6, -1, -1},
+                                {"tin", S::kCylinder, 0.05, 0.22, 1.0, 2.6, -1, -1},
+                                {"bottle", S::kCylinder, 0.12, 0.40, 2.4, 6.0, -1, -1},
                                 {"flask", S::kCylinder, 0.12, 0.35, 2.2, 5.0},
-                                {"canister", S::kCylinder, 0.10, 0.35, 1.0, 3.0, -1},
+                                {"canister", S::kCylinder, 0.10, 0.35, 1.0, 3.0, -1, -1},
                                 {"jar", S::kCylinder, 0.06, 0.25, 1.0, 2.5},
                                 {"cup", S::kCylinder, 0.05, 0.14, 1.0, 1.8},
                                 {"mug", S::kCylinder, 0.07, 0.15, 1.0, 1.8, +1},
@@ -117,8 +120,8 @@ std::optional<CategoryExpectation> categoryOf(const std::string& word) {
                                 {"cylinder", S::kCylinder, 0.02, 0.6},
                                 {"disc", S::kCylinder, 0.03, 0.4},
                                 {"disk", S::kCylinder, 0.03, 0.4},
-                                {"box", S::kBox, 0.04, 0.6},
-                                {"carton", S::kBox, 0.07, 0.35},
+                                {"box", S::kBox, 0.04, 0.6, 0, 0, 0, -1},
+                                {"carton", S::kBox, 0.07, 0.35, 0, 0, 0, -1},
                                 {"package", S::kBox, 0.05, 0.5},
                                 {"packet", S::kBox, 0.05, 0.35},
                                 {"brick", S::kBox, 0.03, 0.25},
@@ -144,7 +147,7 @@ std::optional<CategoryExpectation> categoryOf(const std::string& word) {
   const std::string w = singularWord(word);
   for (const Entry& e : table)
     if (w == e.noun || word == e.noun)
-      return CategoryExpectation{e.noun, e.shape, e.lo, e.hi, e.elo, e.ehi, e.handle};
+      return CategoryExpectation{e.noun, e.shape, e.lo, e.hi, e.elo, e.ehi, e.handle, e.open};
   return std::nullopt;
 }
 
@@ -359,6 +362,10 @@ std::vector<double> attributeScores(const PromptQuery& q, const std::vector<Grou
       if (q.category->handle > 0 && !handle)
         score[i] *= 0.6;
       else if (q.category->handle < 0 && handle)
+        score[i] *= 0.4;
+      // An open top seen from above speaks against a closed noun. An inside not seen says
+      // nothing (a low or far view, a real mug's dark inside): the open nouns score no penalty.
+      if (q.category->open < 0 && c[i].open_share >= kOpenTopShare)
         score[i] *= 0.4;
     }
   }

@@ -29,6 +29,7 @@ struct SceneCylinder {
   std::array<std::uint8_t, 3> rgb{30, 30, 200};
   bool lying = false;  ///< on its side, its axis horizontal along `yaw`, resting on the table
   double yaw = 0.0;    ///< [rad]
+  bool open = false;   ///< standing, without a cap: a cup (a 4 mm rim, a bottom 5 mm up)
 };
 
 struct Scene {
@@ -155,7 +156,30 @@ inline ColorCloud render(const Scene& scene, const SceneCamera& cam, double dept
             col = c.rgb;
           }
         }
-        if (d.z() < 0.0) {  // top cap
+        if (c.open && disc >= 0.0 && A > 1e-12) {  // the inside of the far wall, the bottom
+          constexpr double kBottom = 0.005;
+          const double t = (-B + std::sqrt(disc)) / (2 * A);
+          const double z = o.z() + t * d.z();
+          if (t > 0.0 && z >= kBottom && z <= c.height && t < best) {
+            best = t;
+            col = c.rgb;
+          }
+          if (d.z() < 0.0) {
+            constexpr double kWall = 0.004;  // the rim: a ring of the wall's thickness on top
+            const double tr = (c.height - o.z()) / d.z();
+            const double rr = ((o + tr * d).head<2>() - c.center_xy).norm();
+            if (tr > 0.0 && rr <= c.radius && rr >= c.radius - kWall && tr < best) {
+              best = tr;
+              col = c.rgb;
+            }
+            const double tb = (kBottom - o.z()) / d.z();
+            const Eigen::Vector3d p = o + tb * d;
+            if (tb > 0.0 && (p.head<2>() - c.center_xy).norm() <= c.radius && tb < best) {
+              best = tb;
+              col = c.rgb;
+            }
+          }
+        } else if (d.z() < 0.0) {  // top cap
           const double t = (c.height - o.z()) / d.z();
           const Eigen::Vector3d p = o + t * d;
           if (t > 0.0 && (p.head<2>() - c.center_xy).norm() <= c.radius && t < best) {

@@ -1,5 +1,5 @@
 // fitBox: gravity-aligned boxes of exact size and yaw, cylinders with their radius, lying
-// cylinders told from low boxes, a mug's handle, bad input.
+// cylinders told from low boxes, a mug's handle, an open top, bad input.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -125,6 +125,28 @@ TEST(BoxFitTest, AMugsHandleIsSeenOffItsSideAndAPlainCylinderHasNone) {
   Result<BoxFit> without = fitOnly(can, Eigen::Vector3d(0, 0, 0.05), 0.8, 40.0, 33);
   ASSERT_TRUE(without.ok()) << without.error().message;
   EXPECT_LT(without->scores.handle, 0.01);
+}
+
+TEST(BoxFitTest, AnOpenTopIsSeenAndACapIsNot) {
+  // From above, the far half of an open cup shows its wall's inside below the rim; a can's cap
+  // hides it. The cup is sized by its rim and footprint, the can by its cap.
+  for (const double pitch : {35.0, 50.0}) {
+    for (const bool open : {true, false}) {
+      Scene s;
+      test::SceneCylinder cyl{Eigen::Vector2d(0.0, 0.0), 0.04, 0.09, {200, 60, 40}};
+      cyl.open = open;
+      s.cylinders.push_back(cyl);
+      Result<BoxFit> fit = fitOnly(s, Eigen::Vector3d(0, 0, 0.045), 0.9, pitch, 34);
+      ASSERT_TRUE(fit.ok()) << fit.error().message;
+      EXPECT_EQ(fit->shape, ShapeClass::kCylinder) << "pitch " << pitch << " open " << open;
+      if (open)
+        EXPECT_GE(fit->scores.open, kOpenTopShare) << "pitch " << pitch;
+      else
+        EXPECT_LT(fit->scores.open, 0.1) << "pitch " << pitch;
+      EXPECT_LT(sizeError(fit->box.size_m, Eigen::Vector3d(0.08, 0.08, 0.09)), 0.1)
+          << "pitch " << pitch << " open " << open << ": " << fit->box.size_m.transpose();
+    }
+  }
 }
 
 TEST(BoxFitTest, RejectsABadIndex) {

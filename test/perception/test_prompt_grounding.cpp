@@ -139,5 +139,24 @@ TEST(GroundingTest, AHandleTellsTheMugFromTheCanAndTheCup) {
   EXPECT_NEAR(g.probability[0], g.probability[1], 1e-9);
 }
 
+TEST(GroundingTest, AnOpenTopSpeaksAgainstAClosedNounOnly) {
+  // Two red cylinders of a can's and a cup's size; the second shows an open top.
+  std::vector<GroundingCandidate> c(2);
+  for (int i = 0; i < 2; ++i) {
+    c[i].color_name = "red";
+    c[i].shape = ShapeClass::kCylinder;
+    c[i].size_m = Eigen::Vector3d(0.08, 0.08, 0.10);
+    c[i].center_m = Eigen::Vector3d(-0.1 + 0.2 * i, 0.0, 1.0);
+    c[i].points = 900;
+  }
+  c[1].open_share = 0.7;
+  EXPECT_EQ(groundPrompt(parsePrompt("the red can"), c).best, 0);
+  EXPECT_EQ(groundPrompt(parsePrompt("the red box"), c).best, 0);
+  // A cup's inside may be out of view: an open top and a closed one weigh the same for "cup".
+  const Grounding g = groundPrompt(parsePrompt("the red cup"), c);
+  ASSERT_GE(g.best, 0);
+  EXPECT_NEAR(g.probability[0], g.probability[1], 1e-9);
+}
+
 }  // namespace
 }  // namespace flyaware::perception

@@ -32,6 +32,9 @@ struct BoxFitParams {
   std::string validate() const;
 };
 
+/// ShapeScores::open at which a standing cylinder's top is open (a cup's, a mug's) [-].
+constexpr double kOpenTopShare = 0.3;
+
 /// Inlier fractions of the shape hypotheses, and the top silhouette's rectangularity.
 struct ShapeScores {
   double box = 0.0;             ///< two vertical planes (lines in the footprint) [-]
@@ -40,6 +43,9 @@ struct ShapeScores {
   double rectangularity = 1.0;  ///< top face: convex-hull area / rectangle area [-]
   double lying_cylinder = 0.0;  ///< a circle across the footprint's long side [-]
   double handle = 0.0;          ///< standing cylinder: share of points on a handle off its side [-]
+  /// Standing cylinder: share of its far half's ring points below the rim, the inside of an open
+  /// top (a cup) seen from above; 0 for a cap [-]
+  double open = 0.0;
 };
 
 /// The fitted box, its shape and how it was found.

@@ -23,6 +23,9 @@ struct CategoryExpectation {
   /// How a handle on its side speaks for the noun: +1 it has one (a mug), -1 it has none (a can,
   /// a bottle), 0 either.
   int handle = 0;
+  /// -1: the noun names a closed object (a can, a bottle, a box), against which an open top seen
+  /// from above speaks; 0: either (a cup's inside may be out of view).
+  int open = 0;
 };
 
 /// The category a noun names (singular or plural), if the table knows it.
@@ -64,6 +67,7 @@ struct GroundingCandidate {
   ColorShares color_shares;                            ///< all its points (empty: color_name alone)
   ColorShares top_color_shares;  ///< the points of its top part (empty: color_shares)
   double handle_share = 0.0;     ///< share of its points on a handle off its side (BoxFit)
+  double open_share = 0.0;       ///< share of its far rim's points below the rim (BoxFit)
 };
 
 /// "red cylinder", "brown box", ...
