@@ -281,15 +281,18 @@ Result<BoxFit> fitBox(const ColorCloud& cloud, const Segmentation& seg, int inde
     const PinholeIntrinsics& K = cloud.intrinsics;
     const bool rays = cloud.organized() && K.fx > 0.0;
     foot.reserve(top.size() * (rays ? 4 : 1));
-    // A side-face point just below the top edge casts onto the top plane in front of the edge
-    // (by its depth below the top over the ray's slope): the silhouette uses a band only as wide
-    // as the noise, not the shape-fit tolerance.
+    // A side-face point just below the top edge would cast onto the top plane in front of the
+    // edge (by its depth below the top over the ray's slope): the silhouette uses a band only as
+    // wide as the noise, and a point below the top plane keeps its own height, so that it drops
+    // straight onto the plane (a side face is vertical).
     const double sil_thr = std::max(0.4 * p.shape_distance_m, p.shape_noise_sigmas * sigma);
     for (int k : top) {
       if (std::fabs(h[k] - height) > sil_thr)
         continue;
       if (rays) {
-        // Pixel corners cast onto the top plane: sharp silhouette, no depth noise.
+        // Pixel corners cast onto the top plane (or the point's lower height): a sharp
+        // silhouette without the depth noise of the points on the top.
+        const double at = std::min(h[k], height);
         const int i = s.indices[k], u = i % cloud.width, v = i / cloud.width;
         for (int c = 0; c < 4; ++c) {
           const double uu = u + ((c & 1) ? 0.5 : -0.5), vv = v + ((c & 2) ? 0.5 : -0.5);
@@ -297,7 +300,7 @@ Result<BoxFit> fitBox(const ColorCloud& cloud, const Segmentation& seg, int inde
           const double den = n.dot(ray);
           if (std::fabs(den) < 1e-6)
             continue;
-          const Eigen::Vector3d q = ray * ((height - pl.offset) / den);
+          const Eigen::Vector3d q = ray * ((at - pl.offset) / den);
           foot.emplace_back(e1.dot(q - origin), e2.dot(q - origin));
         }
       } else {

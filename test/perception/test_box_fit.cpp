@@ -73,6 +73,22 @@ Result<BoxFit> fitOnly(const Scene& s, const Eigen::Vector3d& target, double dis
   return fitBox(cloud, seg, 0, p.box, p.segmentation);
 }
 
+TEST(BoxFitTest, AFarBoxIsNotWidenedTowardsTheCamera) {
+  // The side facing the camera meets the top at an edge: its points just below it, in the top's
+  // noise band, drop onto the top's outline rather than casting in front of it (which widened
+  // this box by 14-17 %; about 7 % remain at 2 m, within one pixel and the depth smoothing).
+  for (const double pitch : {25.0, 35.0}) {
+    Scene s;
+    const Eigen::Vector3d size(0.16, 0.06, 0.06);
+    s.boxes.push_back({Eigen::Vector3d(0.0, 0.0, 0.03), size, 0.0, {40, 90, 200}});
+    Result<BoxFit> fit = fitOnly(s, Eigen::Vector3d(0, 0, 0.03), 2.0, pitch, 35);
+    ASSERT_TRUE(fit.ok()) << fit.error().message;
+    EXPECT_TRUE(fit->top_face);
+    EXPECT_NEAR(fit->box.size_m.y(), size.y(), 0.10 * size.y())
+        << "pitch " << pitch << ": " << fit->box.size_m.transpose();
+  }
+}
+
 TEST(BoxFitTest, ALyingCylinderIsALyingCylinderOfItsSize) {
   // Half of it is hidden under its crest: the visible footprint is half its diameter wide.
   for (const double pitch : {25.0, 40.0, 55.0}) {
