@@ -28,6 +28,17 @@ double sizeError(const Eigen::Vector3d& est, Eigen::Vector3d truth) {
   return ((est - truth).array().abs() / truth.array()).maxCoeff();
 }
 
+// A red box, a yellow box and a blue can in a row, each touching the next.
+Scene touchingRow() {
+  Scene s;
+  s.boxes.push_back(
+      {Eigen::Vector3d(-0.10, 0.0, 0.05), Eigen::Vector3d(0.10, 0.10, 0.10), 0.0, {210, 30, 30}});
+  s.boxes.push_back(
+      {Eigen::Vector3d(0.0, 0.0, 0.04), Eigen::Vector3d(0.10, 0.10, 0.08), 0.0, {230, 200, 30}});
+  s.cylinders.push_back({Eigen::Vector2d(0.095, 0.0), 0.045, 0.13, {40, 60, 200}});
+  return s;
+}
+
 TEST(InstanceSegmentationTest, AnObjectOnALargerOneIsAnObjectOfItsOwn) {
   Scene s;
   s.boxes.push_back(
@@ -68,12 +79,7 @@ TEST(InstanceSegmentationTest, ALidOfAnotherColourStaysWithItsBox) {
 }
 
 TEST(InstanceSegmentationTest, TouchingObjectsOfThreeColoursComeApart) {
-  Scene s;
-  s.boxes.push_back(
-      {Eigen::Vector3d(-0.10, 0.0, 0.05), Eigen::Vector3d(0.10, 0.10, 0.10), 0.0, {210, 30, 30}});
-  s.boxes.push_back(
-      {Eigen::Vector3d(0.0, 0.0, 0.04), Eigen::Vector3d(0.10, 0.10, 0.08), 0.0, {230, 200, 30}});
-  s.cylinders.push_back({Eigen::Vector2d(0.095, 0.0), 0.045, 0.13, {40, 60, 200}});
+  const Scene s = touchingRow();
   const test::SceneCamera cam = test::lookAt(Eigen::Vector3d(0, 0, 0.05), 1.0, 40.0);
   const ColorCloud cloud = test::render(s, cam, 0.0025, 23);
   const PresenseParams p = defaults();
@@ -91,12 +97,7 @@ TEST(InstanceSegmentationTest, TouchingObjectsOfThreeColoursComeApart) {
 TEST(InstanceSegmentationTest, TheThreadCountDoesNotChangeTheResult) {
   // The colour split and the box fits run per cluster on segmentation.threads threads; each
   // cluster's result has its own slot, so one thread and four give the same segments and fits.
-  Scene s;
-  s.boxes.push_back(
-      {Eigen::Vector3d(-0.10, 0.0, 0.05), Eigen::Vector3d(0.10, 0.10, 0.10), 0.0, {210, 30, 30}});
-  s.boxes.push_back(
-      {Eigen::Vector3d(0.0, 0.0, 0.04), Eigen::Vector3d(0.10, 0.10, 0.08), 0.0, {230, 200, 30}});
-  s.cylinders.push_back({Eigen::Vector2d(0.095, 0.0), 0.045, 0.13, {40, 60, 200}});
+  Scene s = touchingRow();
   s.cylinders.push_back({Eigen::Vector2d(-0.05, 0.20), 0.04, 0.10, {40, 160, 60}});
   s.boxes.push_back(
       {Eigen::Vector3d(0.15, 0.2, 0.03), Eigen::Vector3d(0.12, 0.08, 0.06), 0.4, {200, 200, 200}});

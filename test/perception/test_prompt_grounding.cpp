@@ -119,16 +119,23 @@ TEST(GroundingTest, NothingMatchesOrNothingSeen) {
   EXPECT_FALSE(none.reason.empty());
 }
 
-TEST(GroundingTest, AHandleTellsTheMugFromTheCanAndTheCup) {
-  // Two green cylinders of one size; the second shows a handle off its side.
+// Two standing cylinders of one colour and size, side by side 20 cm apart at 1 m.
+std::vector<GroundingCandidate> twoCylinders(const std::string& colour,
+                                             const Eigen::Vector3d& size) {
   std::vector<GroundingCandidate> c(2);
   for (int i = 0; i < 2; ++i) {
-    c[i].color_name = "green";
+    c[i].color_name = colour;
     c[i].shape = ShapeClass::kCylinder;
-    c[i].size_m = Eigen::Vector3d(0.08, 0.08, 0.09);
+    c[i].size_m = size;
     c[i].center_m = Eigen::Vector3d(-0.1 + 0.2 * i, 0.0, 1.0);
     c[i].points = 900;
   }
+  return c;
+}
+
+TEST(GroundingTest, AHandleTellsTheMugFromTheCanAndTheCup) {
+  // Two green cylinders of one size; the second shows a handle off its side.
+  std::vector<GroundingCandidate> c = twoCylinders("green", Eigen::Vector3d(0.08, 0.08, 0.09));
   c[1].handle_share = 0.08;
   EXPECT_EQ(groundPrompt(parsePrompt("the green mug"), c).best, 1);
   EXPECT_EQ(groundPrompt(parsePrompt("the green can"), c).best, 0);
@@ -141,14 +148,7 @@ TEST(GroundingTest, AHandleTellsTheMugFromTheCanAndTheCup) {
 
 TEST(GroundingTest, AnOpenTopSpeaksAgainstAClosedNounOnly) {
   // Two red cylinders of a can's and a cup's size; the second shows an open top.
-  std::vector<GroundingCandidate> c(2);
-  for (int i = 0; i < 2; ++i) {
-    c[i].color_name = "red";
-    c[i].shape = ShapeClass::kCylinder;
-    c[i].size_m = Eigen::Vector3d(0.08, 0.08, 0.10);
-    c[i].center_m = Eigen::Vector3d(-0.1 + 0.2 * i, 0.0, 1.0);
-    c[i].points = 900;
-  }
+  std::vector<GroundingCandidate> c = twoCylinders("red", Eigen::Vector3d(0.08, 0.08, 0.10));
   c[1].open_share = 0.7;
   EXPECT_EQ(groundPrompt(parsePrompt("the red can"), c).best, 0);
   EXPECT_EQ(groundPrompt(parsePrompt("the red box"), c).best, 0);
