@@ -9,7 +9,11 @@ set -eo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${FLYAWARE_SANITIZE_BUILD:-$here/build-sanitize}"
 jobs="${JOBS:-$(nproc)}"
-flags="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer"
+# Eigen assumes malloc's 16-byte alignment except under ASan (__SANITIZE_ADDRESS__), where it
+# switches to its own offset allocator. Debian's PCL is built without ASan and frees such memory
+# with plain free (a bad-free in pcl::SupervoxelClustering): the define keeps our Eigen's
+# allocator the one Debian's libraries were built with (glibc and ASan both align to 16 bytes).
+flags="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -DEIGEN_MALLOC_ALREADY_ALIGNED=1"
 export PATH=/usr/sbin:/usr/bin:/sbin:/bin
 
 mkdir -p "$build"
@@ -18,16 +22,19 @@ cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPYTHON_EXECUTAB
   -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=address,undefined" > "$build/cmake.log" 2>&1 \
   || { cat "$build/cmake.log"; exit 1; }
 
-gtests=(test_delta_kinematics test_inertia_model test_platform_params test_platform_yaml
-  test_rate_controller test_attitude_controller test_position_controller test_mixer
-  test_rate_augmentation test_robustness test_external_force_observer test_grasp_detector
-  test_mass_observer test_thrust_calibrator test_control_yaml test_hover_thrust_estimator
-  test_post_grasp_estimator test_grasp_mission test_onboard_yaml test_rate_loop test_sensor_failsafe test_low_pass_2p
-  test_segmentation test_instance_segmentation test_real_frames test_prompt_grounding
-  test_physical_prior test_knowledge_base test_mask_client test_point_cloud test_box_fit
-  test_detection test_cloud_io
-  test_simulator test_faults test_closed_loop test_presense_render test_tf_wait test_stamped_queue
-  test_log_throttle)
+# Every gtest CMakeLists.txt registers (catkin_add_gtest, directly or in a foreach over names).
+mapfile -t gtests < <(/usr/bin/python3 - "$here/CMakeLists.txt" <<'PY'
+import re, sys
+text = open(sys.argv[1]).read()
+names = []
+for listed, body in re.findall(r"foreach\(name ([^)]*)\)(.*?)endforeach\(\)", text, re.S):
+    if "catkin_add_gtest(test_${name}" in body:
+        names += ["test_" + n for n in listed.split()]
+names += re.findall(r"catkin_add_gtest\((test_[a-z0-9_]+) ", text)
+print("\n".join(dict.fromkeys(names)))
+PY
+)
+((${#gtests[@]} >= 40)) || { echo "test-sanitize: found only ${#gtests[@]} gtests in CMakeLists.txt"; exit 1; }
 nodes=(flyaware_cli flyaware_presense_eval mujoco_sim rate_controller flight_controller delta_arm
   inertia_aggregator sim_hover_harness test_flight)
 make -C "$build" -j"$jobs" --no-print-directory "${gtests[@]}" "${nodes[@]}"
