@@ -194,6 +194,13 @@ std::vector<T> subsample(const std::vector<T>& v, int max_n) {
   return out;
 }
 
+// The footprint's rectangle: the orientation from at most kAngleSearchPoints of its points, the
+// robust extents from all of them.
+Rect2 footprintRect(const std::vector<Eigen::Vector2d>& foot, double pct) {
+  constexpr int kAngleSearchPoints = 1500;
+  return robustRect(foot, minAreaRobustRect(subsample(foot, kAngleSearchPoints), pct).angle, pct);
+}
+
 // Inlier share of a sample-consensus fit of `model` to 2D/3D points.
 double consensusFraction(const pcl::PointCloud<pcl::PointXYZ>::Ptr& cloud, int model,
                          double threshold, double r_min, double r_max, pcl::ModelCoefficients* coef,
@@ -315,11 +322,7 @@ Result<BoxFit> fitBox(const ColorCloud& cloud, const Segmentation& seg, int inde
   if (foot.size() < 3)
     return makeError(ErrorCode::kInvalidArgument, "too few points for a footprint");
   const std::vector<Eigen::Vector2d> foot_s = subsample(foot, 4 * p.max_shape_points);
-  // The orientation from at most kAngleSearchPoints of the footprint, the extents from all of it.
-  constexpr int kAngleSearchPoints = 1500;
-  Rect2 rect = robustRect(
-      foot_s, minAreaRobustRect(subsample(foot_s, kAngleSearchPoints), p.extent_percentile).angle,
-      p.extent_percentile);
+  Rect2 rect = footprintRect(foot_s, p.extent_percentile);
 
   // Rectangularity of the top silhouette.
   if (fit.top_face) {
@@ -469,10 +472,8 @@ Result<BoxFit> fitBox(const ColorCloud& cloud, const Segmentation& seg, int inde
       std::vector<Eigen::Vector2d> all_foot(N);
       for (int k = 0; k < N; ++k)
         all_foot[k] = Eigen::Vector2d(e1.dot(pts[k] - origin), e2.dot(pts[k] - origin));
-      const std::vector<Eigen::Vector2d> all_s = subsample(all_foot, 4 * p.max_shape_points);
-      const Rect2 r = robustRect(
-          all_s, minAreaRobustRect(subsample(all_s, kAngleSearchPoints), p.extent_percentile).angle,
-          p.extent_percentile);
+      const Rect2 r =
+          footprintRect(subsample(all_foot, 4 * p.max_shape_points), p.extent_percentile);
       const double d = std::min(r.extent.x(), r.extent.y());
       ext = Eigen::Vector2d(d, d);
       c2 = r.center;

@@ -114,12 +114,10 @@ json presenseCmd(const Args& args) {
                 {"rotation", mat(b.rotation)},
                 {"frame", "camera_optical"}};
   out["shape"] = shapeName(d.fit.shape);
-  out["shape_scores"] = {{"box", d.fit.scores.box},
-                         {"cylinder", d.fit.scores.cylinder},
-                         {"sphere", d.fit.scores.sphere},
-                         {"rectangularity", d.fit.scores.rectangularity},
-                         {"handle", d.fit.scores.handle},
-                         {"open", d.fit.scores.open}};
+  out["shape_scores"] = {
+      {"box", d.fit.scores.box},       {"cylinder", d.fit.scores.cylinder},
+      {"sphere", d.fit.scores.sphere}, {"rectangularity", d.fit.scores.rectangularity},
+      {"handle", d.fit.scores.handle}, {"open", d.fit.scores.open}};
   out["cylinder_radius"] = d.fit.cylinder_radius_m;
   out["top_face"] = d.fit.top_face;
   out["lying"] = d.fit.lying;
