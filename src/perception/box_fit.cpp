@@ -201,6 +201,45 @@ Rect2 footprintRect(const std::vector<Eigen::Vector2d>& foot, double pct) {
   return robustRect(foot, minAreaRobustRect(subsample(foot, kAngleSearchPoints), pct).angle, pct);
 }
 
+// A cylinder of radius `r` lying on the support: its section across the axis is a circle of
+// centre (c, r) through the points (across, height). Each point admits two centres,
+// c = across -/+ sqrt(r^2 - (height - r)^2) (one when it lies at the axis' height or above the
+// top); the centres of all points pile up at the true c. Returns the c with the most centres within
+// `thr` (averaged over them) and the share of points within `thr` of that circle.
+std::pair<double, double> restingArc(const pcl::PointCloud<pcl::PointXYZ>& section, double r,
+                                     double thr) {
+  if (section.size() < 10 || !(r > 0.0) || !(thr > 0.0))
+    return {0.0, 0.0};
+  std::vector<double> c;
+  c.reserve(2 * section.size());
+  for (const pcl::PointXYZ& q : section) {
+    const double dy = double(q.y) - r;
+    const double dx = std::sqrt(std::max(0.0, r * r - dy * dy));
+    c.push_back(q.x - dx);
+    if (dx > 0.5 * thr)
+      c.push_back(q.x + dx);
+  }
+  std::sort(c.begin(), c.end());
+  // The densest window of width 2 thr over the sorted centres.
+  std::size_t best_lo = 0, best_n = 0;
+  for (std::size_t lo = 0, hi = 0; lo < c.size(); ++lo) {
+    while (hi < c.size() && c[hi] <= c[lo] + 2.0 * thr)
+      ++hi;
+    if (hi - lo > best_n) {
+      best_n = hi - lo;
+      best_lo = lo;
+    }
+  }
+  double centre = 0.0;
+  for (std::size_t k = best_lo; k < best_lo + best_n; ++k)
+    centre += c[k];
+  centre /= static_cast<double>(best_n);
+  int on = 0;
+  for (const pcl::PointXYZ& q : section)
+    on += std::fabs(std::hypot(double(q.x) - centre, double(q.y) - r) - r) < thr ? 1 : 0;
+  return {centre, static_cast<double>(on) / static_cast<double>(section.size())};
+}
+
 // Inlier share of a sample-consensus fit of `model` to 2D/3D points.
 double consensusFraction(const pcl::PointCloud<pcl::PointXYZ>::Ptr& cloud, int model,
                          double threshold, double r_min, double r_max, pcl::ModelCoefficients* coef,
@@ -407,42 +446,59 @@ Result<BoxFit> fitBox(const ColorCloud& cloud, const Segmentation& seg, int inde
     std::swap(ext.x(), ext.y());
     angle += M_PI / 2.0;
   }
-  // A cylinder lying along the footprint's long side: across it, the points (across, height) lie
-  // on a circle of the height's diameter resting on the support, nearer to it (mean capped
-  // distance below 0.8 times) than to a box's section, its top and sides: a box's edges stand off
-  // the circle, a cylinder's flank off the box's faces. Its box keeps x along the axis.
-  if (fit.shape != ShapeClass::kSphere && ext.x() > 1.05 * height) {
+  // A cylinder lying along the footprint's long side: across it, the points (across, height) of
+  // the middle of its length lie on a circle of the height's diameter resting on the support
+  // (restingArc), nearer to it (mean capped distance below 0.8 times) than to a box's section, its
+  // top and sides: a box's edges stand off the circle, a cylinder's flank off the box's faces. Its
+  // box keeps x along the axis.
+  // An object on another one starts at the other's top (the support closes the others).
+  auto baseBelow = [&s](double top) {
+    return s.base_height_m > 0.0 && s.base_height_m < top ? s.base_height_m : 0.0;
+  };
+  if (const double base = baseBelow(height_hi);
+      fit.shape != ShapeClass::kSphere && ext.x() > 1.05 * (height_hi - base)) {
     const Eigen::Vector2d along(std::cos(angle), std::sin(angle)), across(-along.y(), along.x());
     pcl::PointCloud<pcl::PointXYZ>::Ptr section(new pcl::PointCloud<pcl::PointXYZ>);
-    std::vector<int> all_k(N);
-    for (int k = 0; k < N; ++k)
-      all_k[k] = k;
+    // The middle of the length: the end faces (a can's lids) lie off both sections.
+    std::vector<int> mid_k;
+    for (int k = 0; k < N; ++k) {
+      const Eigen::Vector3d d = pts[k] - origin;
+      if (std::fabs(along.dot(Eigen::Vector2d(e1.dot(d), e2.dot(d)) - c2)) < 0.4 * ext.x())
+        mid_k.push_back(k);
+    }
     constexpr int kSectionPoints = 800;  // an arc needs few points
-    for (int k : subsample(all_k, std::min(p.max_shape_points, kSectionPoints))) {
+    for (int k : subsample(mid_k, std::min(p.max_shape_points, kSectionPoints))) {
       const Eigen::Vector3d d = pts[k] - origin;
       const Eigen::Vector2d f(e1.dot(d), e2.dot(d));
       section->push_back(
-          pcl::PointXYZ(static_cast<float>(across.dot(f)), static_cast<float>(h[k]), 0.0f));
+          pcl::PointXYZ(static_cast<float>(across.dot(f)), static_cast<float>(h[k] - base), 0.0f));
     }
-    pcl::ModelCoefficients arc;
-    const double lying = consensusFraction(section, pcl::SACMODEL_CIRCLE2D, thr, 0.3 * height,
-                                           0.7 * height, &arc, &inl);
+    // The arc rests on its support. Its diameter lies between the mean height of the top points
+    // (below a curved crest) and the height of the highest points (above it by the noise): the
+    // radius of the five between whose arc lies nearest the section.
+    const double r_hi = 0.5 * (height_hi - base), r_lo = std::min(r_hi, 0.5 * (height - base));
+    double r = r_hi, centre = 0.0, lying = 0.0, box_res = 0.0, arc_res = 1e9;
+    for (int i = 0; i < 5; ++i) {
+      const double ri = r_lo + 0.25 * i * (r_hi - r_lo);
+      const auto [ci, fi] = restingArc(*section, ri, thr);
+      const std::vector<float> arc = {static_cast<float>(ci), static_cast<float>(ri),
+                                      static_cast<float>(ri)};
+      const auto [bi, ai] = sectionResiduals(*section, height - base, arc, 3.0 * thr);
+      if (ai < arc_res) {
+        r = ri, centre = ci, lying = fi, box_res = bi, arc_res = ai;
+      }
+    }
     fit.scores.lying_cylinder = lying;
-    bool lies = arc.values.size() == 3 && lying > 0.4 &&
-                std::fabs(arc.values[1] - arc.values[2]) < 0.25 * arc.values[2] &&
-                std::fabs(2.0 * arc.values[2] - height) < 0.25 * height;
-    if (lies) {  // the arc rests on the support: is it nearer the section than a box is?
-      const auto [box, circle] = sectionResiduals(*section, height, arc.values, 3.0 * thr);
-      lies = circle < 0.8 * box;
-    }
+    // Is the arc nearer the section than a box is?
+    const bool lies = lying > 0.4 && arc_res < 0.8 * box_res;
     if (lies) {
       fit.shape = ShapeClass::kCylinder;
       fit.lying = true;
-      fit.cylinder_radius_m = arc.values[2];
-      height = 2.0 * arc.values[2];
+      fit.cylinder_radius_m = r;
       // The axis through the arc's centre (across the footprint), the length along it.
-      c2 = c2 - across * across.dot(c2) + across * arc.values[0];
-      ext = Eigen::Vector2d(ext.x(), height);
+      c2 = c2 - across * across.dot(c2) + across * centre;
+      ext = Eigen::Vector2d(ext.x(), 2.0 * r);
+      height = base + 2.0 * r;
     }
   }
   if (circle.values.size() == 3 && !fit.lying)
@@ -487,8 +543,7 @@ Result<BoxFit> fitBox(const ColorCloud& cloud, const Segmentation& seg, int inde
   fit.box.rotation.col(0) = x_axis;
   fit.box.rotation.col(2) = n;
   fit.box.rotation.col(1) = n.cross(x_axis);
-  // An object on another one starts at the other's top (the support closes the others).
-  const double base = s.base_height_m > 0.0 && s.base_height_m < height ? s.base_height_m : 0.0;
+  const double base = baseBelow(height);
   fit.box.size_m = Eigen::Vector3d(ext.x(), ext.y(), height - base);
   fit.box.center_m = origin + c2.x() * e1 + c2.y() * e2 + (base + 0.5 * (height - base)) * n;
   if (!fit.box.size_m.allFinite() || (fit.box.size_m.array() <= 0.0).any())

@@ -90,20 +90,30 @@ TEST(BoxFitTest, AFarBoxIsNotWidenedTowardsTheCamera) {
 }
 
 TEST(BoxFitTest, ALyingCylinderIsALyingCylinderOfItsSize) {
-  // Half of it is hidden under its crest: the visible footprint is half its diameter wide.
-  for (const double pitch : {25.0, 40.0, 55.0}) {
-    Scene s;
-    test::SceneCylinder can{Eigen::Vector2d(0.0, 0.0), 0.04, 0.12, {200, 160, 30}};
-    can.lying = true;
-    can.yaw = 0.4;
-    s.cylinders.push_back(can);
-    Result<BoxFit> fit = fitOnly(s, Eigen::Vector3d(0, 0, 0.04), 1.0, pitch, 31);
-    ASSERT_TRUE(fit.ok()) << fit.error().message;
-    EXPECT_EQ(fit->shape, ShapeClass::kCylinder) << "pitch " << pitch;
-    EXPECT_TRUE(fit->lying) << "pitch " << pitch;
-    EXPECT_LT(sizeError(fit->box.size_m, Eigen::Vector3d(0.12, 0.08, 0.08)), 0.1)
-        << "pitch " << pitch << ": " << fit->box.size_m.transpose();
-  }
+  // Half of it is hidden under its crest: the visible footprint is half its diameter wide. Seen
+  // from the mission's pre-sensing range and pitches, its lids in view or not; the depth noise
+  // grows with the square of the distance.
+  for (const double distance : {1.0, 2.0, 2.5})
+    for (const double pitch : {25.0, 55.0})
+      for (const double yaw : {0.4, 1.3}) {
+        Scene s;
+        test::SceneCylinder can{Eigen::Vector2d(0.0, 0.0), 0.04, 0.12, {200, 160, 30}};
+        can.lying = true;
+        can.yaw = yaw;
+        s.cylinders.push_back(can);
+        const std::string view = "distance " + std::to_string(distance) + " pitch " +
+                                 std::to_string(pitch) + " yaw " + std::to_string(yaw);
+        Result<BoxFit> fit = fitOnly(s, Eigen::Vector3d(0, 0, 0.04), distance, pitch, 31);
+        ASSERT_TRUE(fit.ok()) << view << ": " << fit.error().message;
+        EXPECT_EQ(fit->shape, ShapeClass::kCylinder) << view;
+        EXPECT_TRUE(fit->lying) << view;
+        EXPECT_LT(sizeError(fit->box.size_m, Eigen::Vector3d(0.12, 0.08, 0.08)), 0.2)
+            << view << ": " << fit->box.size_m.transpose();
+        // The diameter, across and up alike, is the crest's height.
+        EXPECT_NEAR(fit->box.size_m.y(), 0.08, 0.004) << view;
+        EXPECT_NEAR(fit->box.size_m.z(), 0.08, 0.004) << view;
+        EXPECT_NEAR(fit->cylinder_radius_m, 0.04, 0.002) << view;
+      }
 }
 
 TEST(BoxFitTest, ALowFlatBoxIsNoLyingCylinder) {
@@ -121,6 +131,23 @@ TEST(BoxFitTest, ALowFlatBoxIsNoLyingCylinder) {
     EXPECT_FALSE(fit->lying) << size.transpose();
     EXPECT_LT(sizeError(fit->box.size_m, size), 0.1) << fit->box.size_m.transpose();
   }
+}
+
+TEST(BoxFitTest, ABoxAsHighAsWideIsNoLyingCylinderFromAnyPresensingView) {
+  // The section of a lying can, its corners aside: from near and far, steep and shallow.
+  for (const Eigen::Vector3d& size :
+       {Eigen::Vector3d(0.12, 0.08, 0.08), Eigen::Vector3d(0.20, 0.09, 0.10)})
+    for (const double distance : {1.0, 2.5})
+      for (const double pitch : {25.0, 55.0})
+        for (const double yaw : {0.4, 1.3}) {
+          Scene s;
+          s.boxes.push_back({Eigen::Vector3d(0.0, 0.0, 0.5 * size.z()), size, yaw, {40, 160, 60}});
+          Result<BoxFit> fit = fitOnly(s, Eigen::Vector3d(0, 0, 0.04), distance, pitch, 33);
+          ASSERT_TRUE(fit.ok()) << fit.error().message;
+          EXPECT_EQ(fit->shape, ShapeClass::kBox)
+              << size.transpose() << " distance " << distance << " pitch " << pitch << " yaw "
+              << yaw << ": lying " << fit->lying;
+        }
 }
 
 TEST(BoxFitTest, AMugsHandleIsSeenOffItsSideAndAPlainCylinderHasNone) {
