@@ -4,7 +4,8 @@
 # gtest, the in-process closed-loop flights (test_closed_loop), the CLI contract tests and the
 # flight rostest (simulator, flight and rate controllers, delta arm: all built that way) run
 # under it. Any finding fails the run; test/sanitize/lsan.supp lists, each with its reason, the
-# leak reports inside Debian's libraries that are suppressed.
+# leak reports inside Debian's libraries that are suppressed, and `debian_cases` below the one test
+# case that runs with an ASan check off for a finding inside Debian's PCL.
 set -eo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${FLYAWARE_SANITIZE_BUILD:-$here/build-sanitize}"
@@ -37,6 +38,9 @@ PY
 ((${#gtests[@]} >= 40)) || { echo "test-sanitize: found only ${#gtests[@]} gtests in CMakeLists.txt"; exit 1; }
 nodes=(flyaware_cli flyaware_presense_eval mujoco_sim rate_controller flight_controller delta_arm
   inertia_aggregator sim_hover_harness test_flight)
+# catkin's `tests` target depends on every test executable, so make builds them side by side; the
+# top-level Makefile would build goals named one by one in turn, a single-file test on one core.
+make -C "$build" -j"$jobs" --no-print-directory tests
 make -C "$build" -j"$jobs" --no-print-directory "${gtests[@]}" "${nodes[@]}"
 
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:halt_on_error=1:detect_stack_use_after_return=1"
@@ -56,12 +60,29 @@ for b in flyaware_cli flyaware_presense_eval; do
   printf '#!/usr/bin/env bash\nLD_PRELOAD="%s" exec "%s" "$@"\n' "$preload" "$build/devel/lib/flyaware/$b" > "$wrap/$b"
   chmod +x "$wrap/$b"
 done
+# Findings inside Debian's libraries, by test case, and the ASan option each case runs with:
+# - SupervoxelsAndLccp*: pcl::SupervoxelClustering<PointXYZRGBA>::makeSupervoxels (precompiled in
+#   libpcl_segmentation.so.1.13) allocates a supervoxel's voxel cloud with malloc (Eigen's aligned
+#   operator new) and its shared_ptr in libpcl_common frees it with operator delete: an
+#   alloc-dealloc-mismatch with both ends in PCL (glibc's free serves both outside ASan). The case
+#   runs with that one check off; every other check stays on, and every other case runs with all.
+declare -A debian_cases=([test_instance_segmentation]="*SupervoxelsAndLccp*")
+declare -A debian_options=([test_instance_segmentation]="alloc_dealloc_mismatch=0")
 failed=()
-for t in "${gtests[@]}"; do
-  if LD_PRELOAD="$preload" "$build/devel/lib/flyaware/$t" > "$build/$t.log" 2>&1; then
-    echo "ok      $t"
+runGtest() {  # test, log, gtest filter, extra ASan options
+  if ASAN_OPTIONS="$ASAN_OPTIONS${4:+:$4}" LD_PRELOAD="$preload" \
+      "$build/devel/lib/flyaware/$1" --gtest_filter="$3" > "$2" 2>&1; then
+    echo "ok      $1 ($3${4:+, $4})"
   else
-    echo "FAILED  $t (see $build/$t.log)"; tail -30 "$build/$t.log"; failed+=("$t")
+    echo "FAILED  $1 ($3) (see $2)"; tail -30 "$2"; failed+=("$1")
+  fi
+}
+for t in "${gtests[@]}"; do
+  if [[ -n "${debian_cases[$t]:-}" ]]; then
+    runGtest "$t" "$build/$t.log" "-${debian_cases[$t]}"
+    runGtest "$t" "$build/$t.debian.log" "${debian_cases[$t]}" "${debian_options[$t]}"
+  else
+    runGtest "$t" "$build/$t.log" "*"
   fi
 done
 if FLYAWARE_BUILD_DIR="$build/wrap" /usr/bin/nosetests3 "$here/test/cli/test_cli.py" > "$build/test_cli.log" 2>&1; then
