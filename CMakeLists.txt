@@ -301,6 +301,7 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_nosetests(test/experiments/test_sweep.py DEPENDENCIES mujoco_sim rate_controller
     flight_controller delta_arm inertia_aggregator presensing physical_prior_server mission)
   catkin_add_nosetests(test/experiments/test_results_scripts.py)
+  catkin_add_nosetests(test/experiments/test_inertia_error_split.py)
   catkin_add_nosetests(test/experiments/test_repeatable.py DEPENDENCIES mujoco_sim rate_controller
     flight_controller delta_arm inertia_aggregator presensing physical_prior_server mission)
   catkin_add_nosetests(test/experiments/test_soak.py DEPENDENCIES mujoco_sim rate_controller

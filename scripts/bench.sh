@@ -121,6 +121,23 @@ done
 /usr/bin/python3 -c "import json; d=json.load(open('$results/inertia.json')); print('final |m_t| error max %.3f %%, |J_t| max %.3f %%, CoM max %.2f mm, convergence max %.2f s after contact' % (100*d['final_mass_abs_max'], 100*d['final_inertia_abs_max'], 1000*d['final_com_error_m_max'], d['convergence_s_max']))"
 
 echo
+echo "== where the final J_t error comes from: the coffee can and the cardboard box, effects on and ideal =="
+bags="$(mktemp -d)"
+for run in coffee_can: cardboard_box: coffee_can:_ideal cardboard_box:_ideal; do
+  obj="${run%%:*}"; suffix="${run#*:}"
+  flag=""; [[ $suffix == _ideal ]] && flag="--launch-arg fidelity:=false"
+  "$here/scripts/experiment" inertia --object "$obj" $flag --bag "$bags/$obj.bag" > "$bags/$obj.json"
+  # At the probe's last sample (the end of the hover), the flight's Table III row.
+  at="$(/usr/bin/python3 -c "import json, sys; print(json.load(open(sys.argv[1]))['duration_s'])" "$bags/$obj.json")"
+  (source "$build/devel/setup.bash" && /usr/bin/python3 "$here/scripts/inertia_error_split.py" "$bags/$obj.bag" \
+    --object "$obj" --at "$at") > "$results/inertia_split_$obj$suffix.json"
+  rm -f "$bags/$obj.bag"
+  /usr/bin/python3 -c "import json, sys; d=json.load(open(sys.argv[1])); print(sys.argv[2], 'J_t roll/pitch/yaw', ' '.join('%+.3f' % v for v in d['J_t_error_pct']), '%:', ', '.join('%s %s' % (k, ' '.join('%+.3f' % v for v in p)) for k, p in d['parts_pct'].items()))" \
+    "$results/inertia_split_$obj$suffix.json" "$obj$suffix"
+done
+rm -rf "$bags"
+
+echo
 echo "== Task 1: pick and place (the eight objects, ${FLYAWARE_TRIALS:-1} trial(s) each, placed within +-${FLYAWARE_OBJECT_SPREAD:-0.1} m, PX4, IAGS and IAGS + DOB; fidelity effects on, then ideal) =="
 for c in px4 iags iags_dob; do
   fidelity_pair "pick_place_$c" pick-place --controller "$c" --trials "${FLYAWARE_TRIALS:-1}" --jobs "$jobs" \

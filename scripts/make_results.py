@@ -502,6 +502,35 @@ def prior_section(out, results):
                                                      for r in worst) + ".\n")
 
 
+def split_section(out, results):
+    """The final J_t error of single flights split into its parts (scripts/inertia_error_split.py)."""
+    rows = []
+    for obj in ("coffee_can", "cardboard_box"):
+        for suffix, what in (("", "effects on"), ("_ideal", "ideal")):
+            d = load(results, "inertia_split_%s%s.json" % (obj, suffix))
+            if not d:
+                continue
+            f = lambda v: " / ".join("%+.2f" % x for x in v)
+            pos, mass = d["object_position_m"], d["object_mass_kg"]
+            rows.append("| %s, %s | %s | %s | %s | %s | %s | %s | %+.2f | %+.2f %% | %s |" % (
+                obj.replace("_", " "), what, f(d["J_t_error_pct"]), f(d["parts_pct"]["object_height"]),
+                f(d["parts_pct"]["object_lateral"]), f(d["parts_pct"]["object_mass"]),
+                f(d["parts_pct"]["object_own_inertia"]), f(d["parts_pct"]["vehicle_and_arm_model"]),
+                1000 * (pos["estimate"][2] - pos["truth"][2]),
+                100 * (mass["estimate"] - mass["truth"]) / mass["truth"], d.get("commit", "-")))
+    if rows:
+        out.append("Where the final J_t error comes from (`scripts/inertia_error_split.py` on the flight's bag, at the "
+                   "end of its hover): the loaded system as two bodies, the vehicle with its arm and the object, "
+                   "from the simulator's truth; each part of the estimate put in alone. Per body axis, roll / pitch / "
+                   "yaw, in % of the true J_t's diagonal; object held higher: the estimate's object CoM above the "
+                   "simulator's [mm]; object mass: m^_o against the true m_o.\n")
+        out.append("| flight | J_t error | object height | object lateral | object mass | object's own inertia | "
+                   "vehicle and arm model | object held higher [mm] | object mass | commit |\n"
+                   "|---|---:|---:|---:|---:|---:|---:|---:|---:|---|")
+        out.extend(rows)
+        out.append("")
+
+
 def table3_section(out, results):
     """Table III: the inertia estimate of the grasp mission, and the adaptation alone."""
     inertia = load(results, "inertia.json")
@@ -549,6 +578,7 @@ def table3_section(out, results):
             out.append("Each effect alone, the coffee can centred (`inertia --object coffee_can --launch-arg "
                        "fidelity:=only:EFFECT`): final |J_t| error max, |m_t| error, convergence after contact: "
                        + "; ".join(alone) + ".\n")
+        split_section(out, results)
     else:
         out.append("not run\n")
     adaptation = load(results, "adaptation.json")
