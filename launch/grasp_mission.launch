@@ -4,7 +4,7 @@
   <arg name="fidelity" default=""/>  <!-- false: the ideal simulator, none of sim.yaml's fidelity effects -->
   <arg name="object" default="coffee_can"/>
   <arg name="prompt" default="the red can of coffee beans"/>
-  <arg name="mode" default="iags"/>
+  <arg name="mode" default="iags_dob"/>
   <arg name="seed" default="1"/>
   <arg name="transport" default="true"/>
   <arg name="land" default="true"/>

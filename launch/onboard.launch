@@ -7,7 +7,7 @@
        or a motion-capture odometry); the simulator publishes the same names. -->
   <arg name="platform_file" default="$(find flyaware)/config/platform.yaml"/>
   <arg name="control_file" default="$(find flyaware)/config/control.yaml"/>
-  <arg name="mode" default="iags"/>                       <!-- px4 | l1 | dob | iags | iags_dob -->
+  <arg name="mode" default="iags_dob"/>                   <!-- px4 | l1 | dob | iags | iags_dob (IAGS + DOB, the best by RESULTS.md) -->
   <arg name="inertia_topic" default="system_inertia"/>    <!-- SystemInertia for K_k and m_t (the aggregator's) -->
   <arg name="hold_position" default="[0.0, 0.0, 1.0]"/>
   <arg name="arm_trajectory" default="hold"/>             <!-- hold | sweep -->

@@ -11,7 +11,7 @@ object="${DEMO_OBJECT:-coffee_can}"
 export PATH=/usr/sbin:/usr/bin:/sbin:/bin
 record="$results/demo_record.json"
 echo "== FlyAware demo: pick and place '$object' from a prompt (headless, lockstep simulator) =="
-"$here/scripts/experiment" pick-place --object "$object" --record "$record" > "$results/demo.json"
+"$here/scripts/experiment" pick-place --controller iags_dob --object "$object" --record "$record" > "$results/demo.json"
 /usr/bin/python3 - "$results/demo.json" "$here/sim/models/objects/objects.yaml" "$object" <<'PY'
 import json, sys, yaml
 r = json.load(open(sys.argv[1]))["per_object"][sys.argv[3]]["trials"][0]

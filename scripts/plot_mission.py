@@ -44,7 +44,7 @@ def main(record, prefix):
         ax.plot(tt, np.linalg.norm(err, axis=1), "k", lw=0.8, label="|e|")
         ax.set_xlabel("time [s]")
         ax.set_ylabel("position error [m]")
-        ax.set_title("tracking error over the mission (IAGS)")
+        ax.set_title("tracking error over the mission (IAGS + DOB)")
         ax.legend(loc="best", ncol=4)
         fig.tight_layout()
         fig.savefig(prefix + "_tracking.png", dpi=110)
