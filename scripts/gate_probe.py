@@ -23,7 +23,7 @@ from flyaware.msg import (AttitudeTarget, EndEffectorSetpoint, RateControllerSta
                           TrajectorySetpoint)
 from geometry_msgs.msg import PoseStamped
 from nav_msgs.msg import Odometry
-from probe_util import StallWatch, write_json
+from probe_util import StallWatch, rotation_matrix, write_json
 
 GATE_X, HALF_OPENING, GATE_Z = 6.0, 0.20, 1.2
 LEGS_DOWN_M = 0.22  # the landing legs' lowest point below the base (aerial_manipulator.xml)
@@ -114,13 +114,6 @@ class Probe:
         self.sp_pub.publish(sp)
         self.now = t
 
-    @staticmethod
-    def rot(q):
-        w, x, y, z = q.w, q.x, q.y, q.z
-        return np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
-                         [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
-                         [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]])
-
     def metrics(self, end):
         err = {"pos": [], "vel": [], "att": [], "rate": [], "rate_loop": []}
         series = {"t": [], "pos_err": [], "vel_err": [], "att_err": [], "rate_err": [], "mass_kg": [], "K_k": []}
@@ -135,7 +128,7 @@ class Probe:
             pr, vr, _, _ = self.reference(t)
             p, q = m.pose.pose.position, m.pose.pose.orientation
             v = m.twist.twist.linear  # child (body) frame
-            vw = self.rot(q).dot([v.x, v.y, v.z])
+            vw = rotation_matrix(q).dot([v.x, v.y, v.z])
             err["pos"].append(np.linalg.norm(np.subtract([p.x, p.y, p.z], pr)))
             err["vel"].append(np.linalg.norm(vw - vr))
             series["t"].append(t)

@@ -24,7 +24,7 @@ import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 OBJECTS = os.path.join(HERE, "..", "sim", "models", "objects", "objects.yaml")
-P_B_M = np.array([0.0, 0.0, -0.06])  # O_M in base_link: -p_MB of config/platform.yaml
+PLATFORM = os.path.join(HERE, "..", "config", "platform.yaml")
 
 
 def parallel_axis(mass, d):
@@ -60,7 +60,7 @@ def vehicle_part(J_t, c_t, M, J_o, p_o, m_o):
 
 def split_error(truth, estimate):
     """truth: J_t, c_t, M of the system, J_o (body axes), p_o, m_o of the object; estimate: J_t,
-    c_t, M, m_o and J_o (the object's own inertia as the estimator holds it). Returns the object
+    c_t, m_o and J_o (the object's own inertia as the estimator holds it). Returns the object
     position the estimate implies and, per body axis, the relative error of J_t's diagonal [%]
     of the estimate and of each part swapped in alone."""
     J_va, c_va, M_va = vehicle_part(truth["J_t"], truth["c_t"], truth["M"], truth["J_o"], truth["p_o"], truth["m_o"])
@@ -90,13 +90,6 @@ def split_error(truth, estimate):
             "object_mass_kg": {"truth": truth["m_o"], "estimate": m_e}}
 
 
-def rotation(q):
-    x, y, z, w = q.x, q.y, q.z, q.w
-    return np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
-                     [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
-                     [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]])
-
-
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("bag")
@@ -105,6 +98,7 @@ def main():
     args = parser.parse_args()
     import rosbag
     import yaml
+    from probe_util import rotation_matrix
     objects = yaml.safe_load(open(OBJECTS))["objects"]
     if args.object not in objects:
         sys.exit("inertia_error_split: no object %r in %s" % (args.object, OBJECTS))
@@ -127,18 +121,18 @@ def main():
     if est.object_mass_kg <= 0.0:
         sys.exit("inertia_error_split: the estimate holds no object at %.2f s" % t)
     odom, obj = topics["/ground_truth/odom"][t].pose.pose, topics["/ground_truth/object_pose"][t].pose
-    R = rotation(odom.orientation)
+    R = rotation_matrix(odom.orientation)
     pos = np.array([odom.position.x, odom.position.y, odom.position.z])
-    R_o = R.T @ rotation(obj.orientation)
+    R_o = R.T @ rotation_matrix(obj.orientation)
+    p_mb = np.array(yaml.safe_load(open(PLATFORM))["p_MB_m"], dtype=float)  # O_M to O_B
     m_o = float(spec["mass_kg"])
     vec = lambda p: np.array([p.x, p.y, p.z])
     truth = {"J_t": np.array(gt.inertia_kg_m2).reshape(3, 3), "c_t": vec(gt.com_m), "M": gt.mass_kg,
              "J_o": R_o @ np.diag(solid_inertia(spec["shape"], spec["size_m"], m_o)) @ R_o.T,
-             "p_o": R.T @ (vec(obj.position) - pos) - P_B_M, "m_o": m_o}
+             "p_o": R.T @ (vec(obj.position) - pos) + p_mb, "m_o": m_o}  # base_link to M
     # The estimator's J^_o: the pre-sensed J~_o (box axes, l the longer side as in objects.yaml)
     # scaled to m^_o (Eq. 5), in the true object's axes: the pre-sensed yaw's error left out.
-    estimate = {"J_t": np.array(est.inertia_kg_m2).reshape(3, 3), "c_t": vec(est.com_m), "M": est.mass_kg,
-                "m_o": est.object_mass_kg,
+    estimate = {"J_t": np.array(est.inertia_kg_m2).reshape(3, 3), "c_t": vec(est.com_m), "m_o": est.object_mass_kg,
                 "J_o": R_o @ np.array(prior.inertia_kg_m2).reshape(3, 3) @ R_o.T * (est.object_mass_kg / prior.mass_kg)}
     commit = subprocess.run(["git", "-C", HERE, "rev-parse", "--short", "HEAD"], capture_output=True,
                             text=True).stdout.strip()

@@ -504,13 +504,13 @@ def prior_section(out, results):
 
 def split_section(out, results):
     """The final J_t error of single flights split into its parts (scripts/inertia_error_split.py)."""
+    f = lambda v: " / ".join("%+.2f" % x for x in v)
     rows = []
     for obj in ("coffee_can", "cardboard_box"):
         for suffix, what in (("", "effects on"), ("_ideal", "ideal")):
             d = load(results, "inertia_split_%s%s.json" % (obj, suffix))
             if not d:
                 continue
-            f = lambda v: " / ".join("%+.2f" % x for x in v)
             pos, mass = d["object_position_m"], d["object_mass_kg"]
             rows.append("| %s, %s | %s | %s | %s | %s | %s | %s | %+.2f | %+.2f %% | %s |" % (
                 obj.replace("_", " "), what, f(d["J_t_error_pct"]), f(d["parts_pct"]["object_height"]),

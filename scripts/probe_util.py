@@ -4,6 +4,7 @@ import os
 import threading
 import time
 
+import numpy as np
 import rospy
 from rosgraph_msgs.msg import Log
 
@@ -30,6 +31,14 @@ class StallWatch:
     def result(self):
         with self.lock:
             return list(self.stalls[:20])
+
+
+def rotation_matrix(q):
+    """The rotation matrix of a unit quaternion message (x, y, z, w)."""
+    w, x, y, z = q.w, q.x, q.y, q.z
+    return np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+                     [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+                     [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]])
 
 
 def write_json(path, data):

@@ -28,7 +28,7 @@ def system(J_va=J_VA, c_va=C_VA, J_o=J_O, p_o=P_O, m_o=M_O):
 
 
 def estimate_of(sys_, J_o=J_O):
-    return {"J_t": sys_["J_t"], "c_t": sys_["c_t"], "M": sys_["M"], "m_o": sys_["m_o"], "J_o": J_o}
+    return {"J_t": sys_["J_t"], "c_t": sys_["c_t"], "m_o": sys_["m_o"], "J_o": J_o}
 
 
 class TwoBody(unittest.TestCase):
