@@ -26,7 +26,9 @@ rate:
   # Normalized torque 1 in N m: the mixer's authority with two rotors at full and two at idle,
   # 2 * 0.0849 m * 11.34 N for roll/pitch and 2 * 0.016 m * 11.34 N for yaw.
   torque_scale_nm: [1.93, 1.93, 0.36]
-  dgyro_cutoff_hz: 30.0
+  # IMU_DGYRO_CUTOFF, the D term's low-pass (PX4's default 30 Hz). At 40 Hz the rate loop's
+  # mu-critical phase margin with the paper's bounds is 56 deg, 52 deg at 30 Hz (flyaware margins).
+  dgyro_cutoff_hz: 40.0
   gyro_rate_hz: 1000.0     # the IMU's sample rate: alpha of the px4 derivative filter
   # How K_k enters (Eq. 11): paper, the whole PID with its stored integral times K_k; px4_param,
   # K_k times P, I and D as PX4's MC_*RATE_K (new integral increments only, limit on the

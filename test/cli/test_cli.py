@@ -110,7 +110,8 @@ class CliContractTest(unittest.TestCase):
             self.assertIn(key, out)
         self.assertEqual(sorted(out["axes"]), ["pitch", "roll", "yaw"])
         self.assertLess(out["mu_peak"], 1.0)  # the paper's bounds are verified
-        self.assertGreater(out["phase_margin_deg"], 45.0)
+        # The shipped config/control.yaml: the mu-critical phase margin target of 55 deg.
+        self.assertGreaterEqual(out["phase_margin_deg"], 55.0)
         wider = ok("margins", "--bounds", "7.0,6.3,1.6")
         self.assertGreater(wider["mu_peak"], out["mu_peak"])
         bode = ok("margins", "--bode", "true")["axes"]["roll"]["bode"]
