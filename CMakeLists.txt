@@ -138,7 +138,8 @@ foreach(node rate_controller flight_controller delta_arm inertia_aggregator miss
 endforeach()
 
 # --- Pre-sensing nodes (paper Sec. III-A) ----------------------------------------------------------
-add_library(flyaware_perception_ros src/ros/perception_conversions.cpp src/ros/rgbd_frames.cpp)
+add_library(flyaware_perception_ros src/ros/perception_conversions.cpp src/ros/rgbd_frames.cpp
+  src/ros/presensing_ros.cpp)
 target_link_libraries(flyaware_perception_ros PUBLIC flyaware_perception flyaware_ros ${catkin_LIBRARIES})
 add_dependencies(flyaware_perception_ros ${PROJECT_NAME}_generate_messages_cpp)
 foreach(node presensing physical_prior_server)
@@ -158,8 +159,11 @@ target_compile_definitions(flyaware_nodelets PRIVATE FLYAWARE_NODELET
 target_link_libraries(flyaware_nodelets flyaware_perception_ros ${catkin_LIBRARIES})
 add_dependencies(flyaware_nodelets ${PROJECT_NAME}_generate_messages_cpp)
 
+add_library(flyaware_px4_ros src/ros/px4_ros.cpp)
+target_link_libraries(flyaware_px4_ros PUBLIC flyaware_ros flyaware_mavlink ${catkin_LIBRARIES})
+add_dependencies(flyaware_px4_ros ${PROJECT_NAME}_generate_messages_cpp)
 add_executable(px4_bridge src/nodes/px4_bridge_node.cpp)
-target_link_libraries(px4_bridge flyaware_ros flyaware_mavlink ${catkin_LIBRARIES})
+target_link_libraries(px4_bridge flyaware_px4_ros ${catkin_LIBRARIES})
 add_dependencies(px4_bridge ${PROJECT_NAME}_generate_messages_cpp)
 
 add_executable(loop_latency bench/loop_latency_node.cpp)
@@ -287,7 +291,9 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_nosetests(test/ros/test_api_key.py DEPENDENCIES physical_prior_server)
   catkin_add_nosetests(test/ros/test_tls.py DEPENDENCIES physical_prior_server)
   catkin_add_nosetests(test/ros/test_bad_config.py DEPENDENCIES inertia_aggregator mission
-    rate_controller flight_controller delta_arm physical_prior_server presensing)
+    rate_controller flight_controller delta_arm physical_prior_server presensing px4_bridge)
+  catkin_add_gtest(test_px4_ros test/ros/test_px4_ros.cpp)
+  target_link_libraries(test_px4_ros flyaware_px4_ros gtest_main)
   catkin_add_gtest(test_mavlink test/mavlink/test_mavlink.cpp)
   target_link_libraries(test_mavlink flyaware_mavlink gtest_main)
   add_rostest(test/mavlink/px4_bridge.test DEPENDENCIES px4_bridge)

@@ -13,8 +13,12 @@
 
 namespace flyaware {
 
+std::string packageConfigFile(const std::string& name) {
+  return std::string(FLYAWARE_SOURCE_DIR) + "/config/" + name;
+}
+
 std::string defaultPlatformFile() {
-  return std::string(FLYAWARE_SOURCE_DIR) + "/config/platform.yaml";
+  return packageConfigFile("platform.yaml");
 }
 
 Result<LoadedPlatform> parsePlatformYaml(const std::string& yaml_text,

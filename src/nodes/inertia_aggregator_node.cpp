@@ -18,7 +18,6 @@
 #include "flyaware/MotorCommand.h"
 #include "flyaware/MotorSpeeds.h"
 #include "flyaware/ObjectEstimate.h"
-#include "flyaware/SimWithheld.h"
 #include "flyaware/SwitchCommand.h"
 #include "flyaware/core/post_grasp_estimator.h"
 #include "flyaware/ros/conversions.h"
@@ -37,19 +36,11 @@ class Aggregator {
   Aggregator(ros::NodeHandle& nh, ros::NodeHandle& pnh)
       : platform_(orConfigError(loadPlatformFromRos(pnh)).params),
         estimator_(platform_, orConfigError(loadPostGraspFromRos(pnh)),
-                   orConfigError(loadControlFromRos(pnh, platform_)).mixer) {
+                   orConfigError(loadControlFromRos(pnh, platform_)).mixer),
+        params_(loadAggregatorRosParams(pnh)) {
     if (const auto prior = orConfigError(loadPayloadPriorFromRos(pnh, platform_.suction_depth_m)))
       estimator_.setPrior(*prior);
-    pnh.param("wait_for_inputs", wait_for_inputs_, false);
-    pnh.param("input_timeout_s", input_timeout_s_, 1.0);
-    pnh.param("prior_delay_s", prior_delay_s_, 0.0);
-    bool calibrate = false;
-    pnh.param("calibrate_thrust", calibrate, false);
-    calibrate_.set(calibrate, ros::Time());
-    if (!(input_timeout_s_ > 0.0))
-      throw ConfigError("~input_timeout_s must be positive");
-    if (!(prior_delay_s_ >= 0.0))
-      throw ConfigError("~prior_delay_s must not be negative");
+    calibrate_.set(params_.calibrate_thrust, ros::Time());
     mass_pub_ = nh.advertise<MassEstimate>("mass_estimate", 20);
     inertia_pub_ = nh.advertise<SystemInertia>("system_inertia", 20);
     marker_pub_ = nh.advertise<visualization_msgs::Marker>("system_inertia/com_marker", 5);
@@ -70,25 +61,18 @@ class Aggregator {
     if (commands_)
       motors_.subscribe(nh, "motor_command", 50, &input_queue_);
     // The simulator's fault injection says which samples it withheld: not waited for.
-    withheld_sub_ = subscribeOnQueue<SimWithheld>(nh, "sim/withheld", 20, &input_queue_,
-                                                  [this](const SimWithheld& m) {
-                                                    for (const std::string& s : m.streams) {
-                                                      if (s == "imu")
-                                                        imu_.watch.skipped(m.header.stamp);
-                                                      else if (s == "esc")
-                                                        esc_.watch.skipped(m.header.stamp);
-                                                    }
-                                                  });
+    withheld_sub_ =
+        subscribeWithheld(nh, &input_queue_, {{"imu", &imu_.watch}, {"esc", &esc_.watch}});
     // ~prior_delay_s > 0: the estimate is taken that long after its frame's stamp, not on arrival
     // (the mission takes it presense_wait_s after its request: the same sample in every run).
     object_sub_ =
         nh.subscribe<ObjectEstimate>("object_estimate", 2, [this](const ObjectEstimateConstPtr& o) {
-          const ros::Time at = o->header.stamp + ros::Duration(prior_delay_s_);
-          if (prior_delay_s_ > 0.0 && at > answer_.last()) {
+          const ros::Time at = o->header.stamp + ros::Duration(params_.prior_delay_s);
+          if (params_.prior_delay_s > 0.0 && at > answer_.last()) {
             pending_objects_.emplace(at, *o);
             return;
           }
-          if (prior_delay_s_ > 0.0)
+          if (params_.prior_delay_s > 0.0)
             ROS_WARN(
                 "inertia_aggregator: ObjectEstimate due at t = %.3f s came in late "
                 "(t = %.3f s); taken now",
@@ -102,14 +86,8 @@ class Aggregator {
  private:
   ros::Subscriber subscribeSwitch(ros::NodeHandle& nh, ros::NodeHandle& pnh,
                                   const std::string& topic, StampedSwitch* sw) {
-    return subscribeOnQueue<SwitchCommand>(
-        nh, pnh.resolveName(topic), 50, &input_queue_, [this, sw, topic](const SwitchCommand& m) {
-          if (sw->receive(m, answer_.last()))
-            ROS_WARN(
-                "inertia_aggregator: %s for t = %.3f s came in late (t = %.3f s); switched "
-                "now",
-                topic.c_str(), m.header.stamp.toSec(), answer_.last().toSec());
-        });
+    return subscribeSwitchCommands(nh, pnh.resolveName(topic), &input_queue_, sw,
+                                   [this] { return answer_.last(); });
   }
 
   // The sensor samples that came in; with ~wait_for_inputs, once all of those stamped before t
@@ -117,7 +95,7 @@ class Aggregator {
   // tick's samples, repeated with it). False: leave the sample unanswered.
   bool readInputs(const ros::Time& t) {
     input_queue_.callAvailable();
-    if (!wait_for_inputs_)
+    if (!params_.wait_for_inputs)
       return true;
     if (!answer_.any()) {
       const auto connected = [&] {
@@ -139,7 +117,7 @@ class Aggregator {
              joints_.watch.completeBefore(t) && switches_known() &&
              (!commands_ || motors_.watch.completeBefore(t));
     };
-    if (!serveUntil(input_queue_, input_timeout_s_, complete)) {
+    if (!serveUntil(input_queue_, params_.input_timeout_s, complete)) {
       FLYAWARE_WARN_THROTTLE(
           1.0,
           "inertia_aggregator: IMU, ESC or joint samples before t = %.3f s "
@@ -173,38 +151,29 @@ class Aggregator {
     estimator_.setCalibrating(calibrate_.on());
     applyDue(pending_objects_, t, [this](const ObjectEstimate& o) { onObject(o); });
     imu_.eachBefore(t, [this](const sensor_msgs::Imu& m) {  // each through the anti-aliasing filter
-      filtered_imu_ = estimator_.prefilterImu(ImuSample{
-          toNs(m.header.stamp), toEigen(m.linear_acceleration), toEigen(m.angular_velocity)});
+      filtered_imu_ = estimator_.prefilterImu(toImuSample(m));
     });
     if (commands_) {  // the commands sent, then the speeds they gave, in stamp order
-      const auto four = [](const std::vector<double>& v) {
-        return std::array<double, 4>{v[0], v[1], v[2], v[3]};
-      };
       motors_.eachBefore(t, [&](const MotorCommand& m) {
-        if (m.speed_rad_s.size() == 4)
-          estimator_.governorCommand(toNs(m.header.stamp), four(m.speed_rad_s));
+        if (const auto w = fourSpeeds(m.speed_rad_s))
+          estimator_.governorCommand(toNs(m.header.stamp), *w);
       });
       esc_.eachBefore(t, [&](const MotorSpeeds& m) {
-        if (m.speed_rad_s.size() == 4)
-          estimator_.governorTelemetry(toNs(m.header.stamp), four(m.speed_rad_s));
+        if (const auto w = fourSpeeds(m.speed_rad_s))
+          estimator_.governorTelemetry(toNs(m.header.stamp), *w);
       });
       motors_.absorbBefore(t);
     }
     imu_.absorbBefore(t);
     esc_.absorbBefore(t);
     joints_.absorbBefore(t);
-    OdometrySample s;
-    s.stamp_ns = toNs(t);
-    s.q_wb = toEigen(odom.pose.pose.orientation);
-    s.velocity_b = toEigen(odom.twist.twist.linear);
-    const std::optional<ImuSample>& imu = filtered_imu_;
     std::optional<EscSample> esc;
     if (const auto& m = esc_.latest)
-      esc = EscSample{toNs(m->header.stamp), m->speed_rad_s};
+      esc = toEscSample(*m);
     std::optional<JointSample> joints;
     if (const auto& m = joints_.latest)
-      joints = JointSample{m->position, m->velocity};
-    const PostGraspOutput out = estimator_.step(s, imu, esc, joints);
+      joints = toJointSample(*m);
+    const PostGraspOutput out = estimator_.step(toOdometrySample(odom), filtered_imu_, esc, joints);
     if (out.attach_dropped)
       ROS_WARN(
           "inertia_aggregator: attached at t = %.3f s but no load within %.1f s; the "
@@ -247,8 +216,7 @@ class Aggregator {
   PostGraspEstimator estimator_;
   StampedSwitch calibrate_, attach_;
   LockstepAnswer answer_;
-  bool wait_for_inputs_ = false;
-  double input_timeout_s_ = 1.0, prior_delay_s_ = 0.0;
+  AggregatorRosParams params_;
   std::multimap<ros::Time, ObjectEstimate> pending_objects_;
   ros::CallbackQueue input_queue_;
   StampedInput<sensor_msgs::Imu> imu_;

@@ -23,11 +23,11 @@
 #include <vector>
 
 #include "flyaware/Presense.h"
-#include "flyaware/core/deadline_call.h"
-#include "flyaware/perception/mask_client.h"
 #include "flyaware/ros/log_throttle.h"
 #include "flyaware/ros/node_nodelet.h"
+#include "flyaware/ros/params_ros.h"
 #include "flyaware/ros/perception_conversions.h"
+#include "flyaware/ros/presensing_ros.h"
 #include "flyaware/ros/rgbd_frames.h"
 #include "flyaware/ros/tf_wait.h"
 
@@ -37,56 +37,22 @@ namespace {
 using perception::PhysicalPrior;
 using perception::PriorQuery;
 
-template <typename T>
-T loadFile(const ros::NodeHandle& pnh, const std::string& key, const std::string& file,
-           Result<T> (*load)(const std::string&)) {
-  std::string path = std::string(FLYAWARE_SOURCE_DIR) + "/config/" + file;
-  pnh.param(key, path, path);
-  Result<T> r = load(path);
-  if (!r)
-    throw ConfigError("parameter '" + pnh.resolveName(key) + "': " + r.error().message);
-  return std::move(r).value();
-}
-
 class PresensingNode {
  public:
   PresensingNode(ros::NodeHandle& nh, ros::NodeHandle& pnh)
       : nh_(nh),
-        params_(loadFile(pnh, "config_file", "presensing.yaml", &perception::loadPresenseParams)),
-        local_(loadFile(pnh, "knowledge_base_file", "knowledge_base.yaml",
-                        &perception::KnowledgeBase::load),
+        params_(loadConfigFileParam(pnh, "config_file", "presensing.yaml",
+                                    &perception::loadPresenseParams)),
+        local_(loadConfigFileParam(pnh, "knowledge_base_file", "knowledge_base.yaml",
+                                   &perception::KnowledgeBase::load),
                nullptr),
+        ros_(loadPresensingRosParams(pnh)),
+        prior_client_(ros_.prior_service, ros_.prior_timeout_s),
+        masks_(loadMaskClientFromRos(pnh)),
         tf_listener_(tf_buffer_) {
-    pnh.param("world_frame", world_frame_, world_frame_);
-    pnh.param("prior_service", prior_service_, prior_service_);
-    pnh.param("prior_timeout_s", prior_timeout_s_, prior_timeout_s_);
-    if (!(prior_timeout_s_ > 0.0 && std::isfinite(prior_timeout_s_)))
-      throw ConfigError("parameter '" + pnh.resolveName("prior_timeout_s") +
-                        "' must be a positive number of seconds");
-    pnh.param("depth_scale", depth_scale_, depth_scale_);
-    if (!(depth_scale_ > 0.0 && depth_scale_ < 1.0))
-      throw ConfigError("parameter '" + pnh.resolveName("depth_scale") +
-                        "' must be in (0, 1) m per count");
-    pnh.param("max_pair_skew_s", max_pair_skew_s_, max_pair_skew_s_);
-    pnh.param("tf_timeout_s", tf_timeout_s_, tf_timeout_s_);
-    pnh.param("prompt", auto_prompt_, auto_prompt_);
-    pnh.param("wait_for_new_frame", wait_for_new_frame_, wait_for_new_frame_);
-    pnh.param("frame_timeout_s", frame_timeout_s_, frame_timeout_s_);
-    pnh.param("release_camera_when_idle", release_when_idle_, release_when_idle_);
-    std::string mask_url;
-    pnh.param("mask_server_url", mask_url, mask_url);
-    if (!mask_url.empty()) {
-      perception::MaskServerParams mp;
-      mp.base_url = mask_url;
-      pnh.param("mask_server_timeout_s", mp.timeout_s, mp.timeout_s);
-      Result<perception::MaskClient> c = perception::MaskClient::create(mp);
-      if (!c)
-        throw ConfigError("parameter '" + pnh.resolveName("mask_server_url") +
-                          "': " + c.error().message);
-      masks_.emplace(std::move(c).value());
+    if (masks_)
       ROS_INFO("presensing: the mask server at %s answers when the classical grounding is unsure",
-               mask_url.c_str());
-    }
+               pnh.param<std::string>("mask_server_url", "").c_str());
     estimate_pub_ = nh.advertise<ObjectEstimate>("object_estimate", 2, true);
     marker_pub_ = nh.advertise<visualization_msgs::MarkerArray>("object_markers", 2, true);
     subscribeCamera();
@@ -128,7 +94,7 @@ class PresensingNode {
     }
     ObjectEstimate e = run(prompt, not_before);
     std::lock_guard<std::mutex> l(camera_mutex_);
-    if (--pending_ == 0 && release_when_idle_ && color_sub_) {
+    if (--pending_ == 0 && ros_.release_camera_when_idle && color_sub_) {
       color_sub_.shutdown();  // then false: the next request subscribes again
       depth_sub_.shutdown();
       frames_.clear();  // a later request is answered from frames taken after it
@@ -137,10 +103,10 @@ class PresensingNode {
   }
 
   void maybeAuto() {
-    if (auto_prompt_.empty() || auto_done_ || !frames_.pairReady(max_pair_skew_s_))
+    if (ros_.prompt.empty() || auto_done_ || !frames_.pairReady(ros_.max_pair_skew_s))
       return;
     if (!auto_done_.exchange(true))
-      publish(serve(auto_prompt_));
+      publish(serve(ros_.prompt));
   }
 
   bool onService(Presense::Request& req, Presense::Response& res) {
@@ -149,34 +115,14 @@ class PresensingNode {
     return true;
   }
 
-  // The prior service's answer within ~prior_timeout_s of wall time; a call still running then
-  // is left to finish on its own thread (kept in prior_calls_) and the local knowledge base
-  // answers, so a hung server cannot hold pre-sensing.
+  // The prior service's answer (PriorServiceClient: within ~prior_timeout_s of wall time), else
+  // the local knowledge base's.
   PhysicalPrior prior(const PriorQuery& q, std::string* note) {
-    std::optional<Result<PhysicalPrior>> remote;
-    if (ros::service::exists(prior_service_, false)) {
-      EstimatePhysicalPrior srv;
-      srv.request = toPriorRequest(q);
-      const std::string name = prior_service_;
-      const std::optional<std::optional<EstimatePhysicalPrior>> r = prior_calls_.call(
-          [name, srv]() mutable {
-            return ros::service::call(name, srv) ? std::optional(srv) : std::nullopt;
-          },
-          prior_timeout_s_);
-      if (!r)
-        remote = makeError(ErrorCode::kInvalidArgument,
-                           "did not answer within " + std::to_string(prior_timeout_s_) + " s");
-      else if (*r && (*r)->response.success)
-        remote = fromPriorResponse((*r)->response);
-      else
-        remote = makeError(ErrorCode::kInvalidArgument,
-                           *r ? (*r)->response.message : std::string("the call failed"));
-    }
     std::string why;
-    PhysicalPrior p = perception::choosePrior(remote, local_, q, &why);
+    PhysicalPrior p = perception::choosePrior(prior_client_.query(q), local_, q, &why);
     if (!why.empty()) {
-      *note = prior_service_ + " " + why;
-      ROS_WARN("presensing: %s %s; using the local knowledge base", prior_service_.c_str(),
+      *note = ros_.prior_service + " " + why;
+      ROS_WARN("presensing: %s %s; using the local knowledge base", ros_.prior_service.c_str(),
                why.c_str());
     }
     return p;
@@ -188,13 +134,13 @@ class PresensingNode {
     out.prompt = prompt;
     out.header.stamp = not_before.isZero() ? ros::Time::now() : not_before;
     const RgbdFrames::Selection frame =
-        frames_.select(out.header.stamp, wait_for_new_frame_, frame_timeout_s_);
+        frames_.select(out.header.stamp, ros_.wait_for_new_frame, ros_.frame_timeout_s);
     std::vector<std::string> warnings;  // what the answer fell back on (ObjectEstimate.warnings)
     if (!frame.warning.empty()) {
       ROS_WARN("presensing: %s", frame.warning.c_str());
       warnings.push_back(frame.warning);
     }
-    Result<perception::ColorCloud> c = cloudOf(frame, max_pair_skew_s_, depth_scale_);
+    Result<perception::ColorCloud> c = cloudOf(frame, ros_.max_pair_skew_s, ros_.depth_scale);
     if (!c) {
       out.reason = c.error().message;
       return out;
@@ -203,8 +149,8 @@ class PresensingNode {
     // T_world_camera at the frame's stamp, waited for up to ~tf_timeout_s of wall time (the
     // same transform in every run however late tf's samples come in); else the latest.
     std::string tf_warning;
-    const auto tf = lookupTransformOrLatest(tf_buffer_, world_frame_, out.header.frame_id,
-                                            out.header.stamp, tf_timeout_s_, &tf_warning);
+    const auto tf = lookupTransformOrLatest(tf_buffer_, ros_.world_frame, out.header.frame_id,
+                                            out.header.stamp, ros_.tf_timeout_s, &tf_warning);
     if (!tf_warning.empty()) {
       ROS_WARN("presensing: %s; using the latest", tf_warning.c_str());
       warnings.push_back(tf_warning + "; using the latest");
@@ -216,7 +162,7 @@ class PresensingNode {
       up = T_wc->linear().transpose() * Eigen::Vector3d::UnitZ();
     } else
       FLYAWARE_WARN_THROTTLE(5.0, "presensing: no tf %s -> %s; fitting without gravity",
-                             world_frame_.c_str(), out.header.frame_id.c_str());
+                             ros_.world_frame.c_str(), out.header.frame_id.c_str());
     perception::MaskSource mask_server;
     if (masks_)
       mask_server = [this](const perception::RgbImage& img, const std::string& p) {
@@ -238,36 +184,28 @@ class PresensingNode {
     ROS_INFO("presensing: '%s' -> %s (%.2f), %s %.3f x %.3f x %.3f m, %.3f kg (%s), %.0f ms",
              prompt.c_str(), out.label.c_str(), out.confidence, out.shape.c_str(), out.size.x,
              out.size.y, out.size.z, out.mass_kg, out.prior_source.c_str(), r.latency_ms);
-    static_tf_.sendTransform(objectTransform(r, out.header, T_wc, world_frame_));
+    static_tf_.sendTransform(objectTransform(r, out.header, T_wc, ros_.world_frame));
     last_T_wc_ = T_wc;
     return out;
   }
 
   void publish(const ObjectEstimate& e) {
     estimate_pub_.publish(e);
-    marker_pub_.publish(objectMarkers(e, last_T_wc_, world_frame_));
+    marker_pub_.publish(objectMarkers(e, last_T_wc_, ros_.world_frame));
   }
 
   static constexpr std::uint32_t kFrameHistory = 30;  // 1 s at the D435i's 30 Hz
   ros::NodeHandle nh_;
   perception::PresenseParams params_;
   perception::PhysicalPriorEstimator local_;
-  std::string world_frame_ = "world";
+  PresensingRosParams ros_;
+  PriorServiceClient prior_client_;
+  std::optional<perception::MaskClient> masks_;
   std::optional<Eigen::Isometry3d> last_T_wc_;  // world <- camera of the last found estimate
-  std::string prior_service_ = "estimate_physical_prior";
-  double prior_timeout_s_ = 5.0;
-  DeadlineCalls<std::optional<EstimatePhysicalPrior>> prior_calls_;
-  std::string auto_prompt_;
   std::atomic<bool> auto_done_{false};
-  double depth_scale_ = 0.001;
-  double max_pair_skew_s_ = 0.02;
-  double tf_timeout_s_ = 1.0, frame_timeout_s_ = 2.0;
-  bool wait_for_new_frame_ = true;
-  bool release_when_idle_ = false;
   std::mutex camera_mutex_;  // the image subscriptions and pending_
   int pending_ = 0;          // requests being answered
   RgbdFrames frames_{kFrameHistory};
-  std::optional<perception::MaskClient> masks_;
   tf2_ros::Buffer tf_buffer_;
   tf2_ros::TransformListener tf_listener_;
   tf2_ros::StaticTransformBroadcaster static_tf_;

@@ -6,6 +6,33 @@
 
 namespace flyaware {
 
+ImuSample toImuSample(const sensor_msgs::Imu& m) {
+  return ImuSample{toNs(m.header.stamp), toEigen(m.linear_acceleration),
+                   toEigen(m.angular_velocity)};
+}
+
+OdometrySample toOdometrySample(const nav_msgs::Odometry& m) {
+  OdometrySample s;
+  s.stamp_ns = toNs(m.header.stamp);
+  s.q_wb = toEigen(m.pose.pose.orientation);
+  s.velocity_b = toEigen(m.twist.twist.linear);
+  return s;
+}
+
+EscSample toEscSample(const MotorSpeeds& m) {
+  return EscSample{toNs(m.header.stamp), m.speed_rad_s};
+}
+
+JointSample toJointSample(const sensor_msgs::JointState& m) {
+  return JointSample{m.position, m.velocity};
+}
+
+std::optional<std::array<double, 4>> fourSpeeds(const std::vector<double>& v) {
+  if (v.size() != 4)
+    return std::nullopt;
+  return std::array<double, 4>{v[0], v[1], v[2], v[3]};
+}
+
 MassEstimate toMassEstimateMsg(const PostGraspOutput& out, const ros::Time& t) {
   MassEstimate me;
   me.header.stamp = t;

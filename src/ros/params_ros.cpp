@@ -1,5 +1,7 @@
 #include "flyaware/ros/params_ros.h"
 
+#include <cmath>
+
 namespace flyaware {
 
 Result<LoadedPlatform> loadPlatformFromRos(const ros::NodeHandle& private_nh) {
@@ -190,6 +192,35 @@ Result<GraspMissionParams> loadGraspMissionFromRos(const ros::NodeHandle& pnh) {
   pnh.param("object_lost_s", p.object_lost_s, p.object_lost_s);
   if (const std::string e = p.validate(); !e.empty())
     return parameterError(pnh, e);
+  return p;
+}
+
+int intParam(const ros::NodeHandle& pnh, const std::string& key, int def, int lo, int hi) {
+  int v = def;
+  pnh.param(key, v, def);
+  if (v < lo || v > hi)
+    throw ConfigError(pnh.resolveName(key) + " must be in [" + std::to_string(lo) + ", " +
+                      std::to_string(hi) + "], got " + std::to_string(v));
+  return v;
+}
+
+double positiveParam(const ros::NodeHandle& pnh, const std::string& key, double def) {
+  double v = def;
+  pnh.param(key, v, def);
+  if (!(std::isfinite(v) && v > 0.0))
+    throw ConfigError(pnh.resolveName(key) + " must be a positive number, got " +
+                      std::to_string(v));
+  return v;
+}
+
+AggregatorRosParams loadAggregatorRosParams(const ros::NodeHandle& pnh) {
+  AggregatorRosParams p;
+  pnh.param("wait_for_inputs", p.wait_for_inputs, p.wait_for_inputs);
+  p.input_timeout_s = positiveParam(pnh, "input_timeout_s", p.input_timeout_s);
+  pnh.param("prior_delay_s", p.prior_delay_s, p.prior_delay_s);
+  if (!(p.prior_delay_s >= 0.0 && std::isfinite(p.prior_delay_s)))
+    throw ConfigError(pnh.resolveName("prior_delay_s") + " must not be negative");
+  pnh.param("calibrate_thrust", p.calibrate_thrust, p.calibrate_thrust);
   return p;
 }
 

@@ -99,6 +99,17 @@ class BadConfigTest(unittest.TestCase):
         self.refuses("mission", "__name:=mission_d", "_platform_file:=" + PLATFORM, "_prompt:=the can",
                      "_odometry_lost_abort_s:=0.01", key="odometry_lost_abort_s")
 
+    def test_bad_px4_bridge_parameters_are_named(self):
+        self.refuses("px4_bridge", "__name:=px4_a", "_platform_file:=" + PLATFORM, "_sysid:=0", key="sysid")
+        self.refuses("px4_bridge", "__name:=px4_b", "_platform_file:=" + PLATFORM, "_esc_order:=[0, 0, 1, 2]",
+                     key="esc_order")
+        self.refuses("px4_bridge", "__name:=px4_c", "_platform_file:=" + PLATFORM, "_setpoint_mode:=thrust",
+                     key="setpoint_mode")
+        self.refuses("px4_bridge", "__name:=px4_d", "_platform_file:=" + PLATFORM, "_rate_hz:=-5",
+                     key="rate_hz")
+        self.refuses("px4_bridge", "__name:=px4_e", "_platform_file:=" + PLATFORM, "_url:=carrier-pigeon://a",
+                     key="url")
+
 
 if __name__ == "__main__":
     unittest.main()

@@ -28,4 +28,7 @@ Result<LoadedPlatform> loadPlatformFile(const std::string& path);
 /// The platform.yaml installed with the package source (compiled-in path).
 std::string defaultPlatformFile();
 
+/// The package's config/<name> (config/presensing.yaml, config/knowledge_base.yaml, ...).
+std::string packageConfigFile(const std::string& name);
+
 }  // namespace flyaware

@@ -7,9 +7,11 @@
 #include <ros/time.h>
 
 #include <deque>
+#include <map>
 #include <optional>
 #include <string>
 
+#include "flyaware/SimWithheld.h"
 #include "flyaware/ros/stamped_queue.h"
 
 namespace flyaware {
@@ -82,5 +84,17 @@ struct StampedInput {
         f(m);
   }
 };
+
+/// The simulator's fault injection (sim/withheld) says which streams' samples it withheld at
+/// a tick: each named stream's watch skips that stamp, so the lockstep does not wait for it.
+inline ros::Subscriber subscribeWithheld(ros::NodeHandle& nh, ros::CallbackQueue* queue,
+                                         std::map<std::string, StreamWatch*> watches) {
+  return subscribeOnQueue<SimWithheld>(nh, "sim/withheld", 20, queue,
+                                       [watches](const SimWithheld& m) {
+                                         for (const std::string& s : m.streams)
+                                           if (const auto w = watches.find(s); w != watches.end())
+                                             w->second->skipped(m.header.stamp);
+                                       });
+}
 
 }  // namespace flyaware

@@ -2,13 +2,20 @@
 // nodes only call them.
 #pragma once
 
+#include <nav_msgs/Odometry.h>
+#include <sensor_msgs/Imu.h>
+#include <sensor_msgs/JointState.h>
 #include <visualization_msgs/Marker.h>
 
+#include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "flyaware/MassEstimate.h"
 #include "flyaware/MissionStatus.h"
+#include "flyaware/MotorSpeeds.h"
 #include "flyaware/SwitchCommand.h"
 #include "flyaware/SystemInertia.h"
 #include "flyaware/TrajectorySetpoint.h"
@@ -17,6 +24,16 @@
 #include "flyaware/core/post_grasp_estimator.h"
 
 namespace flyaware {
+
+/// The estimator's inputs from their messages: the IMU (accelerometer and gyro), the motion
+/// capture's attitude and body velocity, the ESC's rotor speeds and the arm's joint state.
+ImuSample toImuSample(const sensor_msgs::Imu& m);
+OdometrySample toOdometrySample(const nav_msgs::Odometry& m);
+EscSample toEscSample(const MotorSpeeds& m);
+JointSample toJointSample(const sensor_msgs::JointState& m);
+
+/// Four rotor speeds (MotorCommand, MotorSpeeds) as an array; none unless there are four.
+std::optional<std::array<double, 4>> fourSpeeds(const std::vector<double>& speed_rad_s);
 
 /// The estimator's mass, grasp state and DOB force (kReleasing reads GRASPED), stamped t.
 MassEstimate toMassEstimateMsg(const PostGraspOutput& out, const ros::Time& t);

@@ -11,6 +11,7 @@
 #include "flyaware/core/grasp_mission.h"
 #include "flyaware/core/post_grasp_estimator.h"
 #include "flyaware/core/sensor_failsafe.h"
+#include "flyaware/ros/node_main.h"
 
 namespace flyaware {
 
@@ -27,6 +28,16 @@ Result<ControlParams> loadControlFromRos(const ros::NodeHandle& private_nh,
 /// validated; the error names the parameter.
 Result<PostGraspEstimatorParams> loadPostGraspFromRos(const ros::NodeHandle& private_nh);
 
+/// The inertia aggregator node's own parameters.
+struct AggregatorRosParams {
+  bool wait_for_inputs = false;   ///< the lockstep: wait for every input stamped before a sample
+  double input_timeout_s = 1.0;   ///< wall time such a wait lasts at most
+  double prior_delay_s = 0.0;     ///< an ObjectEstimate is taken this long after its stamp
+  bool calibrate_thrust = false;  ///< the in-situ c_T calibration on from the start
+};
+/// Throws ConfigError naming the parameter.
+AggregatorRosParams loadAggregatorRosParams(const ros::NodeHandle& private_nh);
+
 /// The prior given by ~prior_mass_kg (none when unset or not positive), ~prior_size_m,
 /// ~prior_shape, ~prior_mass_stddev_kg and ~prior_p_eo_m.
 Result<std::optional<PayloadPrior>> loadPayloadPriorFromRos(const ros::NodeHandle& private_nh,
@@ -38,6 +49,25 @@ Result<GraspMissionParams> loadGraspMissionFromRos(const ros::NodeHandle& privat
 /// The rate controller's sensor failsafe (config/onboard.yaml, rate_controller/failsafe),
 /// validated.
 Result<SensorFailsafeParams> loadSensorFailsafeFromRos(const ros::NodeHandle& private_nh);
+
+/// ~key as an integer in [lo, hi] (`def` when unset); a ConfigError naming it otherwise.
+int intParam(const ros::NodeHandle& private_nh, const std::string& key, int def, int lo, int hi);
+
+/// ~key as a finite positive number (`def` when unset); a ConfigError naming it otherwise.
+double positiveParam(const ros::NodeHandle& private_nh, const std::string& key, double def);
+
+/// The file named by ~key (default: the package's config/<default_file>) loaded by `load`; a
+/// ConfigError naming the parameter when it cannot be.
+template <typename T>
+T loadConfigFileParam(const ros::NodeHandle& private_nh, const std::string& key,
+                      const std::string& default_file, Result<T> (*load)(const std::string&)) {
+  std::string path = packageConfigFile(default_file);
+  private_nh.param(key, path, path);
+  Result<T> r = load(path);
+  if (!r)
+    throw ConfigError("parameter '" + private_nh.resolveName(key) + "': " + r.error().message);
+  return std::move(r).value();
+}
 
 /// The error of a parameter struct's validate() as a message naming the node's namespace.
 Error parameterError(const ros::NodeHandle& private_nh, const std::string& message);

@@ -4,12 +4,18 @@
 // an announced command is still on its way.
 #pragma once
 
+#include <ros/callback_queue.h>
+#include <ros/console.h>
+#include <ros/node_handle.h>
+#include <ros/this_node.h>
 #include <ros/time.h>
 
+#include <functional>
 #include <map>
 #include <string>
 
 #include "flyaware/SwitchCommand.h"
+#include "flyaware/ros/lockstep.h"
 #include "flyaware/ros/stamped_queue.h"
 
 namespace flyaware {
@@ -62,5 +68,21 @@ class StampedSwitch {
   bool late_at_now_ = true;
   ros::Time since_;
 };
+
+/// Subscribes `sw` to the SwitchCommands on `topic` (on `queue`, read with the node's other
+/// lockstep inputs); a command that comes in late (at_now(): the sample the node is at) switches
+/// at once, with a warning.
+inline ros::Subscriber subscribeSwitchCommands(ros::NodeHandle& nh, const std::string& topic,
+                                               ros::CallbackQueue* queue, StampedSwitch* sw,
+                                               std::function<ros::Time()> at_now) {
+  return subscribeOnQueue<SwitchCommand>(
+      nh, topic, 50, queue, [sw, topic, at_now](const SwitchCommand& m) {
+        const ros::Time now = at_now();
+        if (sw->receive(m, now))
+          ROS_WARN("%s: %s for t = %.3f s came in late (t = %.3f s); switched now",
+                   ros::this_node::getName().c_str(), topic.c_str(), m.header.stamp.toSec(),
+                   now.toSec());
+      });
+}
 
 }  // namespace flyaware
