@@ -386,8 +386,6 @@ UNREPORTED = {
                    "error to see, and nothing changes",
     "gust_5m_s": "the position loop rejects it and nothing onboard names a wind (the DOB force is not judged); "
                  "before the grasp it pushes the vehicle off the object and the mission aborts with no grasp",
-    "prior_absent": "with no physical_prior_server, pre-sensing takes the mass from its own knowledge base, as "
-                    "configured, without a report",
 }
 
 

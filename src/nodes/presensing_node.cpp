@@ -116,10 +116,14 @@ class PresensingNode {
   }
 
   // The prior service's answer (PriorServiceClient: within ~prior_timeout_s of wall time), else
-  // the local knowledge base's.
+  // the local knowledge base's, with a note saying why (~prior_service empty: the knowledge base
+  // alone, no note).
   PhysicalPrior prior(const PriorQuery& q, std::string* note) {
+    const std::optional<Result<PhysicalPrior>> remote = prior_client_.query(q);
     std::string why;
-    PhysicalPrior p = perception::choosePrior(prior_client_.query(q), local_, q, &why);
+    PhysicalPrior p = perception::choosePrior(remote, local_, q, &why);
+    if (!remote && !ros_.prior_service.empty())
+      why = "is not advertised";  // the server is down or was never started
     if (!why.empty()) {
       *note = ros_.prior_service + " " + why;
       ROS_WARN("presensing: %s %s; using the local knowledge base", ros_.prior_service.c_str(),

@@ -40,7 +40,7 @@ std::optional<perception::MaskClient> loadMaskClientFromRos(const ros::NodeHandl
 
 std::optional<Result<perception::PhysicalPrior>> PriorServiceClient::query(
     const perception::PriorQuery& q) {
-  if (!ros::service::exists(service_, false))
+  if (service_.empty() || !ros::service::exists(service_, false))
     return std::nullopt;
   EstimatePhysicalPrior srv;
   srv.request = toPriorRequest(q);

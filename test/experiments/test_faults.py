@@ -75,5 +75,21 @@ class FaultsTest(unittest.TestCase):
         self.assertIn("warp_drive", p.stderr)
 
 
+class PriorAbsentTest(unittest.TestCase):
+    """No physical_prior_server: pre-sensing names the missing service, answers from its own
+    knowledge base, and the mission flies on."""
+
+    def test_the_missing_prior_service_is_named_and_the_mission_flies_on(self):
+        p = subprocess.run([EXPERIMENT, "faults", "--fault", "prior_absent"], capture_output=True, text=True,
+                           timeout=1800)
+        self.assertEqual(p.returncode, 0, p.stderr[-3000:])
+        c = json.loads(p.stdout)["faults"][0]
+        self.assertEqual((c["fault"], c["phase"]), ("prior_absent", "presensing"))
+        self.assertTrue(c["survived"], c)
+        self.assertIn("estimate_physical_prior is not advertised", c["reason"])
+        self.assertLess(c["detect_s"], 1.0, c)
+        self.assertTrue(c["task_success"], c)
+
+
 if __name__ == "__main__":
     unittest.main()
