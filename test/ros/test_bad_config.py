@@ -101,8 +101,10 @@ class BadConfigTest(unittest.TestCase):
 
     def test_bad_px4_bridge_parameters_are_named(self):
         self.refuses("px4_bridge", "__name:=px4_a", "_platform_file:=" + PLATFORM, "_sysid:=0", key="sysid")
-        self.refuses("px4_bridge", "__name:=px4_b", "_platform_file:=" + PLATFORM, "_esc_order:=[0, 0, 1, 2]",
-                     key="esc_order")
+        # A list parameter from the master (a command-line private parameter is a scalar).
+        subprocess.run(["rosparam", "set", "/px4_b/esc_order", "[0, 0, 1, 2]"], env=self.env, check=True,
+                       timeout=60)
+        self.refuses("px4_bridge", "__name:=px4_b", "_platform_file:=" + PLATFORM, key="esc_order")
         self.refuses("px4_bridge", "__name:=px4_c", "_platform_file:=" + PLATFORM, "_setpoint_mode:=thrust",
                      key="setpoint_mode")
         self.refuses("px4_bridge", "__name:=px4_d", "_platform_file:=" + PLATFORM, "_rate_hz:=-5",
