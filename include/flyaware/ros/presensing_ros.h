@@ -42,8 +42,8 @@ class PriorServiceClient {
   PriorServiceClient(std::string service, double timeout_s)
       : service_(std::move(service)), timeout_s_(timeout_s) {}
 
-  /// None when the service is not advertised (or named ""); else its prior, or the error: no answer within
-  /// the deadline, the call failed, or the server said it failed.
+  /// None when the service is not advertised (or named ""); else its prior, or the error: no answer
+  /// within the deadline, the call failed, or the server said it failed.
   std::optional<Result<perception::PhysicalPrior>> query(const perception::PriorQuery& q);
   const std::string& service() const { return service_; }
 
