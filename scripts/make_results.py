@@ -372,11 +372,23 @@ def faults_section(out, results):
         for c in fj["faults"]]
     table(out, "| fault | phase | survived | max excursion [m] | contact speed [m/s] | object lost | detected after [s] | first report | mission |\n|---|---|---|---:|---:|---|---:|---|---|",
           rows, "")
+    lost = ["%s at %s" % (c["fault"], c["phase"]) for c in fj["faults"] if not c["survived"]]
+    if lost:
+        out.append("Not survived: %s.\n" % "; ".join(
+            "%s: %s" % (k, UNSURVIVED.get(k, "not explained here")) for k in lost))
     silent = sorted({c["fault"] for c in fj["faults"] if not c.get("reason")})
     if silent:
         out.append("Not reported: %s.\n" % "; ".join(
             "%s: %s" % (f, UNREPORTED.get(f, "no report; not explained here")) for f in silent))
 
+
+# Why a case of scripts/experiment faults was not survived (RESULTS.md, Faults in flight).
+UNSURVIVED = {
+    "motor_70pct at release": "the rotor weakens as the object is set down on the drop table; the vehicle "
+                              "tilts, so few samples are level hover, the thrust-loss monitor's condition, and "
+                              "the rotor is named late; the tilted vehicle touches the drop table faster than "
+                              "0.5 m/s",
+}
 
 # Why a fault of scripts/experiment faults has no report (RESULTS.md, Faults in flight).
 UNREPORTED = {

@@ -356,6 +356,8 @@ class MakeResults(InTempDir):
         self.assertIn("**1 of 2 survived.**", text)
         self.assertIn("| imu_dropout_2s | carrying | yes | 0.021 | 0.00 | no | 0.004 | rate_controller: IMU lost", text)
         self.assertIn("| motor_70pct | carrying | **no** | 0.021 | 0.00 | yes | - | not reported | abort: lift timed out |", text)
+        # Each case not survived is listed with why (or that it is not explained).
+        self.assertIn("Not survived: motor_70pct at carrying: not explained here.", text)
 
 
 class ProbeResultTest(unittest.TestCase):
