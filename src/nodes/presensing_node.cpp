@@ -15,8 +15,6 @@
 #include <tf2_ros/transform_listener.h>
 
 #include <atomic>
-#include <chrono>
-#include <cmath>
 #include <mutex>
 #include <optional>
 #include <string>
