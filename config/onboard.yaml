@@ -135,6 +135,9 @@ mission:
   odometry_gap_s: 0.05                  # a longer odometry gap pauses the mission's clock [s]
   odometry_lost_abort_s: 1.0            # ... and one this long aborts to a hover [s]
   object_lost_s: 0.2                    # no load this long in lift, hover or transport: lost, abort [s]
+  release_confirm_s: 1.5                # the let-go unconfirmed this long: abort, clear of the table [s]
+  release_lift_m: 0.03                  # at the let-go the cup rises this far off the object [m]
+  abort_clearance_m: 0.3                # an abort at a table climbs this far, then hovers [m]
   wait_for_start: false                 # hold the first sample until mission/start
   input_timeout_s: 1.0                  # [s]
   tf_timeout_s: 5.0                     # wall seconds the object's tf frame is waited for [s]

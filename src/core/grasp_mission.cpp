@@ -84,6 +84,12 @@ std::string GraspMissionParams::validate() const {
     return "presense_timeout_s must be a positive number";
   if (!nonneg(object_lost_s))
     return "object_lost_s must be a non-negative number";
+  if (!positive(release_confirm_s))
+    return "release_confirm_s must be a positive number";
+  if (!nonneg(release_lift_m))
+    return "release_lift_m must be a non-negative number";
+  if (!nonneg(abort_clearance_m))
+    return "abort_clearance_m must be a non-negative number";
   if (!positive(odometry_gap_s) || !positive(odometry_lost_abort_s) ||
       odometry_lost_abort_s < odometry_gap_s)
     return "odometry_gap_s and odometry_lost_abort_s must be positive numbers, the first not "
@@ -109,6 +115,8 @@ const GraspMission::Row GraspMission::kTable[] = {
     {MissionPhase::kTransport, &GraspMission::abovePlaceSettled, &GraspMission::place},
     {MissionPhase::kPlace, &GraspMission::placedSettled, &GraspMission::release},
     {MissionPhase::kRelease, &GraspMission::released, &GraspMission::retreat},
+    {MissionPhase::kRelease, &GraspMission::releaseUnconfirmed,
+     &GraspMission::abortReleaseUnconfirmed},
     {MissionPhase::kRetreat, &GraspMission::segmentDone, &GraspMission::landOrDone},
     {MissionPhase::kLand, &GraspMission::landingDescentDue, &GraspMission::descendToFloor},
     {MissionPhase::kLand, &GraspMission::segmentDone, &GraspMission::landed},
@@ -140,7 +148,7 @@ MissionOutput GraspMission::step(const MissionInputs& in,
     presense_request_t_ += paused;
     if (gap > p_.odometry_lost_abort_s && phase_ != MissionPhase::kIdle &&
         phase_ != MissionPhase::kDone && phase_ != MissionPhase::kAbort) {
-      abort("odometry lost for " + std::to_string(gap).substr(0, 4) + " s: hovering where it is");
+      abort("odometry lost for " + std::to_string(gap).substr(0, 4) + " s", false);
       lost = true;
     }
   } else if (gap > 0.0) {
@@ -166,7 +174,7 @@ void GraspMission::transition(double gap) {
   }
   const bool flying = phase_ != MissionPhase::kDone && phase_ != MissionPhase::kAbort;
   if (flying && !in_.actuator_fault.empty()) {
-    abort(in_.actuator_fault + ": hovering where it is");
+    abort(in_.actuator_fault);
     return;
   }
   const double T = inPhase();
@@ -211,11 +219,21 @@ void GraspMission::moveTo(const Eigen::Vector3d& to, double v_max) {
   seg_start_ = now_;
 }
 
-void GraspMission::abort(const std::string& why) {
+bool GraspMission::atTable() const {
+  return phase_ == MissionPhase::kDescend || phase_ == MissionPhase::kGrasp ||
+         phase_ == MissionPhase::kPlace || phase_ == MissionPhase::kRelease;
+}
+
+void GraspMission::abort(const std::string& why, bool odometry_live) {
   failed_ = true;
-  seg_ = MinJerkSegment(pos_, pos_, 1.0, 1.0);  // hover where it is
+  const bool climb = odometry_live && atTable() && p_.abort_clearance_m > 0.0;
+  const Eigen::Vector3d to = pos_ + Eigen::Vector3d(0.0, 0.0, climb ? p_.abort_clearance_m : 0.0);
+  seg_ = MinJerkSegment(pos_, to, p_.lift_speed_m_s, p_.max_accel_m_s2);
   seg_start_ = now_;
-  enter(MissionPhase::kAbort, why);
+  enter(MissionPhase::kAbort,
+        why + (climb ? ": climbing " + std::to_string(p_.abort_clearance_m).substr(0, 4) +
+                           " m clear of the table, then hovering"
+                     : ": hovering where it is"));
 }
 
 void GraspMission::command(MissionSwitch s, bool on) {
@@ -335,7 +353,12 @@ void GraspMission::grasp() {
 
 void GraspMission::abortObjectLost() {
   abort(std::string("the object was lost in ") + phaseName(phase_) +
-        " (the load left the vehicle): hovering where it is");
+        " (the load left the vehicle)");
+}
+
+void GraspMission::abortReleaseUnconfirmed() {
+  abort("the release is not confirmed " + std::to_string(p_.release_confirm_s).substr(0, 4) +
+        " s after the let-go (the DOB still shows a load)");
 }
 
 void GraspMission::abortNoGrasp() {
@@ -365,6 +388,8 @@ void GraspMission::place() {
 
 void GraspMission::release() {
   suction(false);
+  // Off the object's top while the let-go is confirmed: the cup no longer presses on it.
+  moveTo(ref_.p + Eigen::Vector3d(0.0, 0.0, p_.release_lift_m), p_.descend_speed_m_s);
   enter(MissionPhase::kRelease);
 }
 

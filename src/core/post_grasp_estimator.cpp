@@ -283,9 +283,15 @@ PostGraspOutput PostGraspEstimator::output(StampNs t_ns, const std::optional<Joi
   const bool holding = g == GraspState::kGrasped || g == GraspState::kReleasing;
   const bool tentative = attachedUnconfirmed(t_ns, holding, &out.attach_dropped);
   // (attached_since is set once the mission has attached at all: off after that is a let-go.)
-  const bool let_go =
-      p_.unload_at_let_go && g == GraspState::kReleasing && !attached_ && attached_since_ns_ != 0;
-  const bool loaded = holding && !let_go;
+  // Once the load has begun to fall after the let-go, the payload stays out until the next
+  // attach: with the suction off nothing is held, and a load the DOB shows again is a force of
+  // something else (the table, a rotor short of thrust), not a payload to schedule the rate
+  // loop on.
+  if (attached_ || !p_.unload_at_let_go)
+    let_go_ = false;
+  else if (g == GraspState::kReleasing && attached_since_ns_ != 0)
+    let_go_ = true;
+  const bool loaded = holding && !let_go_;
   out.grasp_state = g;
   out.object_mass_kg = loaded ? objectMass() : 0.0;
   out.external_force_n = dob_.force();

@@ -190,6 +190,9 @@ Result<GraspMissionParams> loadGraspMissionFromRos(const ros::NodeHandle& pnh) {
   pnh.param("odometry_gap_s", p.odometry_gap_s, p.odometry_gap_s);
   pnh.param("odometry_lost_abort_s", p.odometry_lost_abort_s, p.odometry_lost_abort_s);
   pnh.param("object_lost_s", p.object_lost_s, p.object_lost_s);
+  pnh.param("release_confirm_s", p.release_confirm_s, p.release_confirm_s);
+  pnh.param("release_lift_m", p.release_lift_m, p.release_lift_m);
+  pnh.param("abort_clearance_m", p.abort_clearance_m, p.abort_clearance_m);
   if (const std::string e = p.validate(); !e.empty())
     return parameterError(pnh, e);
   return p;

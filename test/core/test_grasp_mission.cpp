@@ -59,7 +59,7 @@ class Flight {
       touch_t_ = t_;
     if (suction && touch_t_ >= 0.0 && t_ - touch_t_ > grasp_delay_s_)
       grasp_ = GraspState::kGrasped;
-    if ((!suction || dropped_) && grasp_ == GraspState::kGrasped)
+    if ((!suction || dropped_) && !load_stays_ && grasp_ == GraspState::kGrasped)
       grasp_ = GraspState::kFree;
     t_ += 0.01;
   }
@@ -74,7 +74,8 @@ class Flight {
   Eigen::Vector3d p_ = Eigen::Vector3d(0.0, 0.0, 0.22);
   GraspState grasp_ = GraspState::kFree;
   bool touching_ = false;
-  bool dropped_ = false;  // the object fell off the cup: the estimator's grasp state is free
+  bool dropped_ = false;     // the object fell off the cup: the estimator's grasp state is free
+  bool load_stays_ = false;  // the DOB shows a load after the let-go (a rotor short of thrust)
   std::string actuator_fault_;
   std::vector<MissionPhase> phases_;
   std::map<MissionSwitch, std::vector<bool>> switched_;
@@ -134,7 +135,8 @@ TEST(GraspMissionTest, NothingFoundAbortsToAHoverWhereItIs) {
   ASSERT_EQ(f.mission_.phase(), MissionPhase::kAbort);
   const MissionStatusData st = f.mission_.status();
   EXPECT_TRUE(st.failed);
-  EXPECT_EQ(st.reason, "pre-sensing found nothing: no object matches 'the red can'");
+  EXPECT_EQ(st.reason,
+            "pre-sensing found nothing: no object matches 'the red can': hovering where it is");
   EXPECT_TRUE(f.p_.isApprox(f.params_.presense_position_m, 0.05));
 }
 
@@ -240,6 +242,44 @@ TEST(GraspMissionTest, AnActuatorFaultAbortsToAHoverWithItsReason) {
   EXPECT_EQ(f.mission_.phase(), MissionPhase::kAbort);
 }
 
+TEST(GraspMissionTest, AnUnconfirmedReleaseAbortsClimbingClearOfTheTable) {
+  Flight f;
+  f.ee_z_ = eeOffsetZ(f.platform_);
+  f.load_stays_ = true;
+  for (int i = 0; i < 6000 && f.mission_.phase() != MissionPhase::kRelease; ++i)
+    f.step();
+  ASSERT_EQ(f.mission_.phase(), MissionPhase::kRelease);
+  const Eigen::Vector3d at = f.p_;
+  f.run(f.params_.release_confirm_s - 0.1);
+  EXPECT_EQ(f.mission_.phase(), MissionPhase::kRelease);
+  f.run(0.2);
+  EXPECT_EQ(f.mission_.phase(), MissionPhase::kAbort);
+  EXPECT_TRUE(f.mission_.status().failed);
+  EXPECT_NE(f.mission_.status().reason.find("the release is not confirmed"), std::string::npos);
+  EXPECT_NE(f.mission_.status().reason.find("clear of the table"), std::string::npos);
+  // Off the object's top by release_lift_m at the let-go, then up by abort_clearance_m.
+  EXPECT_NEAR(f.p_.z() - at.z(), f.params_.release_lift_m, 0.005);
+  f.run(3.0);
+  EXPECT_NEAR(f.p_.z() - at.z(), f.params_.release_lift_m + f.params_.abort_clearance_m, 0.01);
+  EXPECT_LT((f.p_ - at).head<2>().norm(), 1e-6);
+  EXPECT_EQ(f.mission_.phase(), MissionPhase::kAbort);
+}
+
+TEST(GraspMissionTest, AnActuatorFaultAtTheTableClimbsClearBeforeItHovers) {
+  Flight f;
+  f.ee_z_ = eeOffsetZ(f.platform_);
+  for (int i = 0; i < 9000 && f.mission_.phase() != MissionPhase::kPlace; ++i)
+    f.step();
+  ASSERT_EQ(f.mission_.phase(), MissionPhase::kPlace);
+  f.run(0.3);
+  const Eigen::Vector3d at = f.p_;
+  f.actuator_fault_ = "rotor 1 short of thrust: about 70 % of its modelled thrust";
+  f.run(3.0);
+  EXPECT_EQ(f.mission_.phase(), MissionPhase::kAbort);
+  EXPECT_NE(f.mission_.status().reason.find("rotor 1 short of thrust"), std::string::npos);
+  EXPECT_NEAR(f.p_.z() - at.z(), f.params_.abort_clearance_m, 0.02);
+}
+
 TEST(GraspMissionTest, ValidateNamesTheKey) {
   GraspMissionParams p;
   EXPECT_EQ(p.validate(), "");
@@ -251,6 +291,12 @@ TEST(GraspMissionTest, ValidateNamesTheKey) {
   p = {};
   p.presense_timeout_s = -1.0;
   EXPECT_NE(p.validate().find("presense_timeout_s"), std::string::npos);
+  p = {};
+  p.release_confirm_s = 0.0;
+  EXPECT_NE(p.validate().find("release_confirm_s"), std::string::npos);
+  p = {};
+  p.abort_clearance_m = std::nan("");
+  EXPECT_NE(p.validate().find("abort_clearance_m"), std::string::npos);
 }
 
 TEST(GraspMissionTest, PhaseNamesAreTheStatusStrings) {

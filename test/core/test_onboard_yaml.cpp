@@ -121,7 +121,10 @@ TEST(OnboardYamlTest, TheMissionsDefaultsAreTheFiles) {
                                       {"presense_timeout_s", number(p.presense_timeout_s)},
                                       {"odometry_gap_s", number(p.odometry_gap_s)},
                                       {"odometry_lost_abort_s", number(p.odometry_lost_abort_s)},
-                                      {"object_lost_s", number(p.object_lost_s)}}),
+                                      {"object_lost_s", number(p.object_lost_s)},
+                                      {"release_confirm_s", number(p.release_confirm_s)},
+                                      {"release_lift_m", number(p.release_lift_m)},
+                                      {"abort_clearance_m", number(p.abort_clearance_m)}}),
       "");
 }
 

@@ -228,9 +228,19 @@ TEST(PostGraspEstimatorTest, LettingGoUnloadsAtOnceWhenTheLoadFalls) {
     h.estimator().setAttached(true, h.now());
     h.run(3.0, 0.24);
     h.estimator().setAttached(false, h.now() - 3 * 100 * kTick);
-    const PostGraspOutput out = h.run(0.1, 0.0);  // releasing: within the 0.5 s persistence
+    PostGraspOutput out = h.run(0.1, 0.0);  // releasing: within the 0.5 s persistence
     EXPECT_EQ(out.grasp_state, GraspState::kReleasing);
     EXPECT_EQ(out.system->loaded, !at_let_go) << "unload_at_let_go " << at_let_go;
+    // The load shows again with the suction off (a rotor short of thrust, the table): the
+    // detector holds again, and the payload stays out until the next attach.
+    out = h.run(0.3, 0.24);
+    EXPECT_EQ(out.grasp_state, GraspState::kGrasped);
+    EXPECT_EQ(out.system->loaded, !at_let_go) << "unload_at_let_go " << at_let_go;
+    EXPECT_EQ(out.object_mass_kg > 0.0, !at_let_go);
+    h.estimator().setAttached(true, h.now());
+    out = h.step(0.24);
+    EXPECT_TRUE(out.system->loaded);
+    EXPECT_GT(out.object_mass_kg, 0.1);
   }
 }
 

@@ -1,7 +1,8 @@
 // The grasp mission (the paper's Task 1 and Table III runs) as a state machine: take off, fly
 // to the pre-sensing pose, pre-sense, approach above the object, descend with the suction on
 // until the DOB confirms the grasp, lift, hover, transport, place, release, retreat and land.
-// Every phase has a timeout; a failure aborts to a hover where the vehicle is. ROS-free: the
+// Every phase has a timeout; a failure aborts to a hover where the vehicle is, or, at a table
+// (descend, grasp, place, release), abort_clearance_m above where it is. ROS-free: the
 // mission node feeds it the odometry, the mass estimate and the pre-sensing answer, and sends
 // its references and switch commands.
 #pragma once
@@ -76,6 +77,16 @@ struct GraspMissionParams {
   /// The estimator's grasp state free this long while the object should be held: it was lost,
   /// and the mission aborts to a hover [s].
   double object_lost_s = 0.2;
+  /// The let-go not confirmed (the estimator's grasp state not free) this long after it: the
+  /// mission aborts, climbing clear of the table, since with the suction off what the DOB still
+  /// shows is no held object (a rotor short of thrust, the table's push) [s].
+  double release_confirm_s = 1.5;
+  /// At the let-go the suction face rises this far off the object's top, at descend_speed_m_s,
+  /// while the release is confirmed [m].
+  double release_lift_m = 0.03;
+  /// An abort at a table (descend, grasp, place, release) climbs this far, at lift_speed_m_s,
+  /// before it hovers [m].
+  double abort_clearance_m = 0.3;
   /// Empty when valid, else a message naming the offending key.
   std::string validate() const;
 };
@@ -160,7 +171,10 @@ class GraspMission {
   bool arrived(double tol) const { return segmentDone() && (pos_ - seg_.end()).norm() < tol; }
   void enter(MissionPhase phase, const std::string& note = "");
   void moveTo(const Eigen::Vector3d& to, double v_max);
-  void abort(const std::string& why);
+  /// Aborts with `why` (and where it hovers appended): where the vehicle is, or, at a table and
+  /// with the odometry live, abort_clearance_m above it.
+  void abort(const std::string& why, bool odometry_live = true);
+  bool atTable() const;
   /// The phase table (kTable) and the phase timeout for this step; gap: time since the last step.
   void transition(double gap);
   void command(MissionSwitch s, bool on);
@@ -183,6 +197,7 @@ class GraspMission {
   bool abovePlaceSettled() const { return arrived(0.1) && settledFor(1.0); }
   bool placedSettled() const { return segmentDone() && settledFor(0.5); }
   bool released() const { return in_.grasp_state == GraspState::kFree; }
+  bool releaseUnconfirmed() const { return inPhase() > p_.release_confirm_s; }
   bool landingDescentDue() const { return segmentDone() && ref_.p.z() > 0.3; }
   void gotoPresense();
   void startPresense();
@@ -192,6 +207,7 @@ class GraspMission {
   void lift() { enter(MissionPhase::kLift); }
   void abortNoGrasp();
   void abortObjectLost();
+  void abortReleaseUnconfirmed();
   void hover() { enter(MissionPhase::kHover); }
   void transportOrDone();
   void place();

@@ -71,7 +71,8 @@ struct PostGraspEstimatorParams {
   /// mixer's.
   ThrustLossParams thrust_loss;
   /// Once the mission has let go, a load below the release threshold leaves the system at once
-  /// (not after the detector's persistence). The detector's state is unchanged.
+  /// (not after the detector's persistence) and stays out until the next attach, whatever load
+  /// the DOB shows after it. The detector's state is unchanged.
   bool unload_at_let_go = true;
   /// Empty when valid, else a message naming the offending key.
   std::string validate() const;
@@ -219,6 +220,7 @@ class PostGraspEstimator {
   Eigen::Matrix3d prior_inertia_ = Eigen::Matrix3d::Zero();
   Eigen::Vector3d p_eo_ = Eigen::Vector3d::Zero();
   bool attached_ = false, attach_dropped_ = false;
+  bool let_go_ = false;  ///< let go, and the load began to fall: unloaded until the next attach
   StampNs attached_since_ns_ = 0;  ///< when it last switched on (0: never)
   StampNs last_t_ns_ = 0;
 };
