@@ -58,9 +58,19 @@ const ThrustLoss& ThrustLossMonitor::update(const Eigen::Vector3d& tau,
     }
     return out_;
   }
+  if (unloaded != last_unloaded_) {
+    // A grasp or a release: the average restarts, so the torques before it (an object pressed on
+    // a table, the old load's equilibrium) do not pass for a shift after it.
+    last_unloaded_ = unloaded;
+    avg_ = t;
+    avg_s_ = 0.0;
+    over_s_ = 0.0;
+  }
   avg_s_ += dt;
   avg_ += std::min(1.0, dt / p_.averaging_s) * (t - avg_);
   out_.shift_nm = avg_ - base_;
+  if (avg_s_ < 3.0 * p_.averaging_s)  // the restarted average has not settled yet
+    return out_;
   out_.bound_nm = p_.margin_nm + std::max(0.0, held_mass_kg) * p_.g * p_.max_offset_m;
   const double shift = out_.shift_nm.norm();
   if (shift > out_.bound_nm)

@@ -110,6 +110,31 @@ TEST(ThrustLossTest, AHeldObjectOffTheCentreIsNoFault) {
   EXPECT_EQ(out.describe(), "");
 }
 
+// A 0.35 kg object held 5 cm off the centre line (0.17 N m, within its bound) and let go; after
+// the release the vehicle trims 0.04 N m off its baseline (under the unloaded bound of 0.06 N m).
+// The average restarts at the release, so the held torque does not pass for a shift after it.
+TEST(ThrustLossTest, TheTorqueHeldBeforeAReleaseIsNoShiftAfterIt) {
+  Hover h;
+  ThrustLossMonitor mon;
+  std::array<double, 4> T{};
+  learnBaseline(&h, &mon, &T);
+  for (double t = 0.0; t < 2.0; t += kDt)
+    EXPECT_FALSE(mon.update(h.sample(0.35, 0, 1.0, {0.05, 0.0}, &T), T, kLevel, kStill, kStill,
+                            0.35, false, kDt)
+                     .detected);
+  EXPECT_GT(mon.state().shift_nm.norm(), 0.15);
+  h.bias.y() -= 0.04;  // (the same way as the held torque)
+  const Eigen::Vector3d turning(0.0, 0.5, 0.0);
+  for (int i = 0; i < 400; ++i) {  // released, one sample in five quiet (the vehicle climbs away)
+    const bool quiet = i % 5 == 0;
+    EXPECT_FALSE(mon.update(h.sample(0.0, 0, 1.0, {0, 0}, &T), T, kLevel, quiet ? kStill : turning,
+                            kStill, 0.0, true, kDt)
+                     .detected)
+        << i;
+  }
+  EXPECT_NEAR(mon.state().shift_nm.norm(), 0.04, 0.01);
+}
+
 TEST(ThrustLossTest, ManoeuvresAndBadSamplesAreLeftOut) {
   Hover h;
   ThrustLossMonitor mon;

@@ -75,6 +75,27 @@ class FaultsTest(unittest.TestCase):
         self.assertIn("warp_drive", p.stderr)
 
 
+class WeakRotorAtTheReleaseTest(unittest.TestCase):
+    """Rotor 1 down to 70 % as the coffee can is let go on the drop table: the thrust it lost
+    reads to the DOB as a load, so the release is not confirmed. The cup rises off the can at
+    the let-go, the vehicle stays level, touches no table at speed, names the rotor, and the
+    mission aborts climbing clear of the table."""
+
+    def test_the_vehicle_stays_level_off_the_table_and_names_the_rotor(self):
+        p = subprocess.run([EXPERIMENT, "faults", "--fault", "motor_70pct", "--phase", "release"],
+                           capture_output=True, text=True, timeout=1800)
+        self.assertEqual(p.returncode, 0, p.stderr[-3000:])
+        c = json.loads(p.stdout)["faults"][0]
+        self.assertEqual((c["fault"], c["phase"]), ("motor_70pct", "release"))
+        self.assertTrue(c["survived"], c)
+        self.assertLess(c["max_tilt_rad"], 0.15, c)
+        self.assertLess(c["table_impact_speed_m_s"], 0.1, c)
+        self.assertTrue(any("rotor 1 short of thrust" in r for r in c["reports"]), c["reports"])
+        self.assertLess(c["detect_s"], 3.0, c)
+        self.assertEqual(c["mission_phase"], "abort")
+        self.assertIn("clear of the table", c["mission_reason"])
+
+
 class PriorAbsentTest(unittest.TestCase):
     """No physical_prior_server: pre-sensing names the missing service, answers from its own
     knowledge base, and the mission flies on."""

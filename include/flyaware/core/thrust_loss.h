@@ -7,7 +7,8 @@
 // shift larger than a held object's CoM could give (its weight times max_offset_m, plus
 // margin_nm), kept for hold_s of quiet samples, is a thrust loss on the rotor whose lever it
 // follows; its share comes from that rotor's modelled thrust. Cleared when the shift falls back
-// under half the bound.
+// under half the bound. A grasp or a release restarts the average, which is judged once it has
+// run for three time constants.
 #pragma once
 
 #include <Eigen/Core>
@@ -60,6 +61,7 @@ class ThrustLossMonitor {
   ThrustLossParams p_;
   Eigen::Vector2d base_ = Eigen::Vector2d::Zero(), avg_ = Eigen::Vector2d::Zero();
   double base_s_ = 0.0, avg_s_ = 0.0, over_s_ = 0.0;
+  bool last_unloaded_ = true;  ///< the load of the last quiet sample averaged
   ThrustLoss out_;
 };
 
