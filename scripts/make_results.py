@@ -384,10 +384,7 @@ def faults_section(out, results):
 
 # Why a case of scripts/experiment faults was not survived (RESULTS.md, Faults in flight).
 UNSURVIVED = {
-    "motor_70pct at release": "the rotor weakens as the object is set down on the drop table; the vehicle "
-                              "tilts, so few samples are level hover, the thrust-loss monitor's condition, and "
-                              "the rotor is named late; the tilted vehicle touches the drop table faster than "
-                              "0.5 m/s",
+    # "FAULT at PHASE": "why", for a case of the committed faults.json that was not survived.
 }
 
 # Why a fault of scripts/experiment faults has no report (RESULTS.md, Faults in flight).
