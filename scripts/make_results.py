@@ -40,6 +40,10 @@ FLIGHT_RESULTS = ("ablation_", "adaptation", "demo", "gate_wind_", "hover_", "in
 # let go of an object (the grasp mission's place and release).
 UNLOAD_ON_SINCE = "73e4cdd"
 RELEASE_RESULTS = ("ablation_", "demo", "pick_place_", "track_")
+# The commit from which the cup rises off the object at the let-go and an unconfirmed release
+# aborts clear of the table, and the results whose flights let go of an object.
+LIFT_SINCE = "d4fce57"
+LIFT_RESULTS = RELEASE_RESULTS + ("iags_form_pick_place_", "mavlink_path_pick_place_", "faults", "soak")
 # The commit that turned the simulator's fidelity effects on by default, and the results flown in
 # the simulator (an earlier commit's flew the ideal one).
 FIDELITY_ON_SINCE = "e6761f8"
@@ -47,6 +51,7 @@ SIM_FLIGHT_RESULTS = FLIGHT_RESULTS + ("iags_form_", "mavlink_path_", "faults", 
 # A commit line's marks: results of these names measured before `since` lack what it turned on.
 MARKS = ((OPTIONS_ON_SINCE, FLIGHT_RESULTS, "without the tracking options"),
          (UNLOAD_ON_SINCE, RELEASE_RESULTS, "without the unload at the let-go"),
+         (LIFT_SINCE, LIFT_RESULTS, "without the lift at the let-go"),
          (FIDELITY_ON_SINCE, SIM_FLIGHT_RESULTS, "flown in the ideal simulator"))
 
 
@@ -422,11 +427,15 @@ def header(out, results):
                "flight results of an earlier commit were measured without them. The unload at the let-go "
                "(README.md) is on by default since commit %s; the flights that let go of an object (Task 1, "
                "Table IV, the demo and the tracking plot) of an earlier commit held the payload for the grasp "
-               "detector's 0.5 s after the release. The simulator flies with the effects a real vehicle feels "
+               "detector's 0.5 s after the release. At the let-go the cup rises 3 cm off the object, and a "
+               "release not confirmed within 1.5 s aborts clear of the table, since commit %s (README.md); the "
+               "flights that let go of an object (Task 1, Table IV, the IAGS forms' and the MAVLink path's "
+               "Task 1, the faults, the soak, the demo, the tracking plot) of an earlier commit stayed on the "
+               "object until the release was confirmed. The simulator flies with the effects a real vehicle feels "
                "(rotor and body drag, ground effect, a spread between the rotors, battery sag, IMU vibration, "
                "motion-capture latency, servo backlash; section \"Simulator fidelity effects\") since commit %s; "
                "flight results of an earlier commit, and the columns marked ideal, were flown without them.\n" % (
-                   OPTIONS_ON_SINCE, UNLOAD_ON_SINCE, FIDELITY_ON_SINCE))
+                   OPTIONS_ON_SINCE, UNLOAD_ON_SINCE, LIFT_SINCE, FIDELITY_ON_SINCE))
 
 
 def presensing_section(out, results):

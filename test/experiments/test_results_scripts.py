@@ -249,6 +249,18 @@ class MakeResults(InTempDir):
         self.assertNotIn("tracking options", lines["- commit 3494c88"])
         self.assertNotIn("without", lines["- commit d4cc443"])
 
+    def test_flights_with_a_release_before_the_lift_at_the_let_go_are_marked(self):
+        # 5ff5756 is the parent of d4fce57, from which the cup rises off the object at the
+        # let-go; the identification (no release) of an earlier commit is not marked, nor a flight
+        # after it.
+        self.write("track_px4.json", {"commit": "5ff5756"})
+        self.write("demo.json", {"commit": "d659d72"})
+        self.write("sysid.json", {"commit": "1b19923"})
+        lines = self.commit_lines()
+        self.assertIn("without the lift at the let-go", lines["- commit 5ff5756"])
+        self.assertNotIn("without", lines["- commit d659d72"])
+        self.assertNotIn("without", lines["- commit 1b19923"])
+
     def test_flights_with_a_release_before_the_unload_are_marked(self):
         # abcf06f is the parent of 73e4cdd, which turned the unload at the let-go on; the
         # adaptation (no release) of an earlier commit is not marked, nor a flight at 73e4cdd.
@@ -259,7 +271,7 @@ class MakeResults(InTempDir):
         self.assertIn("without the unload at the let-go", lines["- commit abcf06f"])
         self.assertNotIn("tracking options", lines["- commit abcf06f"])
         self.assertNotIn("without", lines["- commit b16bfaa"])
-        self.assertNotIn("without", lines["- commit 73e4cdd"])
+        self.assertNotIn("without the unload", lines["- commit 73e4cdd"])
         # Regenerated with --keep over its own RESULTS.md, the line keeps one mark.
         again = [x for x in self.results("--keep").splitlines() if x.startswith("- commit abcf06f")]
         self.assertEqual(again, [lines["- commit abcf06f"]])
