@@ -165,6 +165,10 @@ MissionOutput GraspMission::step(const MissionInputs& in,
 
 void GraspMission::transition(double gap) {
   free_for_ = in_.grasp_state == GraspState::kFree ? free_for_ + gap : 0.0;
+  if (phase_ != MissionPhase::kRelease)
+    release_valid_s_ = 0.0;
+  else if (in_.estimate_valid)
+    release_valid_s_ += gap;
   if (phase_ == MissionPhase::kIdle) {
     ref_.p = pos_;
     seg_ = MinJerkSegment(pos_, pos_ + Eigen::Vector3d(0, 0, p_.takeoff_height_m),

@@ -98,6 +98,7 @@ class MissionNode {
     in.grasp_state = grasp_state_;
     in.external_force_z_n = external_force_z_;
     in.actuator_fault = actuator_fault_;
+    in.estimate_valid = estimate_valid_;
     if (const auto& j = joints_.latest; j && j->position.size() >= 3)
       in.theta_rad = Eigen::Vector3d(j->position[0], j->position[1], j->position[2]);
     answer_.answered(t);
@@ -133,6 +134,7 @@ class MissionNode {
       grasp_state_ = graspStateOf(*m);
       external_force_z_ = m->external_force_n.z;
       actuator_fault_ = m->actuator_fault;
+      estimate_valid_ = m->inputs_valid;
     }
     input_queue_.callAvailable();
     const auto joints_in = [&] { return joints_.watch.completeBefore(t); };
@@ -231,6 +233,7 @@ class MissionNode {
   StampedInput<MassEstimate> mass_;
   GraspState grasp_state_ = GraspState::kFree;
   std::string actuator_fault_;
+  bool estimate_valid_ = true;
   double external_force_z_ = 0.0;
   StampedInput<sensor_msgs::JointState> joints_;
   Eigen::Vector3d last_p_ = Eigen::Vector3d::Zero();

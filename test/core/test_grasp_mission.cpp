@@ -33,6 +33,7 @@ class Flight {
     in.grasp_state = grasp_;
     in.external_force_z_n = touching_ ? 2.0 : 0.0;
     in.actuator_fault = actuator_fault_;
+    in.estimate_valid = estimate_valid_;
     const MissionOutput out = mission_.step(in, [this](double wait_s) {
       polls_.push_back({t_, wait_s});
       PresensePoll r;
@@ -77,6 +78,7 @@ class Flight {
   bool dropped_ = false;     // the object fell off the cup: the estimator's grasp state is free
   bool load_stays_ = false;  // the DOB shows a load after the let-go (a rotor short of thrust)
   std::string actuator_fault_;
+  bool estimate_valid_ = true;
   std::vector<MissionPhase> phases_;
   std::map<MissionSwitch, std::vector<bool>> switched_;
   std::vector<std::pair<double, double>> polls_;
@@ -263,6 +265,24 @@ TEST(GraspMissionTest, AnUnconfirmedReleaseAbortsClimbingClearOfTheTable) {
   EXPECT_NEAR(f.p_.z() - at.z(), f.params_.release_lift_m + f.params_.abort_clearance_m, 0.01);
   EXPECT_LT((f.p_ - at).head<2>().norm(), 1e-6);
   EXPECT_EQ(f.mission_.phase(), MissionPhase::kAbort);
+}
+
+TEST(GraspMissionTest, TheReleaseWaitsOutAnEstimateHeldForLostInputs) {
+  Flight f;
+  f.ee_z_ = eeOffsetZ(f.platform_);
+  f.load_stays_ = true;
+  for (int i = 0; i < 6000 && f.mission_.phase() != MissionPhase::kRelease; ++i)
+    f.step();
+  ASSERT_EQ(f.mission_.phase(), MissionPhase::kRelease);
+  f.estimate_valid_ = false;  // the IMU gone: the estimator holds its estimate
+  f.run(2.0 * f.params_.release_confirm_s);
+  EXPECT_EQ(f.mission_.phase(), MissionPhase::kRelease);
+  f.estimate_valid_ = true;  // back: the release confirmed shortly after
+  f.run(0.5 * f.params_.release_confirm_s);
+  EXPECT_EQ(f.mission_.phase(), MissionPhase::kRelease);
+  f.load_stays_ = false;
+  f.run(0.1);
+  EXPECT_EQ(f.mission_.phase(), MissionPhase::kRetreat);
 }
 
 TEST(GraspMissionTest, AnActuatorFaultAtTheTableClimbsClearBeforeItHovers) {

@@ -77,9 +77,10 @@ struct GraspMissionParams {
   /// The estimator's grasp state free this long while the object should be held: it was lost,
   /// and the mission aborts to a hover [s].
   double object_lost_s = 0.2;
-  /// The let-go not confirmed (the estimator's grasp state not free) this long after it: the
-  /// mission aborts, climbing clear of the table, since with the suction off what the DOB still
-  /// shows is no held object (a rotor short of thrust, the table's push) [s].
+  /// The let-go not confirmed (the estimator's grasp state not free) after this long of valid
+  /// estimates since it (a time the estimator holds its estimate, its inputs gone, does not
+  /// count): the mission aborts, climbing clear of the table, since with the suction off what
+  /// the DOB still shows is no held object (a rotor short of thrust, the table's push) [s].
   double release_confirm_s = 1.5;
   /// At the let-go the suction face rises this far off the object's top, at descend_speed_m_s,
   /// while the release is confirmed [m].
@@ -114,6 +115,8 @@ struct MissionInputs {
   Eigen::Quaterniond q_wb = Eigen::Quaterniond::Identity();
   GraspState grasp_state = GraspState::kFree;  ///< the estimator's (kGrasped while releasing)
   double external_force_z_n = 0.0;             ///< the DOB's, world z [N]
+  /// The estimator's inputs were valid (false: it holds its estimate, e.g. the IMU gone).
+  bool estimate_valid = true;
   /// "" or the estimator's actuator fault (a rotor short of thrust): the mission aborts to a
   /// hover with it as the reason.
   std::string actuator_fault;
@@ -197,7 +200,7 @@ class GraspMission {
   bool abovePlaceSettled() const { return arrived(0.1) && settledFor(1.0); }
   bool placedSettled() const { return segmentDone() && settledFor(0.5); }
   bool released() const { return in_.grasp_state == GraspState::kFree; }
-  bool releaseUnconfirmed() const { return inPhase() > p_.release_confirm_s; }
+  bool releaseUnconfirmed() const { return release_valid_s_ > p_.release_confirm_s; }
   bool landingDescentDue() const { return segmentDone() && ref_.p.z() > 0.3; }
   void gotoPresense();
   void startPresense();
@@ -226,6 +229,7 @@ class GraspMission {
   std::optional<double> last_t_;  // the previous sample's time
   double period_ = 0.0;           // the odometry's spacing (the last gap up to odometry_gap_s)
   double free_for_ = 0.0;         // how long the estimator's grasp state has been free [s]
+  double release_valid_s_ = 0.0;  // time of valid estimates in the release phase [s]
   MissionPhase phase_ = MissionPhase::kIdle;
   std::string note_, label_;
   bool failed_ = false;
