@@ -25,6 +25,11 @@ class Flight {
     for (int i = 0; i < static_cast<int>(seconds * 100.0); ++i)
       step();
   }
+  // Steps until the mission enters `phase`, for up to 90 s.
+  void runUntil(MissionPhase phase) {
+    for (int i = 0; i < 9000 && mission_.phase() != phase; ++i)
+      step();
+  }
   void step() {
     MissionInputs in;
     in.t_s = t_;
@@ -213,8 +218,7 @@ TEST(GraspMissionTest, AnOdometryGapPausesTheMissionAndALongOneAborts) {
 TEST(GraspMissionTest, AnObjectLostInTransportAbortsToAHover) {
   Flight f;
   f.ee_z_ = eeOffsetZ(f.platform_);
-  for (int i = 0; i < 6000 && f.mission_.phase() != MissionPhase::kTransport; ++i)
-    f.step();
+  f.runUntil(MissionPhase::kTransport);
   ASSERT_EQ(f.mission_.phase(), MissionPhase::kTransport);
   f.run(0.5);
   EXPECT_EQ(f.mission_.phase(), MissionPhase::kTransport);
@@ -229,8 +233,7 @@ TEST(GraspMissionTest, AnObjectLostInTransportAbortsToAHover) {
 TEST(GraspMissionTest, AnActuatorFaultAbortsToAHoverWithItsReason) {
   Flight f;
   f.ee_z_ = eeOffsetZ(f.platform_);
-  for (int i = 0; i < 6000 && f.mission_.phase() != MissionPhase::kTransport; ++i)
-    f.step();
+  f.runUntil(MissionPhase::kTransport);
   ASSERT_EQ(f.mission_.phase(), MissionPhase::kTransport);
   f.run(0.3);
   const Eigen::Vector3d at = f.p_;
@@ -248,8 +251,7 @@ TEST(GraspMissionTest, AnUnconfirmedReleaseAbortsClimbingClearOfTheTable) {
   Flight f;
   f.ee_z_ = eeOffsetZ(f.platform_);
   f.load_stays_ = true;
-  for (int i = 0; i < 6000 && f.mission_.phase() != MissionPhase::kRelease; ++i)
-    f.step();
+  f.runUntil(MissionPhase::kRelease);
   ASSERT_EQ(f.mission_.phase(), MissionPhase::kRelease);
   const Eigen::Vector3d at = f.p_;
   f.run(f.params_.release_confirm_s - 0.1);
@@ -271,8 +273,7 @@ TEST(GraspMissionTest, TheReleaseWaitsOutAnEstimateHeldForLostInputs) {
   Flight f;
   f.ee_z_ = eeOffsetZ(f.platform_);
   f.load_stays_ = true;
-  for (int i = 0; i < 6000 && f.mission_.phase() != MissionPhase::kRelease; ++i)
-    f.step();
+  f.runUntil(MissionPhase::kRelease);
   ASSERT_EQ(f.mission_.phase(), MissionPhase::kRelease);
   f.estimate_valid_ = false;  // the IMU gone: the estimator holds its estimate
   f.run(2.0 * f.params_.release_confirm_s);
@@ -288,8 +289,7 @@ TEST(GraspMissionTest, TheReleaseWaitsOutAnEstimateHeldForLostInputs) {
 TEST(GraspMissionTest, AnActuatorFaultAtTheTableClimbsClearBeforeItHovers) {
   Flight f;
   f.ee_z_ = eeOffsetZ(f.platform_);
-  for (int i = 0; i < 9000 && f.mission_.phase() != MissionPhase::kPlace; ++i)
-    f.step();
+  f.runUntil(MissionPhase::kPlace);
   ASSERT_EQ(f.mission_.phase(), MissionPhase::kPlace);
   f.run(0.3);
   const Eigen::Vector3d at = f.p_;
