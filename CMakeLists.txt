@@ -292,6 +292,8 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_nosetests(test/ros/test_tls.py DEPENDENCIES physical_prior_server)
   catkin_add_nosetests(test/ros/test_bad_config.py DEPENDENCIES inertia_aggregator mission
     rate_controller flight_controller delta_arm physical_prior_server presensing px4_bridge)
+  catkin_add_gtest(test_message_conversions test/ros/test_message_conversions.cpp)
+  target_link_libraries(test_message_conversions flyaware_ros gtest_main)
   catkin_add_gtest(test_px4_ros test/ros/test_px4_ros.cpp)
   target_link_libraries(test_px4_ros flyaware_px4_ros gtest_main)
   catkin_add_gtest(test_mavlink test/mavlink/test_mavlink.cpp)

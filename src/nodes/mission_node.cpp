@@ -95,10 +95,8 @@ class MissionNode {
     in.t_s = t.toSec();
     in.p_w = toEigen(m.pose.pose.position);
     in.q_wb = toEigen(m.pose.pose.orientation);
-    in.grasp_state = grasp_state_;
-    in.external_force_z_n = external_force_z_;
-    in.actuator_fault = actuator_fault_;
-    in.estimate_valid = estimate_valid_;
+    if (const auto& e = mass_.latest)
+      takeMassEstimate(*e, &in);
     if (const auto& j = joints_.latest; j && j->position.size() >= 3)
       in.theta_rad = Eigen::Vector3d(j->position[0], j->position[1], j->position[2]);
     answer_.answered(t);
@@ -130,12 +128,6 @@ class MissionNode {
       FLYAWARE_WARN_THROTTLE(1.0, "mission: no MassEstimate for t = %.3f s; using the latest",
                              answer_.last().toSec());
     mass_.absorbBefore(t);
-    if (const auto& m = mass_.latest) {
-      grasp_state_ = graspStateOf(*m);
-      external_force_z_ = m->external_force_n.z;
-      actuator_fault_ = m->actuator_fault;
-      estimate_valid_ = m->inputs_valid;
-    }
     input_queue_.callAvailable();
     const auto joints_in = [&] { return joints_.watch.completeBefore(t); };
     if (wait && !serveUntil(input_queue_, input_timeout_s_, joints_in))
@@ -231,10 +223,6 @@ class MissionNode {
   std::future<std::optional<ObjectEstimate>> presense_answer_;
   ros::CallbackQueue input_queue_;
   StampedInput<MassEstimate> mass_;
-  GraspState grasp_state_ = GraspState::kFree;
-  std::string actuator_fault_;
-  bool estimate_valid_ = true;
-  double external_force_z_ = 0.0;
   StampedInput<sensor_msgs::JointState> joints_;
   Eigen::Vector3d last_p_ = Eigen::Vector3d::Zero();
   std::uint64_t ticks_ = 0;

@@ -130,6 +130,13 @@ GraspState graspStateOf(const MassEstimate& m) {
                                                   : GraspState::kFree;
 }
 
+void takeMassEstimate(const MassEstimate& m, MissionInputs* in) {
+  in->grasp_state = graspStateOf(m);
+  in->external_force_z_n = m.external_force_n.z;
+  in->actuator_fault = m.actuator_fault;
+  in->estimate_valid = m.inputs_valid;
+}
+
 TrajectorySetpoint toSetpointMsg(const FlatSample& s, const ros::Time& t) {
   TrajectorySetpoint sp;
   sp.header.stamp = t;

@@ -61,6 +61,10 @@ std::string phaseText(const MissionStatus& st);
 /// A MassEstimate's grasp state as the core's (GRASPED covers the release's persistence).
 GraspState graspStateOf(const MassEstimate& m);
 
+/// What the mission reads of the aggregator's estimate: its grasp state, the DOB's vertical
+/// force, the actuator fault and whether its inputs were valid.
+void takeMassEstimate(const MassEstimate& m, MissionInputs* in);
+
 /// A flat-output reference stamped t in the world frame.
 TrajectorySetpoint toSetpointMsg(const FlatSample& s, const ros::Time& t);
 
