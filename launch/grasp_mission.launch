@@ -19,6 +19,7 @@
   <arg name="vlm_base_url" default="https://api.openai.com/v1"/>
   <arg name="vlm_api_key_env" default="OPENAI_API_KEY"/>
   <arg name="prior_server" default="true"/>               <!-- false: no physical_prior_server (a fault case) -->
+  <arg name="presensing" default="true"/>                 <!-- false: presensing and physical_prior_server run elsewhere on the master (soak_services.launch) -->
   <arg name="respawn" default="false"/>                   <!-- true: the inertia aggregator and presensing respawn when they die -->
   <arg name="kill_node" default=""/>                      <!-- the probe kills this node (SIGKILL) at kill_at (a fault case) -->
   <arg name="kill_at" default="-1"/>
@@ -108,6 +109,7 @@
     <arg name="vlm_base_url" value="$(arg vlm_base_url)"/>
     <arg name="vlm_api_key_env" value="$(arg vlm_api_key_env)"/>
     <arg name="prior_server" value="$(arg prior_server)"/>
+    <arg name="presensing" value="$(arg presensing)"/>
     <arg name="respawn" value="$(arg respawn)"/>
     <arg name="lockstep" value="true"/>
     <!-- The ObjectEstimate is taken this long after its frame: past the mission's presense_wait_s

@@ -39,8 +39,8 @@ MOVING_TAIL_S = 1.0  # the settling after a reference segment that the "moving" 
 
 
 def node_resources():
-    """Every node of the graph on this machine (the probe excepted): resident memory [kB], open
-    file descriptors and threads, from /proc of the pid the node reports (getPid)."""
+    """Every node of the graph on this machine (the probe excepted): its pid (getPid), resident
+    memory [kB], open file descriptors and threads, from /proc of that pid."""
     import rosgraph
     import rosnode
     import xmlrpc.client
@@ -54,7 +54,7 @@ def node_resources():
             _, _, pid = xmlrpc.client.ServerProxy(master.lookupNode(name)).getPid(me)
             with open("/proc/%d/status" % pid) as f:
                 status = dict(line.split(":", 1) for line in f if ":" in line)
-            out[name] = {"rss_kb": int(status["VmRSS"].split()[0]), "threads": int(status["Threads"]),
+            out[name] = {"pid": pid, "rss_kb": int(status["VmRSS"].split()[0]), "threads": int(status["Threads"]),
                          "fds": len(os.listdir("/proc/%d/fd" % pid))}
         except (OSError, KeyError, ValueError, TypeError, xmlrpc.client.Error, rosgraph.MasterError) as e:
             rospy.logwarn("mission_probe: no resources of %s: %s", name, e)
@@ -482,7 +482,7 @@ class Probe:
         result.update(self.table3(self.release_t - 0.05 if self.release_t is not None else end))
         if self.resources:
             end_r = node_resources()
-            result["resources"] = {n: {"rss_start_kb": r["rss_kb"], "rss_end_kb": end_r[n]["rss_kb"],
+            result["resources"] = {n: {"pid": r["pid"], "rss_start_kb": r["rss_kb"], "rss_end_kb": end_r[n]["rss_kb"],
                                        "fds_start": r["fds"], "fds_end": end_r[n]["fds"],
                                        "threads_start": r["threads"], "threads_end": end_r[n]["threads"]}
                                    for n, r in self.resources_start.items() if n in end_r}
