@@ -336,18 +336,32 @@ def soak_section(out, results):
     if not sk:
         return
     out.append("### Soak\n")
-    out.append("`scripts/experiment soak --missions %d --seed %d` (commit %s): %d Task 1 missions with random objects, "
-               "placements (within 0.1 m) and seeds, IAGS; **%d failed, %d lockstep stalls**. grasp_mission.launch flies "
-               "one mission, so each mission runs on a fresh launch of the graph: the figures below are each node's "
-               "at the start of the first mission and the end of the last, and the largest growth from the start to "
-               "the end of one mission (which includes each node's first-use allocations, e.g. pre-sensing's first "
-               "segmentation), not growth across missions in one process.\n" % (
-                   sk["missions"], sk["seed"], sk["commit"], sk["missions"], sk["failed"], sk["stalls"]))
-    rows = ["| %s | %d | %d | %+.1f %% | %d -> %d (%+d) | %d -> %d (%+d) |" % (
-        node, n["rss_start_kb"], n["rss_end_kb"], n["rss_growth_pct_max"], n["fds_start"], n["fds_end"],
-        n["fd_growth_max"], n["threads_start"], n["threads_end"], n["thread_growth_max"])
-        for node, n in sorted(sk["nodes"].items())]
-    table(out, "| node | RSS first start [kB] | RSS last end [kB] | largest RSS growth in a mission | fds (largest growth) | threads (largest growth) |\n|---|---:|---:|---:|---|---|",
+    kept = sorted(node for node, n in sk["nodes"].items() if n["kept_up"])
+    out.append("`scripts/experiment soak --missions %d --seed %d` (commit %s): %d consecutive Task 1 missions with random "
+               "objects, placements (within 0.1 m), seeds and a steady wind along y (up to %g m/s either way), IAGS; "
+               "**%d failed, %d lockstep stalls**. %s stayed up for the whole soak%s (one process each, serving every "
+               "mission); the simulator and the onboard nodes came up with each mission (grasp_mission.launch flies one). "
+               "For a node kept up: its RSS at the start of the first mission, at the end of the first (past its "
+               "first-use allocations), at the end of the last, the growth from the end of the first to the end of the "
+               "last and the least-squares slope of the end-of-mission RSS past the first. For every node: the largest "
+               "growth within one mission.\n" % (
+                   sk["missions"], sk["seed"], sk["commit"], sk["missions"], sk["wind_max_m_s"], sk["failed"],
+                   sk["stalls"], ", ".join("`%s`" % n for n in kept) + " and the master",
+                   "" if sk["chains"] == 1 else " of each of %d chains of missions" % sk["chains"]))
+    dash = "-"
+    rows = []
+    for node, n in sorted(sk["nodes"].items(), key=lambda kv: (not kv[1]["kept_up"], kv[0])):
+        if n["kept_up"]:
+            rows.append("| %s | kept up (%d missions) | %d | %d | %d | %+.1f %% | %+.1f | %+.1f %% | %d -> %d -> %d | %d -> %d -> %d |" % (
+                node, n["missions"], n["rss_start_kb"], n["rss_after_first_kb"], n["rss_end_kb"],
+                n["rss_growth_after_first_pct"], n["rss_slope_kb_per_mission"], n["rss_growth_pct_max"],
+                n["fds_start"], n["fds_after_first"], n["fds_end"], n["threads_start"], n["threads_after_first"],
+                n["threads_end"]))
+        else:
+            rows.append("| %s | one per mission | %d | %s | %d | %s | %s | %+.1f %% | %d -> %d (%+d) | %d -> %d (%+d) |" % (
+                node, n["rss_start_kb"], dash, n["rss_end_kb"], dash, dash, n["rss_growth_pct_max"], n["fds_start"],
+                n["fds_end"], n["fd_growth_max"], n["threads_start"], n["threads_end"], n["thread_growth_max"]))
+    table(out, "| node | process | RSS first start [kB] | RSS after the first mission [kB] | RSS last end [kB] | growth after the first | slope [kB/mission] | largest growth in a mission | fds | threads |\n|---|---|---:|---:|---:|---:|---:|---:|---|---|",
           rows, "")
 
 

@@ -39,6 +39,17 @@ def pick_place_run(seed, per_object, controller="iags", commit="abc1234"):
     return out
 
 
+SOAK_NODE = {"rss_start_kb": 1000, "rss_end_kb": 1010, "rss_growth_pct_max": 1.0, "fds_start": 10, "fds_end": 10,
+             "fd_growth_max": 0, "threads_start": 4, "threads_end": 4, "thread_growth_max": 0, "kept_up": False,
+             "processes": 20, "missions": 20}
+SOAK = {"missions": 20, "seed": 1, "failed": 0, "stalls": 0, "chains": 1, "wind_max_m_s": 3.0, "nodes": {
+    "/mission": SOAK_NODE,
+    "/presensing": dict(SOAK_NODE, kept_up=True, processes=1, rss_start_kb=100000, rss_after_first_kb=150000,
+                        rss_end_kb=151500, rss_growth_after_first_pct=1.0, rss_slope_kb_per_mission=2.5,
+                        rss_growth_pct_max=50.0, fds_start=20, fds_after_first=22, fds_end=22, threads_start=8,
+                        threads_after_first=9, threads_end=9)}}
+
+
 def section(text, heading):
     """The text of RESULTS.md's section from `heading` to the next."""
     return text.split(heading, 1)[1].split("\n## ", 1)[0]
@@ -298,10 +309,7 @@ class MakeResults(InTempDir):
         self.assertIn("not run", section(self.results(), "## Table II:"))
 
     def test_keep_carries_a_subsection_without_inputs_beside_a_regenerated_one(self):
-        node = {"rss_start_kb": 1000, "rss_end_kb": 1010, "rss_growth_pct_max": 1.0, "fds_start": 10, "fds_end": 10,
-                "fd_growth_max": 0, "threads_start": 4, "threads_end": 4, "thread_growth_max": 0}
-        self.write("soak.json", {"commit": "abc1234", "missions": 20, "seed": 1, "failed": 0, "stalls": 0,
-                                 "nodes": {"/mission": node}})
+        self.write("soak.json", dict(SOAK, commit="abc1234"))
         case = {"fault": "esc_lost", "phase": "carrying", "survived": True, "max_excursion_m": 0.3,
                 "impact_speed_m_s": 0.0, "object_lost": False, "detect_s": 0.05, "reason": "held",
                 "mission_phase": "done"}
@@ -323,6 +331,17 @@ class MakeResults(InTempDir):
             lines = {x.split(":")[0]: x for x in text.splitlines() if x.startswith("- commit ")}
             self.assertEqual(lines["- commit abc1234"].split(" (")[0], "- commit abc1234: soak")
             self.assertEqual(lines["- commit def5678"].split(" (")[0], "- commit def5678: faults")
+
+    def test_the_soak_tables_kept_up_nodes_past_their_first_mission(self):
+        self.write("soak.json", dict(SOAK, commit="abc1234"))
+        soak = section(self.results(), "## Reliability").split("### Soak")[1]
+        self.assertIn("20 consecutive Task 1 missions", soak)
+        self.assertIn("`/presensing` and the master stayed up", soak)
+        rows = [x for x in soak.splitlines() if x.startswith("| /")]
+        self.assertEqual(rows[0], "| /presensing | kept up (20 missions) | 100000 | 150000 | 151500 | +1.0 % | +2.5 "
+                                  "| +50.0 % | 20 -> 22 -> 22 | 8 -> 9 -> 9 |")
+        self.assertEqual(rows[1], "| /mission | one per mission | 1000 | - | 1010 | - | - | +1.0 % | 10 -> 10 (+0) "
+                                  "| 4 -> 4 (+0) |")
 
     def test_a_commit_lines_marks_are_not_part_of_its_names(self):
         head = ("- commit abc1234: faults (**flown in the ideal simulator**)\n"
