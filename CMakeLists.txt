@@ -61,6 +61,7 @@ add_library(flyaware_core
   src/core/grasp_mission.cpp
   src/core/hover_thrust_estimator.cpp
   src/core/sensor_failsafe.cpp
+  src/core/latency_estimator.cpp
   src/core/low_pass_2p.cpp
   src/core/speed_governor.cpp
   src/core/thrust_loss.cpp)
@@ -215,7 +216,8 @@ if(CATKIN_ENABLE_TESTING)
       attitude_controller position_controller mixer rate_augmentation robustness
       external_force_observer grasp_detector mass_observer thrust_calibrator control_yaml
       hover_thrust_estimator post_grasp_estimator
-      grasp_mission onboard_yaml rate_loop sensor_failsafe low_pass_2p speed_governor thrust_loss
+      grasp_mission onboard_yaml rate_loop sensor_failsafe latency_estimator low_pass_2p speed_governor
+      thrust_loss
       deadline_call parallel_for)
     catkin_add_gtest(test_${name} test/core/test_${name}.cpp)
     target_link_libraries(test_${name} flyaware_config gtest_main)

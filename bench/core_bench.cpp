@@ -7,6 +7,7 @@
 
 #include "flyaware/core/delta_kinematics.h"
 #include "flyaware/core/inertia_model.h"
+#include "flyaware/core/latency_estimator.h"
 #include "flyaware/core/rate_controller.h"
 
 namespace {
@@ -73,6 +74,25 @@ void BM_RateControllerUpdate(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_RateControllerUpdate);
+
+// One odometry sample into the latency estimator (21 candidate lags), with the five gyro samples
+// of its period: the estimator's share of the rate loop's work per odometry sample.
+void BM_LatencyEstimatorOdometrySample(benchmark::State& state) {
+  flyaware::LatencyEstimator est;
+  std::int64_t k = 0;
+  const auto w = [](double t) {
+    return Eigen::Vector3d(std::sin(8.0 * t), std::cos(4.0 * t), 0.1);
+  };
+  for (; k < 500; ++k)  // the history the windows need
+    est.gyro(0.002 * k, w(0.002 * k));
+  for (auto _ : state) {
+    for (int j = 0; j < 5; ++j, ++k)
+      est.gyro(0.002 * k, w(0.002 * k));
+    est.reference(0.002 * (k - 1), w(0.002 * (k - 1) - 0.02));
+    benchmark::DoNotOptimize(est.estimate());
+  }
+}
+BENCHMARK(BM_LatencyEstimatorOdometrySample);
 
 // Baseline: Newton's method on |p + r u_i - elbow_i|^2 = l^2 from the workspace centre.
 void BM_BaselineNewtonForward(benchmark::State& state) {

@@ -25,6 +25,8 @@ rate_controller:
     odom_lost_s: 0.1              # odometry older: position hold on dead reckoning
     odom_descend_s: 1.0           # odometry older: controlled descent
     descent_speed_m_s: 0.3
+    odom_latency_warn_s: 0.03     # the odometry lagging the IMU more (LatencyEstimator, on the body rates) ...
+    odom_latency_confirm_s: 0.5   # ... this long: reported on rate_controller/status
 
 px4_bridge:                       # onboard.launch px4:=true (src/nodes/px4_bridge_node.cpp)
   url: "udp://:14540@127.0.0.1:14580"  # PX4 SITL's offboard link; on the vehicle (launch arg px4_url)

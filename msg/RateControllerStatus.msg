@@ -9,3 +9,4 @@ bool saturated                         # mixer saturated this cycle
 bool holding                           # invalid input: last good output held
 uint32 invalid_inputs                  # count since start
 string failsafe                        # "" or what is lost and what flies instead (SensorFailsafe)
+float64 odom_latency_s                 # the odometry's lag behind the IMU [s] (LatencyEstimator); NaN until the motion tells it

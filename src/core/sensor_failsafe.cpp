@@ -1,6 +1,7 @@
 #include "flyaware/core/sensor_failsafe.h"
 
 #include <cmath>
+#include <cstdio>
 
 namespace flyaware {
 namespace {
@@ -33,16 +34,30 @@ std::string SensorFailsafeParams::validate() const {
     return "need odom_stale_s < odom_lost_s <= odom_descend_s";
   if (!(std::isfinite(descent_speed_m_s) && descent_speed_m_s >= 0.0))
     return "descent_speed_m_s must be a number >= 0";
+  if (!pos(odom_latency_warn_s) ||
+      !(std::isfinite(odom_latency_confirm_s) && odom_latency_confirm_s >= 0.0))
+    return "odom_latency_warn_s must be a positive number and odom_latency_confirm_s one >= 0";
+  if (const std::string e = latency.validate(); !e.empty())
+    return e;
   return hold.validate();
 }
 
-SensorFailsafe::SensorFailsafe(const SensorFailsafeParams& p) : p_(p), hold_(p.hold) {}
+SensorFailsafe::SensorFailsafe(const SensorFailsafeParams& p)
+    : p_(p), latency_(p.latency), hold_(p.hold) {}
 
 bool SensorFailsafe::odometry(const FailsafeOdometry& o) {
   if (!finite(o) || (odom_ && o.t_s <= odom_->t_s))
     return false;
   odom_ = o;
   odom_->q_wb.normalize();
+  latency_.reference(o.t_s, o.w_b);
+  if (const LatencyEstimator::Estimate e = latency_.estimate(); e.valid) {
+    latency_s_ = e.lag_s;  // without the motion to tell, the last verdict stands
+    if (e.lag_s <= p_.odom_latency_warn_s)
+      late_since_.reset();
+    else if (!late_since_)
+      late_since_ = o.t_s;
+  }
   mocap_used_ = false;
   dr_t_ = o.t_s;
   dr_p_ = o.p_w;
@@ -70,6 +85,7 @@ bool SensorFailsafe::imu(double t_s, const Eigen::Vector3d& gyro, const Eigen::V
   last_valid_ = true;
   imu_t_ = t_s;
   gyro_ = gyro;
+  latency_.gyro(t_s, gyro);
   if (odom_ && t_s > dr_t_) {
     const double dt = t_s - dr_t_;
     if (dt <= kMaxStepS) {
@@ -107,6 +123,9 @@ SensorFailsafe::Inputs SensorFailsafe::at(double t_s) const {
   in.odom_lost = age > p_.odom_lost_s + kSlackS;
   in.descending = age > p_.odom_descend_s + kSlackS;
   in.odom_lost_since_s = odom_->t_s;
+  if (latency_s_)
+    in.odom_latency_s = *latency_s_;
+  in.odom_late = late_since_ && odom_->t_s - *late_since_ >= p_.odom_latency_confirm_s - kSlackS;
   in.attitude = in.odom_stale && !in.imu_lost ? dr_q_ : odom_->q_wb;
   return in;
 }
@@ -143,6 +162,13 @@ std::string SensorFailsafe::describe(const Inputs& in) {
       s += "; ";
     s += in.descending ? "odometry lost: controlled descent on dead reckoning"
                        : "odometry lost: position hold on dead reckoning";
+  } else if (in.odom_late) {
+    if (!s.empty())
+      s += "; ";
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "odometry %.0f ms behind the IMU: flying on it as it is",
+                  1e3 * in.odom_latency_s);
+    s += buf;
   }
   return s;
 }

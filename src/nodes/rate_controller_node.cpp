@@ -161,6 +161,7 @@ class RateNode {
     st.header.stamp = t;
     st.mode = rateModeName(c_.mode);
     st.failsafe = SensorFailsafe::describe(in);
+    st.odom_latency_s = in.odom_latency_s;
     if (!st.failsafe.empty())
       FLYAWARE_WARN_THROTTLE(1.0, "rate_controller: %s", st.failsafe.c_str());
     if (!run) {

@@ -116,6 +116,8 @@ Result<SensorFailsafeParams> loadSensorFailsafeFromRos(const ros::NodeHandle& pn
   pnh.param("failsafe/odom_lost_s", p.odom_lost_s, p.odom_lost_s);
   pnh.param("failsafe/odom_descend_s", p.odom_descend_s, p.odom_descend_s);
   pnh.param("failsafe/descent_speed_m_s", p.descent_speed_m_s, p.descent_speed_m_s);
+  pnh.param("failsafe/odom_latency_warn_s", p.odom_latency_warn_s, p.odom_latency_warn_s);
+  pnh.param("failsafe/odom_latency_confirm_s", p.odom_latency_confirm_s, p.odom_latency_confirm_s);
   if (const std::string e = p.validate(); !e.empty())
     return parameterError(pnh, "failsafe: " + e);
   return p;

@@ -90,7 +90,9 @@ TEST(OnboardYamlTest, TheRateControllersFailsafeDefaultsAreTheFiles) {
                         {"odom_stale_s", number(p.odom_stale_s)},
                         {"odom_lost_s", number(p.odom_lost_s)},
                         {"odom_descend_s", number(p.odom_descend_s)},
-                        {"descent_speed_m_s", number(p.descent_speed_m_s)}}),
+                        {"descent_speed_m_s", number(p.descent_speed_m_s)},
+                        {"odom_latency_warn_s", number(p.odom_latency_warn_s)},
+                        {"odom_latency_confirm_s", number(p.odom_latency_confirm_s)}}),
             "");
 }
 

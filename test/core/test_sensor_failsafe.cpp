@@ -147,6 +147,57 @@ TEST(SensorFailsafe, RefusesNonFiniteOrOlderOdometry) {
   EXPECT_TRUE(f.at(1.2).odom_lost);  // the bad sample did not refresh it
 }
 
+// The gyro at 500 Hz and the odometry at 100 Hz, its body rates lag_s old, from t0 to t1; the
+// latest Inputs.
+SensorFailsafe::Inputs flyWithOdometryLag(SensorFailsafe* f, double t0, double t1, double lag_s) {
+  const auto w = [](double t) {
+    return Eigen::Vector3d(0.5 * std::sin(2 * M_PI * 1.3 * t), 0.4 * std::sin(2 * M_PI * 0.7 * t),
+                           0.2 * std::sin(2 * M_PI * 2.1 * t));
+  };
+  SensorFailsafe::Inputs in;
+  for (int k = static_cast<int>(std::lround(t0 / 0.002)); k * 0.002 < t1 - 1e-9; ++k) {
+    const double t = k * 0.002;
+    EXPECT_TRUE(f->imu(t, w(t), kRest));
+    if (k % 5 == 0) {
+      FailsafeOdometry o = odomAt(t);
+      o.w_b = w(t - lag_s);
+      EXPECT_TRUE(f->odometry(o));
+    }
+    in = f->at(t);
+  }
+  return in;
+}
+
+TEST(SensorFailsafe, OdometryLaggingTheImuIsReportedOnceConfirmed) {
+  SensorFailsafe f;
+  // The 8 ms of a motion-capture system: measured, not reported.
+  SensorFailsafe::Inputs in = flyWithOdometryLag(&f, 0.0, 3.0, 0.008);
+  EXPECT_NEAR(in.odom_latency_s, 0.008, 0.003);
+  EXPECT_FALSE(in.odom_late);
+  EXPECT_EQ(SensorFailsafe::describe(in), "");
+  // 50 ms more: the estimate crosses odom_latency_warn_s (30 ms) within a few time constants,
+  // and is reported odom_latency_confirm_s (0.5 s) later.
+  double crossed = -1.0, reported = -1.0;
+  for (double t = 3.0; t < 8.0 - 1e-9; t += 0.01) {
+    in = flyWithOdometryLag(&f, t, t + 0.01, 0.058);
+    if (crossed < 0.0 && in.odom_latency_s > 0.03)
+      crossed = t;
+    if (reported < 0.0 && in.odom_late)
+      reported = t;
+  }
+  ASSERT_GT(crossed, 3.0);
+  ASSERT_GT(reported, crossed);
+  EXPECT_NEAR(reported - crossed, 0.5, 0.02);
+  EXPECT_LT(reported, 6.0);
+  EXPECT_NEAR(in.odom_latency_s, 0.058, 0.003);
+  EXPECT_EQ(SensorFailsafe::describe(in), "odometry 58 ms behind the IMU: flying on it as it is");
+  EXPECT_FALSE(in.imu_lost || in.odom_stale || in.odom_lost);  // the loops fly on it as before
+  // The lag gone: no longer reported once the estimate is back under the threshold.
+  in = flyWithOdometryLag(&f, 8.0, 12.0, 0.008);
+  EXPECT_FALSE(in.odom_late);
+  EXPECT_NEAR(in.odom_latency_s, 0.008, 0.003);
+}
+
 TEST(SensorFailsafe, ParamsAreValidated) {
   SensorFailsafeParams p;
   EXPECT_EQ(p.validate(), "");

@@ -9,14 +9,18 @@
 //   on the dead-reckoned state, where the odometry was lost; after `odom_descend_s`, a controlled
 //   descent at `descent_speed_m_s` (the PX4 failsafe "land without position"), until the
 //   odometry is back.
+// - the odometry lagging the IMU by more than `odom_latency_warn_s` for `odom_latency_confirm_s`
+//   (LatencyEstimator, on the body rates both give): reported; the loops fly on it as it is.
 // A sample stamped at t belongs to tick t; every input is checked for finiteness.
 #pragma once
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <limits>
 #include <optional>
 #include <string>
 
+#include "flyaware/core/latency_estimator.h"
 #include "flyaware/core/position_controller.h"
 
 namespace flyaware {
@@ -28,6 +32,9 @@ struct SensorFailsafeParams {
   double odom_lost_s = 0.1;      ///< odometry older: the dead-reckoning hold flies [s]
   double odom_descend_s = 1.0;   ///< odometry older: the controlled descent [s]
   double descent_speed_m_s = 0.3;
+  double odom_latency_warn_s = 0.03;    ///< the odometry's lag behind the IMU reported above [s]
+  double odom_latency_confirm_s = 0.5;  ///< ... once above it this long [s]
+  LatencyEstimatorParams latency;
   /// The hold's position loop: softer than the mission's (the dead-reckoned state drifts).
   PositionControlParams hold{Eigen::Vector3d(1.5, 1.5, 3.0), Eigen::Vector3d(2.0, 2.0, 3.0),
                              Eigen::Vector3d::Zero()};
@@ -67,6 +74,10 @@ class SensorFailsafe {
     /// runs at the odometry rate while the IMU is lost).
     bool fresh_mocap = false;
     double imu_lost_since_s = 0.0, odom_lost_since_s = 0.0;  ///< valid while lost
+    /// The odometry's lag behind the IMU (LatencyEstimator's latest valid estimate); NaN until
+    /// the motion has told it.
+    double odom_latency_s = std::numeric_limits<double>::quiet_NaN();
+    bool odom_late = false;  ///< that lag above odom_latency_warn_s for odom_latency_confirm_s
   };
   Inputs at(double t_s) const;
   /// Marks the mocap rates of the latest odometry used (Inputs::fresh_mocap).
@@ -89,6 +100,10 @@ class SensorFailsafe {
   Eigen::Vector3d gyro_ = Eigen::Vector3d::Zero(), last_raw_gyro_ = Eigen::Vector3d::Zero(),
                   last_raw_accel_ = Eigen::Vector3d::Zero();
   int repeats_ = 0;
+  // The odometry's latency: the latest valid estimate, and since when it has been above
+  // odom_latency_warn_s.
+  LatencyEstimator latency_;
+  std::optional<double> latency_s_, late_since_;
   // Dead reckoning since the last odometry.
   double dr_t_ = 0.0;
   Eigen::Vector3d dr_p_ = Eigen::Vector3d::Zero(), dr_v_ = Eigen::Vector3d::Zero();
