@@ -376,8 +376,8 @@ def faults_section(out, results):
                "transport; release: as the object is set down; presensing: 0.2 s before the request) into the flight of "
                "the same seed, watched until %g s after the fault ends. Survived: no contact with the floor at 1 m/s "
                "or more, none with a table at 0.5 m/s or more, tilt under 1 rad. Detected: the first report after the "
-               "fault (the rate controller's failsafe, the aggregator holding its estimate, unloading, running on the "
-               "commanded rotor speeds or naming a rotor short of thrust, pre-sensing's fallback, a mission abort, a "
+               "fault (the rate controller's failsafe or late odometry, the aggregator holding its estimate, unloading, "
+               "running on the commanded rotor speeds or naming a rotor short of thrust, pre-sensing's fallback, a mission abort, a "
                "respawn). **%d of %d survived.**\n" % (
                    fj["commit"], fj.get("controller", "iags").upper(), fj.get("object", "coffee_can").replace("_", " "),
                    4.0, fj["survived"], fj["injected"]))
@@ -408,8 +408,10 @@ UNSURVIVED = {
 
 # Why a fault of scripts/experiment faults has no report (RESULTS.md, Faults in flight).
 UNREPORTED = {
-    "odom_delay_50ms": "the motion capture's driver stamps on receipt, so the delay is in no stamp, and nothing "
-                       "onboard estimates the offset between the IMU and the odometry",
+    "odom_delay_50ms": "the motion capture's driver stamps on receipt, so the delay is in no stamp; the rate "
+                       "controller estimates it from the body rates (LatencyEstimator), which needs motion: set down "
+                       "at the release and hovering after it, the vehicle moves too little to tell the lag apart "
+                       "(where a case is not reported)",
     "servo_stall": "the mission holds the arm still, so a stalled servo stays where it is told to be: no tracking "
                    "error to see, and nothing changes",
     "gust_5m_s": "the position loop rejects it and nothing onboard names a wind (the DOB force is not judged); "
