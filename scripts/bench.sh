@@ -175,8 +175,10 @@ for c in px4 iags; do
 done
 
 echo
-echo "== soak: ${FLYAWARE_SOAK_MISSIONS:-100} consecutive Task 1 missions (random objects, placements, seeds) =="
-"$here/scripts/experiment" soak --missions "${FLYAWARE_SOAK_MISSIONS:-100}" --seed 1 --jobs "$jobs" > "$results/soak.json"
+echo "== soak: ${FLYAWARE_SOAK_MISSIONS:-100} consecutive Task 1 missions (random objects, placements, seeds, wind) =="
+# One chain: the kept-up pre-sensing and prior service serve every mission (--jobs N would split
+# the missions into N chains of their own).
+"$here/scripts/experiment" soak --missions "${FLYAWARE_SOAK_MISSIONS:-100}" --seed 1 > "$results/soak.json"
 /usr/bin/python3 -c "import json; d=json.load(open('$results/soak.json')); print('%d missions, %d failed, %d stalls' % (d['missions'], d['failed'], d['stalls']))"
 
 echo
