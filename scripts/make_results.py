@@ -330,6 +330,15 @@ def reliability(out, results):
           "behaviour).\n")
 
 
+def slope(ys):
+    """The least-squares slope of ys against 0, 1, ... (0 for fewer than two)."""
+    n = len(ys)
+    if n < 2:
+        return 0.0
+    mx, my = (n - 1) / 2.0, sum(ys) / float(n)
+    return sum((i - mx) * (y - my) for i, y in enumerate(ys)) / sum((i - mx) ** 2 for i in range(n))
+
+
 def soak_section(out, results):
     """The soak: consecutive Task 1 missions, failures, stalls and each node's resources."""
     sk = load(results, "soak.json")
@@ -343,7 +352,8 @@ def soak_section(out, results):
                "mission); the simulator and the onboard nodes came up with each mission (grasp_mission.launch flies one). "
                "For a node kept up: its RSS at the start of the first mission, at the end of the first (past its "
                "first-use allocations), at the end of the last, the growth from the end of the first to the end of the "
-               "last and the least-squares slope of the end-of-mission RSS past the first. For every node: the largest "
+               "last and the least-squares slope of the end-of-mission RSS over the second half of the missions. For "
+               "every node: the largest "
                "growth within one mission.\n" % (
                    sk["missions"], sk["seed"], sk["commit"], sk["missions"], sk["wind_max_m_s"], sk["failed"],
                    sk["stalls"], ", ".join("`%s`" % n for n in kept) + " and the master",
@@ -354,7 +364,8 @@ def soak_section(out, results):
         if n["kept_up"]:
             rows.append("| %s | kept up (%d missions) | %d | %d | %d | %+.1f %% | %+.1f | %+.1f %% | %d -> %d -> %d | %d -> %d -> %d |" % (
                 node, n["missions"], n["rss_start_kb"], n["rss_after_first_kb"], n["rss_end_kb"],
-                n["rss_growth_after_first_pct"], n["rss_slope_kb_per_mission"], n["rss_growth_pct_max"],
+                n["rss_growth_after_first_pct"], slope(n["rss_end_series_kb"][len(n["rss_end_series_kb"]) // 2:]),
+                n["rss_growth_pct_max"],
                 n["fds_start"], n["fds_after_first"], n["fds_end"], n["threads_start"], n["threads_after_first"],
                 n["threads_end"]))
         else:

@@ -45,7 +45,8 @@ SOAK_NODE = {"rss_start_kb": 1000, "rss_end_kb": 1010, "rss_growth_pct_max": 1.0
 SOAK = {"missions": 20, "seed": 1, "failed": 0, "stalls": 0, "chains": 1, "wind_max_m_s": 3.0, "nodes": {
     "/mission": SOAK_NODE,
     "/presensing": dict(SOAK_NODE, kept_up=True, processes=1, rss_start_kb=100000, rss_after_first_kb=150000,
-                        rss_end_kb=151500, rss_growth_after_first_pct=1.0, rss_slope_kb_per_mission=2.5,
+                        rss_end_kb=151500, rss_growth_after_first_pct=1.0,
+                        rss_end_series_kb=[150000 + k * (100 if k < 10 else 5) for k in range(20)],
                         rss_growth_pct_max=50.0, fds_start=20, fds_after_first=22, fds_end=22, threads_start=8,
                         threads_after_first=9, threads_end=9)}}
 
@@ -338,7 +339,8 @@ class MakeResults(InTempDir):
         self.assertIn("20 consecutive Task 1 missions", soak)
         self.assertIn("`/presensing` and the master stayed up", soak)
         rows = [x for x in soak.splitlines() if x.startswith("| /")]
-        self.assertEqual(rows[0], "| /presensing | kept up (20 missions) | 100000 | 150000 | 151500 | +1.0 % | +2.5 "
+        # The slope of the second half: 5 kB per mission, past the first half's 100.
+        self.assertEqual(rows[0], "| /presensing | kept up (20 missions) | 100000 | 150000 | 151500 | +1.0 % | +5.0 "
                                   "| +50.0 % | 20 -> 22 -> 22 | 8 -> 9 -> 9 |")
         self.assertEqual(rows[1], "| /mission | one per mission | 1000 | - | 1010 | - | - | +1.0 % | 10 -> 10 (+0) "
                                   "| 4 -> 4 (+0) |")
