@@ -71,12 +71,13 @@ SECTIONS = (("## Pre-sensing", ("presense_eval.", "perception_bench.", "real_fra
             ("## Simulator (", ("sim_bench.",)),
             ("## Inner-loop latency", ("loop_latency_",)),
             ("## Experiment sweeps", ("sweep_throughput.",)),
-            ("## Reliability", ("fuzz.", "soak.", "faults.")),
+            ("## Reliability", ("sanitize.", "fuzz.", "soak.", "faults.")),
             ("## Plots", ("tracking_controllers.", "track_", "demo", "bode.")),
             ("## Core", ("core_bench.",)))
 CARRIED = "(Carried over unchanged from the RESULTS.md generated at commit %s: none of this section's inputs was in results/.)\n"
 # Subsections a section regenerates one by one: an old one whose inputs are missing is carried.
-SUBSECTIONS = (("### Fuzzed parsers", ("fuzz.",)), ("### Soak", ("soak.",)), ("### Faults in flight", ("faults.",)))
+SUBSECTIONS = (("### Sanitizers", ("sanitize.",)), ("### Fuzzed parsers", ("fuzz.",)), ("### Soak", ("soak.",)),
+               ("### Faults in flight", ("faults.",)))
 COMMIT_LINE = re.compile(r"^- commit (\S+): (.*?)( \(\*\*[^*]*\*\*\))?$")  # (the marks of MARKS dropped)
 
 
@@ -310,11 +311,22 @@ def sweeps(out, results):
 
 
 def reliability(out, results):
-    """Fuzzing: executions, coverage and findings per target (make fuzz)."""
-    fz = load(results, "fuzz.json")
-    if not (fz or load(results, "soak.json") or load(results, "faults.json")):
+    """The sanitizer run (make test-sanitize writes build-sanitize/sanitize.json) and fuzzing:
+    executions, coverage and findings per target (make fuzz: build-fuzz/fuzz_results.json), each
+    copied into results/ as sanitize.json and fuzz.json."""
+    fz, sz = load(results, "fuzz.json"), load(results, "sanitize.json")
+    if not (fz or sz or load(results, "soak.json") or load(results, "faults.json")):
         return
-    out.append("## Reliability: fuzzed parsers, soak, faults in flight\n")
+    out.append("## Reliability: sanitizers, fuzzed parsers, soak, faults in flight\n")
+    if sz:
+        out.append("### Sanitizers\n")
+        out.append("`make test-sanitize` (commit %s): the project built with `-fsanitize=address,undefined "
+                   "-fno-sanitize-recover=all`, then %d gtests (the in-process closed-loop flights among them), the CLI "
+                   "contract tests and the rostest %s with the nodes built that way: **%d failed%s**. Build and run "
+                   "took %.1f min on this 2-core machine.\n" % (
+                       sz["commit"], sz["gtests"], ", ".join(sz["rostests"]), len(sz["failed"]),
+                       (" (" + ", ".join(sz["failed"]) + ")") if sz["failed"] else ", no sanitizer finding",
+                       sz["seconds"] / 60.0))
     if not fz:
         return
     out.append("### Fuzzed parsers\n")

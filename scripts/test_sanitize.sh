@@ -17,6 +17,7 @@ jobs="${JOBS:-$(nproc)}"
 flags="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -DEIGEN_MALLOC_ALREADY_ALIGNED=1"
 export PATH=/usr/sbin:/usr/bin:/sbin:/bin
 
+started=$(date +%s)
 mkdir -p "$build"
 cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPYTHON_EXECUTABLE=/usr/bin/python3 \
   -DCATKIN_ENABLE_TESTING=ON -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
@@ -101,6 +102,15 @@ if (source "$build/devel/setup.bash" && rostest --results-base-dir "$build/test_
 else
   echo "FAILED  rostest flight.test"; tail -40 "$build/rostest_flight.log"; failed+=(flight.test)
 fi
+# The run's summary for RESULTS.md (scripts/bench.sh copies it into results/).
+commit="$(git -C "$here" rev-parse --short HEAD 2>/dev/null || echo unknown)"
+/usr/bin/python3 - "$build/sanitize.json" "$commit" "${#gtests[@]}" "$(($(date +%s) - started))" "${failed[@]}" <<'PY'
+import json, sys
+path, commit, gtests, seconds, failed = sys.argv[1], sys.argv[2], int(sys.argv[3]), int(sys.argv[4]), sys.argv[5:]
+with open(path, "w") as f:
+    json.dump({"commit": commit, "gtests": gtests, "cli_tests": True, "rostests": ["flight.test"],
+               "failed": failed, "seconds": seconds}, f, indent=1)
+PY
 if ((${#failed[@]})); then
   echo "test-sanitize: ${#failed[@]} failed: ${failed[*]}"; exit 1
 fi

@@ -333,6 +333,18 @@ class MakeResults(InTempDir):
             self.assertEqual(lines["- commit abc1234"].split(" (")[0], "- commit abc1234: soak")
             self.assertEqual(lines["- commit def5678"].split(" (")[0], "- commit def5678: faults")
 
+    def test_the_sanitizer_run_is_given_with_its_failures(self):
+        self.write("sanitize.json", {"commit": "abc1234", "gtests": 51, "cli_tests": True,
+                                     "rostests": ["flight.test"], "failed": [], "seconds": 1046})
+        rel = section(self.results(), "## Reliability")
+        self.assertIn("`make test-sanitize` (commit abc1234)", rel)
+        self.assertIn("51 gtests", rel)
+        self.assertIn("**0 failed, no sanitizer finding**", rel)
+        self.assertIn("17.4 min", rel)
+        self.write("sanitize.json", {"commit": "abc1234", "gtests": 51, "cli_tests": True,
+                                     "rostests": ["flight.test"], "failed": ["test_mixer"], "seconds": 60})
+        self.assertIn("**1 failed (test_mixer)**", section(self.results(), "## Reliability"))
+
     def test_the_soak_tables_kept_up_nodes_past_their_first_mission(self):
         self.write("soak.json", dict(SOAK, commit="abc1234"))
         soak = section(self.results(), "## Reliability").split("### Soak")[1]
