@@ -152,6 +152,20 @@ ThrustAttitude SensorFailsafe::holdTarget(double t_s, double mass_kg, double dt_
   return hold_.update(dr_p_, dr_v_, dr_q_, ref, mass_kg, dt_s, false);
 }
 
+bool SensorFailsafe::loopRuns(const Inputs& in) {
+  return !in.imu_lost || (in.rates_from == RateSource::kMocap && in.fresh_mocap);
+}
+
+ThrustAttitude SensorFailsafe::loopTarget(double t_s, const Inputs& in,
+                                          const ThrustAttitude& commanded, double mass_kg,
+                                          double dt_s) {
+  if (!in.odom_lost)
+    return commanded;
+  ThrustAttitude h = holdTarget(t_s, mass_kg, dt_s);
+  h.rate_ff.setZero();
+  return h;
+}
+
 std::string SensorFailsafe::describe(const Inputs& in) {
   std::string s;
   if (in.imu_lost)

@@ -80,11 +80,8 @@ class RateNode {
  private:
   void onImu(const sensor_msgs::Imu& imu) {
     const ros::Time t = imu.header.stamp;
-    if (have_answered_ && t <= last_t_) {
-      if (t == last_t_)
-        motor_pub_.publish(last_cmd_);
+    if (answeredAlready(t))
       return;
-    }
     if (!failsafe_.imu(t.toSec(), toEigen(imu.angular_velocity), toEigen(imu.linear_acceleration)))
       FLYAWARE_WARN_THROTTLE(
           1.0, "rate_controller: IMU sample t = %.3f s refused (non-finite or stuck)", t.toSec());
@@ -104,14 +101,19 @@ class RateNode {
       answer(m.header.stamp);
   }
 
+  // A sample answered already (the simulator repeats its first tick until every node is up):
+  // the same answer again, the state untouched, so the number of repeats is no input.
+  bool answeredAlready(const ros::Time& t) {
+    if (!have_answered_ || t > last_t_)
+      return false;
+    if (t == last_t_)
+      motor_pub_.publish(last_cmd_);
+    return true;
+  }
+
   void answer(const ros::Time& t) {
-    if (have_answered_ && t <= last_t_) {
-      // A sample answered already (the simulator repeats its first tick until every node is
-      // up): the same answer again, the state untouched, so the number of repeats is no input.
-      if (t == last_t_)
-        motor_pub_.publish(last_cmd_);
+    if (answeredAlready(t))
       return;
-    }
     // The first tick may use odometry stamped at it (the simulator holds tick 0 until answered).
     if (absorbBefore(odom_q_, t, &odom_, !have_answered_)) {
       have_odom_ = true;
@@ -153,8 +155,7 @@ class RateNode {
     const SensorFailsafe::Inputs in = failsafe_.at(t.toSec());
     // Without the IMU the loop runs once per odometry sample, on its body rates; the ticks
     // between hold the last command.
-    const bool run =
-        !in.imu_lost || (in.rates_from == SensorFailsafe::RateSource::kMocap && in.fresh_mocap);
+    const bool run = SensorFailsafe::loopRuns(in);
     const double dt = have_answered_ ? (t - last_loop_t_).toSec() : 0.002;
     last_t_ = t;
     RateControllerStatus st;
@@ -181,20 +182,15 @@ class RateNode {
     if (schedulesInertia(c_.mode) && !inertia_.header.stamp.isZero()) {
       kk = toEigen(inertia_.K_k_diag);
     }
-    Eigen::Quaterniond q_des = toEigen(target_.orientation);
-    double thrust = target_.thrust_n;
-    // The position loop's feed-forward rates (zero unless enabled).
-    Eigen::Vector3d rate_ff = toEigen(target_.body_rate);
-    if (in.odom_lost) {
-      const double mass = inertia_.header.stamp.isZero() ? platform_.mass_kg : inertia_.mass_kg;
-      const ThrustAttitude h = failsafe_.holdTarget(t.toSec(), mass, dt);
-      q_des = h.q_des;
-      thrust = h.thrust_n;
-      rate_ff.setZero();
-    }
-    const bool landed = thrust < 0.3 * platform_.mass_kg * 9.81;
-    const RateLoopOutput r = loop_.update(in.attitude, q_des, thrust, in.rates_rad_s, kk, dt,
-                                          landed, Eigen::Vector3d::Zero(), rate_ff);
+    ThrustAttitude commanded;  // with the position loop's feed-forward rates (zero unless enabled)
+    commanded.q_des = toEigen(target_.orientation);
+    commanded.thrust_n = target_.thrust_n;
+    commanded.rate_ff = toEigen(target_.body_rate);
+    const double mass = inertia_.header.stamp.isZero() ? platform_.mass_kg : inertia_.mass_kg;
+    const ThrustAttitude goal = failsafe_.loopTarget(t.toSec(), in, commanded, mass, dt);
+    const bool landed = goal.thrust_n < 0.3 * platform_.mass_kg * 9.81;
+    const RateLoopOutput r = loop_.update(in.attitude, goal.q_des, goal.thrust_n, in.rates_rad_s,
+                                          kk, dt, landed, Eigen::Vector3d::Zero(), goal.rate_ff);
     const MixerOutput& out = r.mixer;
     const Eigen::Vector3d& tau = r.torque_demand_nm;
     MotorCommand cmd;

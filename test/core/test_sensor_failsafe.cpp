@@ -137,6 +137,44 @@ TEST(SensorFailsafe, LostOdometryHoldsThenDescends) {
   EXPECT_FALSE(f.at(t + 0.002).odom_lost);
 }
 
+TEST(SensorFailsafe, TheLoopFliesTheCommandUntilTheOdometryIsLostThenTheHold) {
+  SensorFailsafe f;
+  f.odometry(odomAt(0.0, Eigen::Vector3d(0, 0, 1.5)));
+  ThrustAttitude commanded;
+  commanded.thrust_n = 25.0;
+  commanded.q_des = Eigen::Quaterniond(Eigen::AngleAxisd(0.2, Eigen::Vector3d::UnitX()));
+  commanded.rate_ff = Eigen::Vector3d(0.1, 0.2, 0.3);
+  ASSERT_TRUE(f.imu(0.002, Eigen::Vector3d::Zero(), kRest));
+  SensorFailsafe::Inputs in = f.at(0.002);
+  EXPECT_TRUE(SensorFailsafe::loopRuns(in));
+  ThrustAttitude goal = f.loopTarget(0.002, in, commanded, 2.0, 0.002);
+  EXPECT_EQ(goal.thrust_n, 25.0);
+  EXPECT_TRUE(goal.q_des.isApprox(commanded.q_des));
+  EXPECT_TRUE(goal.rate_ff.isApprox(commanded.rate_ff));
+  double t = 0.002;
+  while (!f.at(t).odom_lost) {
+    t += 0.002;
+    f.imu(t, Eigen::Vector3d(1e-6 * t, 0, 0), kRest);
+  }
+  in = f.at(t);
+  goal = f.loopTarget(t, in, commanded, 2.0, 0.002);
+  EXPECT_NEAR(goal.thrust_n, 2.0 * 9.81, 0.5);  // the hold's, at rest: about hover thrust
+  EXPECT_GT(goal.q_des.angularDistance(commanded.q_des), 0.1);
+  EXPECT_TRUE(goal.rate_ff.isZero());
+}
+
+TEST(SensorFailsafe, WithoutTheImuTheLoopRunsOncePerOdometrySample) {
+  SensorFailsafe f;
+  f.odometry(odomAt(0.0));
+  SensorFailsafe::Inputs in = f.at(0.010);  // no IMU sample at all
+  ASSERT_TRUE(in.imu_lost);
+  EXPECT_TRUE(SensorFailsafe::loopRuns(in));  // fresh mocap rates
+  f.usedMocap();
+  EXPECT_FALSE(SensorFailsafe::loopRuns(f.at(0.012)));
+  f.odometry(odomAt(0.020));
+  EXPECT_TRUE(SensorFailsafe::loopRuns(f.at(0.020)));
+}
+
 TEST(SensorFailsafe, RefusesNonFiniteOrOlderOdometry) {
   SensorFailsafe f;
   EXPECT_TRUE(f.odometry(odomAt(1.0)));

@@ -87,6 +87,14 @@ class SensorFailsafe {
   /// vehicle of mass_kg [kg], its yaw that of the attitude when the odometry was lost.
   ThrustAttitude holdTarget(double t_s, double mass_kg, double dt_s);
 
+  /// Whether the rate loop runs at a tick with these inputs: always on the IMU; without it,
+  /// once per odometry sample (fresh mocap rates); otherwise the last command holds.
+  static bool loopRuns(const Inputs& in);
+  /// What the rate loop tracks at t: `commanded` (the attitude loop's), or while the odometry
+  /// is lost the hold's (holdTarget) with no feed-forward rates.
+  ThrustAttitude loopTarget(double t_s, const Inputs& in, const ThrustAttitude& commanded,
+                            double mass_kg, double dt_s);
+
   /// "" when every sensor is fine, else what is lost and what flies instead.
   static std::string describe(const Inputs& in);
 
