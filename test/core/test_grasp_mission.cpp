@@ -8,6 +8,12 @@
 namespace flyaware {
 namespace {
 
+// The end effector's z in the base frame with the arm at theta = 0.5 rad [m].
+double eeOffsetZ(const PlatformParams& platform) {
+  DeltaKinematics k(platform.delta);
+  return (k.forward(Eigen::Vector3d::Constant(0.5)).value() - platform.p_mb_m).z();
+}
+
 // Flies the mission with a vehicle that tracks its reference exactly (one sample late), an arm
 // held at theta = 0.5 rad, and a grasp confirmed `grasp_delay_s` after the suction face reaches
 // the object's top (the DOB's external force shows the touch first).
@@ -24,6 +30,13 @@ class Flight {
   void run(double seconds) {
     for (int i = 0; i < static_cast<int>(seconds * 100.0); ++i)
       step();
+  }
+  // Flies to the release with a load the DOB still shows after the let-go (the phase asserted
+  // by the caller).
+  void runToTheReleaseWithALoadThatStays() {
+    ee_z_ = eeOffsetZ(platform_);
+    load_stays_ = true;
+    runUntil(MissionPhase::kRelease);
   }
   // Steps until the mission enters `phase`, for up to 90 s.
   void runUntil(MissionPhase phase) {
@@ -88,11 +101,6 @@ class Flight {
   std::map<MissionSwitch, std::vector<bool>> switched_;
   std::vector<std::pair<double, double>> polls_;
 };
-
-double eeOffsetZ(const PlatformParams& platform) {
-  DeltaKinematics k(platform.delta);
-  return (k.forward(Eigen::Vector3d::Constant(0.5)).value() - platform.p_mb_m).z();
-}
 
 TEST(GraspMissionTest, FliesEveryPhaseInOrderAndLands) {
   Flight f;
@@ -249,9 +257,7 @@ TEST(GraspMissionTest, AnActuatorFaultAbortsToAHoverWithItsReason) {
 
 TEST(GraspMissionTest, AnUnconfirmedReleaseAbortsClimbingClearOfTheTable) {
   Flight f;
-  f.ee_z_ = eeOffsetZ(f.platform_);
-  f.load_stays_ = true;
-  f.runUntil(MissionPhase::kRelease);
+  f.runToTheReleaseWithALoadThatStays();
   ASSERT_EQ(f.mission_.phase(), MissionPhase::kRelease);
   const Eigen::Vector3d at = f.p_;
   f.run(f.params_.release_confirm_s - 0.1);
@@ -271,9 +277,7 @@ TEST(GraspMissionTest, AnUnconfirmedReleaseAbortsClimbingClearOfTheTable) {
 
 TEST(GraspMissionTest, TheReleaseWaitsOutAnEstimateHeldForLostInputs) {
   Flight f;
-  f.ee_z_ = eeOffsetZ(f.platform_);
-  f.load_stays_ = true;
-  f.runUntil(MissionPhase::kRelease);
+  f.runToTheReleaseWithALoadThatStays();
   ASSERT_EQ(f.mission_.phase(), MissionPhase::kRelease);
   f.estimate_valid_ = false;  // the IMU gone: the estimator holds its estimate
   f.run(2.0 * f.params_.release_confirm_s);
